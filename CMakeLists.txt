@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.22)
+project(orchard_nav VERSION 0.1.0 LANGUAGES C CXX)
+
+# Release by default: the benchmarks and the scenario runner are meant to be run as built.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(ORCHARD_NAV_BUILD_TESTS "Build unit, integration and interop tests" ON)
+option(ORCHARD_NAV_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+
+# Warnings apply to our own targets only (see orchard_nav_warnings), never to generated code.
+add_library(orchard_nav_warnings INTERFACE)
+target_compile_options(orchard_nav_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(Threads REQUIRED)
+
+include(GNUInstallDirs)
+if(ORCHARD_NAV_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+if(ORCHARD_NAV_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
+
+# Core libraries (no DDS inside), then the middleware layer, components and apps.
+# Each part lives in src/<part>/ with its tests in test/<part>/.
+set(ORCHARD_NAV_PARTS geometry controller planner perception sim evaluation mcap
+                      msgs ros components apps)
+foreach(part IN LISTS ORCHARD_NAV_PARTS)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${part}/CMakeLists.txt)
+    add_subdirectory(src/${part})
+  endif()
+endforeach()
+
+if(ORCHARD_NAV_BUILD_TESTS)
+  foreach(part IN LISTS ORCHARD_NAV_PARTS)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/${part}/CMakeLists.txt)
+      add_subdirectory(test/${part})
+    endif()
+  endforeach()
+endif()
+if(ORCHARD_NAV_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()

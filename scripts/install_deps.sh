@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Installs every Debian package that orchard_nav's build, tests and reports need.
+# Used by README.md, .ci/run and docker/Dockerfile. Safe to run more than once.
+set -euo pipefail
+
+if [ "$(id -u)" -ne 0 ]; then
+  echo "install_deps.sh: run as root (it calls apt-get)" >&2
+  exit 1
+fi
+
+export DEBIAN_FRONTEND=noninteractive
+
+packages=(
+  # toolchain
+  build-essential cmake git pkg-config ninja-build clang-format
+  # middleware: Fast DDS 2.9.1 and its IDL code generator
+  libfastrtps-dev libfastcdr-dev fastddsgen
+  # algorithms
+  libeigen3-dev libpcl-dev liboctomap-dev libyaml-cpp-dev liblbfgspp-dev
+  nlohmann-json3-dev libcli11-dev libssl-dev
+  # tests and benchmarks
+  libgtest-dev libgmock-dev libbenchmark-dev
+  # a second DDS vendor for interoperability tests
+  cyclonedds-dev cyclonedds-tools
+  # reports: plots
+  gnuplot-nox
+)
+
+apt-get update
+apt-get install -y --no-install-recommends "${packages[@]}"
