@@ -1,0 +1,33 @@
+// orchard_nav_msggen OUT_DIR: writes OUT_DIR/<pkg>/<msg|srv>/<Name>.idl for every embedded
+// interface definition that has DDS code, the first step of the message build
+// (.msg → IDL → fastddsgen), as rosidl_adapter does for ROS 2 packages.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "orchard_nav/msgs/type_registry.hpp"
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::cerr << "usage: orchard_nav_msggen OUT_DIR\n";
+    return 2;
+  }
+  const std::filesystem::path out_dir = argv[1];
+  try {
+    const auto& registry = orchard_nav::msgs::builtinTypes();
+    for (const std::string& name : registry.messageNames()) {
+      if (name.rfind("service_msgs/", 0) == 0) continue;  // only needed for service hashes
+      const std::filesystem::path file = out_dir / (name + ".idl");
+      std::filesystem::create_directories(file.parent_path());
+      const std::string idl = registry.idl(name);
+      std::ifstream existing(file);
+      const std::string old((std::istreambuf_iterator<char>(existing)), {});
+      if (old == idl) continue;  // keep timestamps so fastddsgen reruns only on change
+      std::ofstream(file) << idl;
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "orchard_nav_msggen: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
