@@ -1,0 +1,88 @@
+// PointCloud2 from the LiDAR -> obstacle points in odom (DESIGN.md section 6).
+//
+// Stages, in this order (cheapest and most reducing first; PCL only on what remains):
+//   1. pose lookup at the cloud stamp (fails fast: no decoding for a cloud that would be dropped)
+//   2. decode (validating; non-finite points skipped)               sensor frame
+//   3. mounting transform + crop box + self filter                  base_link
+//   4. pre-decimation: first point per predecimation_size cell      base_link
+//   5. ground removal (slope-limited lower envelope, ground_filter.hpp)
+//   6. voxel grid (pcl::VoxelGrid, centroid per voxel_size voxel)
+//   7. isolated-return removal (pcl::RadiusOutlierRemoval)
+//   8. cap at max_output_points, transform by the pose at the stamp  odom
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "orchard_nav/geometry/point_cloud_data.hpp"
+#include "orchard_nav/perception/cloud_decoder.hpp"
+#include "orchard_nav/perception/parameters.hpp"
+#include "orchard_nav/perception/point3f.hpp"
+#include "orchard_nav/perception/pose_buffer.hpp"
+
+namespace orchard_nav::perception {
+
+/// Points remaining after each stage, for logging (all zero past a failed stage).
+struct StageCounts {
+  std::size_t input = 0;             ///< width * height (including NaN holes)
+  std::size_t finite = 0;            ///< decoded finite points
+  std::size_t cropped = 0;           ///< inside the crop box, outside the self filter
+  std::size_t predecimated = 0;      ///< after the first-point-per-cell pass
+  std::size_t above_ground = 0;      ///< after ground removal
+  std::size_t voxelized = 0;         ///< after the voxel grid
+  std::size_t without_isolated = 0;  ///< after the radius outlier removal
+  std::size_t output = 0;            ///< published (after the max_output_points cap)
+};
+
+/// Why a cloud produced no output. The node counts these and warns, rate-limited.
+enum class ProcessError {
+  kNone = 0,
+  kNoPose,          ///< no odometry pose within pose_tolerance_s of the stamp (see pose_error)
+  kMalformedCloud,  ///< the decoder rejected the cloud (see decode_error)
+};
+
+/// Short stable name ("none", "no_pose", "malformed_cloud").
+const char* toString(ProcessError error);
+
+struct ProcessResult {
+  ProcessError error = ProcessError::kNone;
+  DecodeError decode_error = DecodeError::kNone;
+  PoseLookupError pose_error = PoseLookupError::kNone;
+  std::string message;          ///< reason when !ok()
+  std::int64_t stamp_ns = 0;    ///< the cloud's stamp
+  std::vector<Point3f> points;  ///< obstacle points in odom
+  StageCounts counts;
+
+  bool ok() const { return error == ProcessError::kNone; }
+};
+
+class ObstaclePipeline {
+ public:
+  /// @throws std::invalid_argument if parameters.validate() does.
+  explicit ObstaclePipeline(const Parameters& parameters);
+  ~ObstaclePipeline();
+  ObstaclePipeline(const ObstaclePipeline&) = delete;
+  ObstaclePipeline& operator=(const ObstaclePipeline&) = delete;
+
+  /// Runs every stage on `cloud` (frame: the sensor, as mounted by parameters.mounting),
+  /// placing the result in odom with poses.lookup(cloud stamp, pose_tolerance_s).
+  /// Never throws for bad data: a malformed cloud or a missing pose gives !ok().
+  ProcessResult process(const PointCloudData& cloud, const PoseBuffer& poses);
+
+  const Parameters& parameters() const { return parameters_; }
+
+ private:
+  struct Impl;
+  Parameters parameters_;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Packs points as an unorganised PointCloud2 (height 1) with fields x, y, z FLOAT32 at
+/// offsets 0, 4, 8, point_step 12, little-endian, is_dense true.
+PointCloudData packXyzCloud(const std::vector<Point3f>& points, std::int64_t stamp_ns,
+                            const std::string& frame_id = "odom");
+
+}  // namespace orchard_nav::perception

@@ -1,0 +1,268 @@
+#include "orchard_nav/perception/cloud_decoder.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <sstream>
+
+namespace orchard_nav::perception {
+namespace {
+
+static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__,
+              "the decoder reads little-endian clouds in place and assumes a little-endian host");
+
+struct XyzLayout {
+  std::uint32_t offset[3] = {0, 0, 0};
+  std::uint8_t datatype[3] = {0, 0, 0};
+};
+
+template <typename T>
+T loadUnaligned(const std::uint8_t* p) {
+  T value;
+  std::memcpy(&value, p, sizeof(T));
+  return value;
+}
+
+// Reads one element as double; every integer type is exactly representable.
+double readAsDouble(const std::uint8_t* p, std::uint8_t datatype) {
+  switch (datatype) {
+    case PointFieldData::kInt8:
+      return loadUnaligned<std::int8_t>(p);
+    case PointFieldData::kUint8:
+      return loadUnaligned<std::uint8_t>(p);
+    case PointFieldData::kInt16:
+      return loadUnaligned<std::int16_t>(p);
+    case PointFieldData::kUint16:
+      return loadUnaligned<std::uint16_t>(p);
+    case PointFieldData::kInt32:
+      return loadUnaligned<std::int32_t>(p);
+    case PointFieldData::kUint32:
+      return loadUnaligned<std::uint32_t>(p);
+    case PointFieldData::kFloat32:
+      return loadUnaligned<float>(p);
+    case PointFieldData::kFloat64:
+      return loadUnaligned<double>(p);
+    default:
+      return std::numeric_limits<double>::quiet_NaN();  // unreachable after validation
+  }
+}
+
+// Converting a double beyond float's range to float is undefined behaviour, so such values
+// are treated like non-finite ones.
+bool toFiniteFloat(double v, float& out) {
+  if (!std::isfinite(v) || std::fabs(v) > static_cast<double>(std::numeric_limits<float>::max())) {
+    return false;
+  }
+  out = static_cast<float>(v);
+  return true;
+}
+
+DecodeError fail(DecodeError error, const std::string& text, std::string* message) {
+  if (message != nullptr) {
+    *message = text;
+  }
+  return error;
+}
+
+DecodeError findXyz(const PointCloudData& cloud, XyzLayout& layout, std::string* message) {
+  static constexpr const char* kNames[3] = {"x", "y", "z"};
+  bool found[3] = {false, false, false};
+  for (const PointFieldData& field : cloud.fields) {
+    for (int axis = 0; axis < 3; ++axis) {
+      if (field.name != kNames[axis]) {
+        continue;
+      }
+      if (found[axis]) {
+        return fail(DecodeError::kDuplicateField,
+                    std::string("field '") + kNames[axis] + "' appears more than once", message);
+      }
+      if (field.count == 0) {
+        return fail(DecodeError::kMissingField,
+                    std::string("field '") + kNames[axis] + "' has count 0", message);
+      }
+      found[axis] = true;
+      layout.offset[axis] = field.offset;
+      layout.datatype[axis] = field.datatype;
+    }
+  }
+  for (int axis = 0; axis < 3; ++axis) {
+    if (!found[axis]) {
+      return fail(DecodeError::kMissingField, std::string("no field named '") + kNames[axis] + "'",
+                  message);
+    }
+  }
+  return DecodeError::kNone;
+}
+
+DecodeError validateAndFindXyz(const PointCloudData& cloud, const DecodeLimits& limits,
+                               XyzLayout& layout, std::string* message) {
+  if (cloud.is_bigendian) {
+    return fail(DecodeError::kBigEndian, "is_bigendian is set; big-endian data is not swapped",
+                message);
+  }
+  // Every product below is formed from 32-bit factors in 64 bits, so none can overflow.
+  const std::uint64_t num_points =
+      static_cast<std::uint64_t>(cloud.width) * static_cast<std::uint64_t>(cloud.height);
+  if (num_points > limits.max_points) {
+    std::ostringstream text;
+    text << "width*height = " << cloud.width << "*" << cloud.height << " = " << num_points
+         << " exceeds the limit of " << limits.max_points << " points";
+    return fail(DecodeError::kTooManyPoints, text.str(), message);
+  }
+  for (const PointFieldData& field : cloud.fields) {
+    const std::size_t size = datatypeSize(field.datatype);
+    if (size == 0) {
+      std::ostringstream text;
+      text << "field '" << field.name << "' has unknown datatype "
+           << static_cast<int>(field.datatype);
+      return fail(DecodeError::kUnknownDatatype, text.str(), message);
+    }
+    const std::uint64_t end =
+        static_cast<std::uint64_t>(field.offset) + static_cast<std::uint64_t>(size) * field.count;
+    if (end > cloud.point_step) {
+      std::ostringstream text;
+      text << "field '" << field.name << "' ends at byte " << end << " (offset " << field.offset
+           << " + " << size << "*" << field.count << ") past point_step " << cloud.point_step;
+      return fail(DecodeError::kFieldOutOfBounds, text.str(), message);
+    }
+  }
+  const DecodeError xyz = findXyz(cloud, layout, message);
+  if (xyz != DecodeError::kNone) {
+    return xyz;
+  }
+  const std::uint64_t expected_row_step =
+      static_cast<std::uint64_t>(cloud.width) * static_cast<std::uint64_t>(cloud.point_step);
+  if (cloud.row_step != expected_row_step) {
+    std::ostringstream text;
+    text << "row_step " << cloud.row_step << " != width*point_step = " << cloud.width << "*"
+         << cloud.point_step << " = " << expected_row_step;
+    return fail(DecodeError::kRowStepMismatch, text.str(), message);
+  }
+  const std::uint64_t expected_data =
+      static_cast<std::uint64_t>(cloud.height) * static_cast<std::uint64_t>(cloud.row_step);
+  if (static_cast<std::uint64_t>(cloud.data.size()) != expected_data) {
+    std::ostringstream text;
+    text << "data holds " << cloud.data.size() << " bytes but height*row_step = " << cloud.height
+         << "*" << cloud.row_step << " = " << expected_data;
+    return fail(DecodeError::kDataSizeMismatch, text.str(), message);
+  }
+  return DecodeError::kNone;
+}
+
+// Fast path for the usual case (x, y, z all FLOAT32): no per-field dispatch.
+void readFloat32(const PointCloudData& cloud, const XyzLayout& layout, std::size_t num_points,
+                 DecodeResult& result) {
+  const std::uint8_t* base = cloud.data.data();
+  for (std::size_t i = 0; i < num_points; ++i) {
+    const std::uint8_t* point = base + i * cloud.point_step;
+    Point3f p;
+    p.x = loadUnaligned<float>(point + layout.offset[0]);
+    p.y = loadUnaligned<float>(point + layout.offset[1]);
+    p.z = loadUnaligned<float>(point + layout.offset[2]);
+    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) {
+      result.points.push_back(p);
+    } else {
+      ++result.non_finite;
+    }
+  }
+}
+
+void readGeneric(const PointCloudData& cloud, const XyzLayout& layout, std::size_t num_points,
+                 DecodeResult& result) {
+  const std::uint8_t* base = cloud.data.data();
+  for (std::size_t i = 0; i < num_points; ++i) {
+    const std::uint8_t* point = base + i * cloud.point_step;
+    Point3f p;
+    if (toFiniteFloat(readAsDouble(point + layout.offset[0], layout.datatype[0]), p.x) &&
+        toFiniteFloat(readAsDouble(point + layout.offset[1], layout.datatype[1]), p.y) &&
+        toFiniteFloat(readAsDouble(point + layout.offset[2], layout.datatype[2]), p.z)) {
+      result.points.push_back(p);
+    } else {
+      ++result.non_finite;
+    }
+  }
+}
+
+}  // namespace
+
+const char* toString(DecodeError error) {
+  switch (error) {
+    case DecodeError::kNone:
+      return "none";
+    case DecodeError::kMissingField:
+      return "missing_field";
+    case DecodeError::kDuplicateField:
+      return "duplicate_field";
+    case DecodeError::kUnknownDatatype:
+      return "unknown_datatype";
+    case DecodeError::kFieldOutOfBounds:
+      return "field_out_of_bounds";
+    case DecodeError::kRowStepMismatch:
+      return "row_step_mismatch";
+    case DecodeError::kDataSizeMismatch:
+      return "data_size_mismatch";
+    case DecodeError::kBigEndian:
+      return "big_endian";
+    case DecodeError::kTooManyPoints:
+      return "too_many_points";
+  }
+  return "unknown";
+}
+
+std::size_t datatypeSize(std::uint8_t datatype) {
+  switch (datatype) {
+    case PointFieldData::kInt8:
+    case PointFieldData::kUint8:
+      return 1;
+    case PointFieldData::kInt16:
+    case PointFieldData::kUint16:
+      return 2;
+    case PointFieldData::kInt32:
+    case PointFieldData::kUint32:
+    case PointFieldData::kFloat32:
+      return 4;
+    case PointFieldData::kFloat64:
+      return 8;
+    default:
+      return 0;
+  }
+}
+
+DecodeError validateLayout(const PointCloudData& cloud, const DecodeLimits& limits,
+                           std::string* message) {
+  XyzLayout layout;
+  return validateAndFindXyz(cloud, limits, layout, message);
+}
+
+void decodeXyzInto(const PointCloudData& cloud, const DecodeLimits& limits, DecodeResult& result) {
+  result.points.clear();
+  result.message.clear();
+  result.non_finite = 0;
+  XyzLayout layout;
+  result.error = validateAndFindXyz(cloud, limits, layout, &result.message);
+  if (result.error != DecodeError::kNone) {
+    return;
+  }
+  // Validation bounds num_points by limits.max_points and proves that point i's bytes
+  // [i*point_step, (i+1)*point_step) lie inside data, since rows are contiguous
+  // (row_step == width*point_step) and data.size() == height*row_step.
+  const auto num_points = static_cast<std::size_t>(static_cast<std::uint64_t>(cloud.width) *
+                                                   static_cast<std::uint64_t>(cloud.height));
+  result.points.reserve(num_points);
+  const bool all_float32 = layout.datatype[0] == PointFieldData::kFloat32 &&
+                           layout.datatype[1] == PointFieldData::kFloat32 &&
+                           layout.datatype[2] == PointFieldData::kFloat32;
+  if (all_float32) {
+    readFloat32(cloud, layout, num_points, result);
+  } else {
+    readGeneric(cloud, layout, num_points, result);
+  }
+}
+
+DecodeResult decodeXyz(const PointCloudData& cloud, const DecodeLimits& limits) {
+  DecodeResult result;
+  decodeXyzInto(cloud, limits, result);
+  return result;
+}
+
+}  // namespace orchard_nav::perception

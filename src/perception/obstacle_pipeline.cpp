@@ -1,0 +1,133 @@
+#include "orchard_nav/perception/obstacle_pipeline.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <optional>
+
+#include "orchard_nav/perception/ground_filter.hpp"
+#include "pcl_filters.hpp"
+#include "region_filters.hpp"
+
+namespace orchard_nav::perception {
+
+struct ObstaclePipeline::Impl {
+  Impl(const Parameters& p)
+      : mounting(detail::mountingTransform(p.mounting)),
+        ground(p.ground, p.crop),
+        pcl(p.voxel_size, p.outlier_radius, p.outlier_min_neighbors) {
+    if (p.predecimation_size > 0.0) {
+      decimator.emplace(p.predecimation_size, p.crop);
+    }
+  }
+
+  Eigen::Isometry3d mounting;
+  GroundFilter ground;
+  detail::PclFilters pcl;
+  std::optional<detail::FirstPointDecimator> decimator;
+  DecodeResult decoded;            // reused between clouds: no allocation once warm
+  std::vector<Point3f> base_link;  // reused
+};
+
+const char* toString(ProcessError error) {
+  switch (error) {
+    case ProcessError::kNone:
+      return "none";
+    case ProcessError::kNoPose:
+      return "no_pose";
+    case ProcessError::kMalformedCloud:
+      return "malformed_cloud";
+  }
+  return "unknown";
+}
+
+ObstaclePipeline::ObstaclePipeline(const Parameters& parameters) : parameters_(parameters) {
+  parameters_.validate();
+  impl_ = std::make_unique<Impl>(parameters_);
+}
+
+ObstaclePipeline::~ObstaclePipeline() = default;
+
+ProcessResult ObstaclePipeline::process(const PointCloudData& cloud, const PoseBuffer& poses) {
+  ProcessResult result;
+  result.stamp_ns = toNanoseconds(cloud.stamp_sec, cloud.stamp_nanosec);
+  result.counts.input = static_cast<std::size_t>(static_cast<std::uint64_t>(cloud.width) *
+                                                 static_cast<std::uint64_t>(cloud.height));
+
+  const auto tolerance_ns =
+      static_cast<std::int64_t>(std::llround(parameters_.pose_tolerance_s * 1e9));
+  const PoseLookup pose = poses.lookup(result.stamp_ns, tolerance_ns);
+  if (!pose.ok()) {
+    result.error = ProcessError::kNoPose;
+    result.pose_error = pose.error;
+    result.message = pose.message;
+    return result;
+  }
+
+  decodeXyzInto(cloud, parameters_.decode, impl_->decoded);
+  if (!impl_->decoded.ok()) {
+    result.error = ProcessError::kMalformedCloud;
+    result.decode_error = impl_->decoded.error;
+    result.message = impl_->decoded.message;
+    return result;
+  }
+  StageCounts& counts = result.counts;
+  counts.finite = impl_->decoded.points.size();
+
+  std::vector<Point3f>& points = impl_->base_link;
+  detail::transformAndCrop(impl_->decoded.points, impl_->mounting, parameters_.crop,
+                           parameters_.self_filter, points);
+  counts.cropped = points.size();
+  if (impl_->decimator) {
+    impl_->decimator->decimate(points);
+  }
+  counts.predecimated = points.size();
+  impl_->ground.removeGround(points);
+  counts.above_ground = points.size();
+  impl_->pcl.voxelize(points);
+  counts.voxelized = points.size();
+  impl_->pcl.removeIsolated(points);
+  counts.without_isolated = points.size();
+  detail::capPoints(points, parameters_.max_output_points);
+  counts.output = points.size();
+
+  detail::transformPoints(points, pose.pose.transform(), result.points);
+  return result;
+}
+
+PointCloudData packXyzCloud(const std::vector<Point3f>& points, std::int64_t stamp_ns,
+                            const std::string& frame_id) {
+  PointCloudData cloud;
+  // Floor division so that negative stamps keep nanosec in [0, 1e9).
+  std::int64_t sec = stamp_ns / 1'000'000'000;
+  std::int64_t nanosec = stamp_ns % 1'000'000'000;
+  if (nanosec < 0) {
+    nanosec += 1'000'000'000;
+    --sec;
+  }
+  cloud.stamp_sec = static_cast<std::int32_t>(sec);
+  cloud.stamp_nanosec = static_cast<std::uint32_t>(nanosec);
+  cloud.frame_id = frame_id;
+  cloud.height = 1;
+  cloud.width = static_cast<std::uint32_t>(points.size());
+  const char* names[3] = {"x", "y", "z"};
+  for (std::uint32_t i = 0; i < 3; ++i) {
+    PointFieldData field;
+    field.name = names[i];
+    field.offset = 4 * i;
+    field.datatype = PointFieldData::kFloat32;
+    field.count = 1;
+    cloud.fields.push_back(field);
+  }
+  cloud.is_bigendian = false;
+  cloud.point_step = 12;
+  cloud.row_step = cloud.point_step * cloud.width;
+  cloud.is_dense = true;
+  static_assert(sizeof(Point3f) == 12, "Point3f must be three packed floats");
+  cloud.data.resize(points.size() * sizeof(Point3f));
+  if (!points.empty()) {
+    std::memcpy(cloud.data.data(), points.data(), cloud.data.size());
+  }
+  return cloud;
+}
+
+}  // namespace orchard_nav::perception
