@@ -1,0 +1,12 @@
+# Curvature-constrained track controller core (no DDS inside).
+add_library(orchard_nav_controller STATIC
+  parameters.cpp
+  mission.cpp
+  feasibility.cpp
+  route.cpp
+  track_controller.cpp
+  patterns.cpp)
+target_include_directories(orchard_nav_controller PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(orchard_nav_controller
+  PUBLIC orchard_nav_geometry
+  PRIVATE orchard_nav_warnings)

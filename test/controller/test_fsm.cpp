@@ -1,0 +1,291 @@
+// Finite-state machine: transitions, speeds, pause timing, start/stop/reset semantics.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "orchard_nav/controller/track_controller.hpp"
+
+namespace orchard_nav::controller {
+namespace {
+
+Mission mission(std::vector<Pose2D> poses, std::vector<double> speeds) {
+  return Mission::fromPosesAndSpeeds(poses, speeds);
+}
+
+// W0 (1,0) 0.5 m/s, W1 (2,0) pause, W2 (3,0) 0.5 m/s (last).
+Mission pauseMission() { return mission({{1, 0, 0}, {2, 0, 0}, {3, 0, 0}}, {0.5, 0.0, 0.5}); }
+
+// Sets pauseMission() with the robot on W0, then drives it to 0.05 m before W1 at time t.
+Command arriveAtPause(TrackController& c, double t) {
+  c.setMission(pauseMission(), {1, 0, 0}, t - 0.2);
+  c.update({1, 0, 0}, t - 0.1);  // W0 reached
+  return c.update({1.95, 0, 0}, t);
+}
+
+bool contains(const std::string& s, const std::string& part) {
+  return s.find(part) != std::string::npos;
+}
+
+TEST(Fsm, IdleWithoutMission) {
+  TrackController c;
+  const Command cmd = c.update({0, 0, 0}, 0.0);
+  EXPECT_EQ(cmd.state, State::kIdle);
+  EXPECT_EQ(cmd.v, 0.0);
+  EXPECT_EQ(cmd.omega, 0.0);
+  const ServiceResult r = c.start();
+  EXPECT_FALSE(r.success);
+  EXPECT_TRUE(contains(r.message, "no mission"));
+}
+
+TEST(Fsm, AlignIsAForwardArcAtAlignSpeed) {
+  // Waypoint 2 m to the left: dtheta = pi/2 > 0.4 -> Align. kappa = (pi/2) / 2 = 0.7854,
+  // v = v_align = 0.25 (profile speed 0.5 is higher), omega = 0.25 * 0.7854 = 0.19635.
+  TrackController c;
+  c.setMission(mission({{0, 2, 0}}, {0.5}), {0, 0, 0}, 0.0);
+  const Command cmd = c.update({0, 0, 0}, 0.0);
+  EXPECT_EQ(cmd.state, State::kAlign);
+  EXPECT_DOUBLE_EQ(cmd.v, 0.25);
+  EXPECT_NEAR(cmd.kappa, M_PI / 4.0, 1e-12);
+  EXPECT_NEAR(cmd.omega, 0.25 * M_PI / 4.0, 1e-12);
+  EXPECT_GT(cmd.v, 0.0);  // never in place
+}
+
+TEST(Fsm, GotoUsesTheProfileSpeed) {
+  // Waypoint 5 m ahead, speed 0.5, remaining 5 m > slow-down distance 1 m: v = 0.5, kappa = 0.
+  TrackController c;
+  c.setMission(mission({{5, 0, 0}}, {0.5}), {0, 0, 0}, 0.0);
+  const Command cmd = c.update({0, 0, 0}, 0.0);
+  EXPECT_EQ(cmd.state, State::kGoto);
+  EXPECT_DOUBLE_EQ(cmd.v, 0.5);
+  EXPECT_DOUBLE_EQ(cmd.kappa, 0.0);
+}
+
+TEST(Fsm, SlowsToVminNearTheGoal) {
+  // Last waypoint 0.6 m ahead: v = v_min + (0.5 - v_min) * 0.6 / 1.0 = 0.15 + 0.35 * 0.6 = 0.36.
+  TrackController c;
+  c.setMission(mission({{0.6, 0, 0}}, {0.5}), {0, 0, 0}, 0.0);
+  EXPECT_NEAR(c.update({0, 0, 0}, 0.0).v, 0.36, 1e-12);
+  // At 0.2 m (not yet reached): 0.15 + 0.35 * 0.2 = 0.22.
+  EXPECT_NEAR(c.update({0.4, 0, 0}, 0.1).v, 0.22, 1e-12);
+}
+
+TEST(Fsm, HeadingToleranceSwitchesAlignAndGoto) {
+  // Waypoint at distance 4 with bearing 0.3 rad (< 0.4): Goto. Then 0.5 rad (> 0.4): Align.
+  TrackController c;
+  c.setMission(mission({{4 * std::cos(0.3), 4 * std::sin(0.3), 0}}, {0.5}), {0, 0, 0}, 0.0);
+  EXPECT_EQ(c.update({0, 0, 0}, 0.0).state, State::kGoto);
+  EXPECT_EQ(c.update({0, 0, -0.2}, 0.1).state, State::kAlign);  // error 0.5
+  EXPECT_EQ(c.update({0, 0, 0.0}, 0.2).state, State::kGoto);    // back to 0.3
+}
+
+TEST(Fsm, ClipOnlyInClippedMode) {
+  // Waypoint (0.1, 0.3): d = sqrt(0.1) = 0.3162, dtheta = atan2(0.3, 0.1) = 1.2490,
+  // kappa = 1.2490 / 0.3162 = 3.9498. With R_min = 0.5 (kappa_max 2): clipped -> 2.
+  Parameters p;
+  p.min_turning_radius = 0.5;
+  TrackController clipped(p);
+  p.mode = Mode::kUnclippedP2P;
+  TrackController unclipped(p);
+  const Mission m = mission({{0.1, 0.3, 0}}, {0.5});
+  clipped.setMission(m, {0, 0, 0}, 0.0);
+  unclipped.setMission(m, {0, 0, 0}, 0.0);
+  const double expected = std::atan2(0.3, 0.1) / std::sqrt(0.1);
+  EXPECT_NEAR(unclipped.update({0, 0, 0}, 0.0).kappa, expected, 1e-12);
+  EXPECT_DOUBLE_EQ(clipped.update({0, 0, 0}, 0.0).kappa, 2.0);
+}
+
+TEST(Fsm, PurePursuitCurvatureForAKnownGeometry) {
+  // Path y = 0 from (0,0) to (10,0); robot at (0, 0.6) facing +x, L = 1: the lookahead circle
+  // meets the path at x = sqrt(1 - 0.36) = 0.8, alpha = atan2(-0.6, 0.8), sin(alpha) = -0.6,
+  // kappa = 2 * (-0.6) / 1 = -1.2.
+  Parameters p;
+  p.mode = Mode::kPurePursuit;
+  p.lookahead_distance = 1.0;
+  TrackController c(p);
+  c.setMission(mission({{0, 0, 0}, {10, 0, 0}}, {0.5, 0.5}), {0, 0.6, 0}, 0.0);
+  const Command cmd = c.update({0, 0.6, 0}, 0.0);
+  EXPECT_NEAR(cmd.kappa, -1.2, 1e-12);
+  EXPECT_NEAR(cmd.heading_error, std::atan2(-0.6, 0.8), 1e-12);
+  EXPECT_NEAR(cmd.omega, cmd.v * -1.2, 1e-12);
+}
+
+TEST(Fsm, PurePursuitGoalBehindTurnsAtTwoOverL) {
+  // Path ahead-left but the lookahead point straight behind-left (alpha = 3/4 pi): the law is
+  // held at 2 / L = 2 rad/m instead of 2 sin(3/4 pi) / L = 1.41.
+  Parameters p;
+  p.mode = Mode::kPurePursuit;
+  p.lookahead_distance = 1.0;
+  TrackController c(p);
+  c.setMission(mission({{-3, 3, 0}}, {0.5}), {0, 0, 0}, 0.0);
+  const Command cmd = c.update({0, 0, 0}, 0.0);
+  EXPECT_NEAR(cmd.kappa, 2.0, 1e-12);
+  EXPECT_EQ(cmd.state, State::kAlign);
+}
+
+TEST(Fsm, ReachingAdvancesAndTheLastFinishes) {
+  TrackController c;
+  c.setMission(mission({{1, 0, 0}, {2, 0, 0}}, {0.5, 0.5}), {0, 0, 0}, 0.0);
+  EXPECT_EQ(c.update({0, 0, 0}, 0.0).target_index, 0u);
+  // 0.1 m from W0 (< reach 0.15): target advances to W1.
+  const Command at_w0 = c.update({0.9, 0, 0}, 0.1);
+  EXPECT_EQ(at_w0.target_index, 1u);
+  EXPECT_GT(at_w0.v, 0.0);
+  // 0.16 m from W1: not yet.
+  EXPECT_EQ(c.update({1.84, 0, 0}, 0.2).state, State::kGoto);
+  const Command done = c.update({1.9, 0, 0}, 0.3);
+  EXPECT_EQ(done.state, State::kFinished);
+  EXPECT_EQ(done.v, 0.0);
+  EXPECT_EQ(c.update({1.9, 0, 0}, 0.4).state, State::kFinished);
+  EXPECT_FALSE(c.start().success);
+}
+
+TEST(Fsm, PauseHoldsForPauseDurationThenResumes) {
+  TrackController c;  // pause_duration 2 s
+  const Command arrive = arriveAtPause(c, 10.0);
+  EXPECT_EQ(arrive.state, State::kPause);
+  EXPECT_EQ(arrive.target_index, 1u);
+  EXPECT_EQ(arrive.v, 0.0);
+  EXPECT_EQ(c.update({1.95, 0, 0}, 11.9).state, State::kPause);
+  const Command resumed = c.update({1.95, 0, 0}, 12.0);
+  EXPECT_EQ(resumed.state, State::kGoto);
+  EXPECT_EQ(resumed.target_index, 2u);
+  EXPECT_GT(resumed.v, 0.0);
+}
+
+TEST(Fsm, PauseTimerRestartsIfTimeGoesBack) {
+  TrackController c;
+  arriveAtPause(c, 10.0);
+  EXPECT_EQ(c.update({1.95, 0, 0}, 5.0).state, State::kPause);  // clock reset: timer from 5
+  EXPECT_EQ(c.update({1.95, 0, 0}, 6.9).state, State::kPause);
+  EXPECT_EQ(c.update({1.95, 0, 0}, 7.0).state, State::kGoto);
+}
+
+TEST(Fsm, StopDuringPauseIsQueuedAndRunsInThePause) {
+  TrackController c;
+  ASSERT_EQ(arriveAtPause(c, 0.0).state, State::kPause);
+  const ServiceResult r = c.stop();
+  EXPECT_TRUE(r.success);
+  EXPECT_TRUE(contains(r.message, "queued"));
+  EXPECT_EQ(c.state(), State::kPause);
+  EXPECT_EQ(c.pendingCommands(), 1u);
+  const Command cmd = c.update({1.95, 0, 0}, 0.1);
+  EXPECT_EQ(cmd.state, State::kStopped);
+  EXPECT_EQ(cmd.v, 0.0);
+  EXPECT_EQ(c.pendingCommands(), 0u);
+  // Long after the pause would have ended: still stopped.
+  EXPECT_EQ(c.update({1.95, 0, 0}, 60.0).state, State::kStopped);
+  // start continues with the next waypoint (the pause was served).
+  EXPECT_TRUE(c.start().success);
+  const Command go = c.update({1.95, 0, 0}, 60.1);
+  EXPECT_EQ(go.target_index, 2u);
+  EXPECT_GT(go.v, 0.0);
+}
+
+TEST(Fsm, StartDuringPauseEndsItEarly) {
+  TrackController c;
+  ASSERT_EQ(arriveAtPause(c, 0.0).state, State::kPause);
+  EXPECT_TRUE(c.start().success);
+  const Command cmd = c.update({1.95, 0, 0}, 0.1);  // 0.1 s < pause_duration
+  EXPECT_EQ(cmd.state, State::kGoto);
+  EXPECT_EQ(cmd.target_index, 2u);
+}
+
+TEST(Fsm, ResetDuringPauseIsQueued) {
+  TrackController c;
+  ASSERT_EQ(arriveAtPause(c, 0.0).state, State::kPause);
+  EXPECT_TRUE(c.reset().success);
+  EXPECT_TRUE(c.hasMission());
+  EXPECT_EQ(c.update({1.95, 0, 0}, 0.1).state, State::kIdle);
+  EXPECT_FALSE(c.hasMission());
+}
+
+TEST(Fsm, StopWhileDrivingIsImmediateAndStartResumes) {
+  TrackController c;
+  c.setMission(mission({{5, 0, 0}}, {0.5}), {0, 0, 0}, 0.0);
+  EXPECT_GT(c.update({0, 0, 0}, 0.0).v, 0.0);
+  const ServiceResult r = c.stop();
+  EXPECT_TRUE(r.success);
+  EXPECT_EQ(r.message, "stopped");
+  EXPECT_EQ(c.update({0.05, 0, 0}, 0.1).v, 0.0);
+  EXPECT_TRUE(contains(c.stop().message, "already stopped"));
+  EXPECT_TRUE(c.start().success);
+  EXPECT_GT(c.update({0.05, 0, 0}, 0.2).v, 0.0);
+  EXPECT_TRUE(contains(c.start().message, "already running"));
+}
+
+TEST(Fsm, StopHoldsLaterMissions) {
+  TrackController c;
+  EXPECT_TRUE(c.stop().success);
+  c.setMission(mission({{5, 0, 0}}, {0.5}), {0, 0, 0}, 0.0);
+  EXPECT_EQ(c.update({0, 0, 0}, 0.0).state, State::kStopped);
+  EXPECT_TRUE(c.start().success);
+  EXPECT_EQ(c.update({0, 0, 0}, 0.1).state, State::kGoto);
+}
+
+TEST(Fsm, AutostartOffWaitsForStart) {
+  Parameters p;
+  p.autostart = false;
+  TrackController c(p);
+  EXPECT_TRUE(c.isHeld());
+  c.setMission(mission({{5, 0, 0}}, {0.5}), {0, 0, 0}, 0.0);
+  EXPECT_EQ(c.update({0, 0, 0}, 0.0).v, 0.0);
+  EXPECT_TRUE(c.start().success);
+  EXPECT_GT(c.update({0, 0, 0}, 0.1).v, 0.0);
+  // reset returns to the initial hold.
+  EXPECT_TRUE(c.reset().success);
+  EXPECT_TRUE(c.isHeld());
+}
+
+TEST(Fsm, ReplaceMissionContinuesFromTheFirstWaypointAhead) {
+  // Driving along x; new plan 0..5 m at 1 m spacing while at (2.5, 0.1): nearest segment is
+  // W2-W3, so the target is W3, not W0.
+  TrackController c;
+  c.setMission(mission({{5, 0, 0}}, {0.5}), {0, 0, 0}, 0.0);
+  c.update({2.5, 0.1, 0}, 5.0);
+  std::vector<Pose2D> poses;
+  for (int i = 0; i <= 5; ++i) poses.push_back({double(i), 0, 0});
+  c.replaceMission(Mission::fromPosesAndSpeeds(poses, std::vector<double>(6, 0.5)), {2.5, 0.1, 0},
+                   5.1);
+  EXPECT_EQ(c.targetIndex(), 3u);
+  const Command cmd = c.update({2.5, 0.1, 0}, 5.2);
+  EXPECT_EQ(cmd.target_index, 3u);
+  EXPECT_EQ(cmd.state, State::kGoto);
+}
+
+TEST(Fsm, ResampledMissionIsDriven) {
+  Parameters p;
+  p.resample_spacing = 0.5;
+  TrackController c(p);
+  c.setMission(mission({{0, 0, 0}, {2, 0, 0}}, {0.5, 0.5}), {0, 0, 0}, 0.0);
+  EXPECT_EQ(c.mission().size(), 5u);  // 3 inserted (see Resample tests)
+}
+
+TEST(Fsm, BadInputThrows) {
+  TrackController c;
+  EXPECT_THROW(c.update({std::nan(""), 0, 0}, 0.0), std::invalid_argument);
+  EXPECT_THROW(c.update({0, 0, 0}, std::nan("")), std::invalid_argument);
+  EXPECT_THROW(c.setMission(mission({{1, 0, 0}}, {0.5}), {0, 0, 0}, INFINITY),
+               std::invalid_argument);
+  Parameters bad;
+  bad.v_align = -1.0;
+  EXPECT_THROW(TrackController{bad}, std::invalid_argument);
+}
+
+TEST(Fsm, UpdateIsDeterministic) {
+  TrackController a;
+  TrackController b;
+  const Mission m = mission({{1, 1, 0}, {3, 0, 0}}, {0.5, 0.4});
+  a.setMission(m, {0, 0, 0}, 0.0);
+  b.setMission(m, {0, 0, 0}, 0.0);
+  for (int k = 0; k < 20; ++k) {
+    const Pose2D pose{0.1 * k, 0.05 * k, 0.02 * k};
+    const Command ca = a.update(pose, 0.1 * k);
+    const Command cb = b.update(pose, 0.1 * k);
+    EXPECT_EQ(ca.v, cb.v);
+    EXPECT_EQ(ca.kappa, cb.kappa);
+    EXPECT_EQ(ca.state, cb.state);
+  }
+}
+
+}  // namespace
+}  // namespace orchard_nav::controller
