@@ -1,0 +1,16 @@
+# Trial metrics (both papers), aggregation and report output; no DDS inside.
+add_library(orchard_nav_evaluation STATIC
+  avoidance_metrics.cpp
+  clearance.cpp
+  gnuplot_plots.cpp
+  path_errors.cpp
+  paper_values.cpp
+  polyline.cpp
+  report_tables.cpp
+  statistics.cpp
+  trajectory.cpp
+  waypoint_metrics.cpp)
+target_include_directories(orchard_nav_evaluation PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(orchard_nav_evaluation
+  PUBLIC orchard_nav_geometry
+  PRIVATE orchard_nav_warnings)
