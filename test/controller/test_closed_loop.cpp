@@ -135,5 +135,18 @@ TEST(ClosedLoop, PausesAtAZeroSpeedWaypoint) {
   EXPECT_LE(paused, 21);
 }
 
+TEST(ClosedLoop, PurePursuitStopsAtAZeroSpeedWaypoint) {
+  // Pure Pursuit must not run through a pause: its lookahead ends at the stop.
+  Parameters p;
+  p.mode = Mode::kPurePursuit;
+  const Mission m = Mission::fromPosesAndSpeeds({{0, 0, 0}, {2, 0, 0}, {4, 0, 0}}, {0.6, 0.0, 0.6});
+  const Trace t = drive(p, m);
+  ASSERT_TRUE(t.finished);
+  int paused = 0;
+  for (const Command& c : t.commands) paused += c.state == State::kPause ? 1 : 0;
+  EXPECT_GE(paused, 20);
+  EXPECT_LT(closestApproach(t, m)[1], p.reach_radius);
+}
+
 }  // namespace
 }  // namespace orchard_nav::controller

@@ -199,6 +199,27 @@ TEST(Fsm, ResetDuringPauseIsQueued) {
   EXPECT_FALSE(c.hasMission());
 }
 
+TEST(Fsm, PendingQueueIsBounded) {
+  TrackController c;
+  ASSERT_EQ(arriveAtPause(c, 0.0).state, State::kPause);
+  for (int k = 0; k < 8; ++k) EXPECT_TRUE(c.stop().success) << k;
+  const ServiceResult full = c.stop();
+  EXPECT_FALSE(full.success);
+  EXPECT_TRUE(contains(full.message, "pending"));
+}
+
+TEST(Fsm, ReplaceMissionDuringPauseKeepsThePause) {
+  // Paused at (2, 0) since t = 0; a new plan 2 -> 4 m arrives at t = 1: still paused until
+  // t = 2 (pause_duration), then it drives to the first waypoint ahead of the robot.
+  TrackController c;
+  ASSERT_EQ(arriveAtPause(c, 0.0).state, State::kPause);
+  c.replaceMission(mission({{2, 0, 0}, {3, 0, 0}, {4, 0, 0}}, {0.5, 0.5, 0.5}), {1.95, 0, 0}, 1.0);
+  EXPECT_EQ(c.update({1.95, 0, 0}, 1.5).state, State::kPause);
+  const Command go = c.update({1.95, 0, 0}, 2.0);
+  EXPECT_EQ(go.state, State::kGoto);
+  EXPECT_EQ(go.target_index, 1u);  // W0 = (2, 0) is within reach, so W1 = (3, 0)
+}
+
 TEST(Fsm, StopWhileDrivingIsImmediateAndStartResumes) {
   TrackController c;
   c.setMission(mission({{5, 0, 0}}, {0.5}), {0, 0, 0}, 0.0);
