@@ -1,6 +1,7 @@
 #include "orchard_nav/evaluation/gnuplot_plots.hpp"
 
 #include <sys/wait.h>
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -114,6 +115,28 @@ PlotOutcome plotTopDown(const std::string& png_path, const std::string& title,
   std::ostringstream s;
   s << header(g.terminal, png_path, title) << "set size ratio -1\n"
     << "set xlabel \"x (m)\"\nset ylabel \"y (m)\"\n";
+  // Objects do not take part in gnuplot's autoscaling: set the ranges from everything drawn.
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+  auto grow = [&](double x, double y, double r) {
+    if (!std::isfinite(x) || !std::isfinite(y)) return;
+    x0 = std::min(x0, x - r);
+    x1 = std::max(x1, x + r);
+    y0 = std::min(y0, y - r);
+    y1 = std::max(y1, y + r);
+  };
+  for (const auto& t : trajectories) {
+    for (const auto& p : t.trajectory) grow(p.x, p.y, 0.0);
+  }
+  for (const auto& p : task_path) grow(p.x, p.y, 0.0);
+  for (const auto& p : waypoints) grow(p.x, p.y, 0.0);
+  for (const auto& c : obstacles.circles) grow(c.x, c.y, c.radius);
+  for (const auto& c : obstacles.trunks) grow(c.x, c.y, c.radius);
+  for (const auto& b : obstacles.boxes) grow(b.x, b.y, 0.5 * std::hypot(b.length, b.width));
+  if (x0 <= x1) {
+    const double margin = 0.05 * std::max({x1 - x0, y1 - y0, 1.0});
+    s << "set xrange [" << x0 - margin << ":" << x1 + margin << "]\n"
+      << "set yrange [" << y0 - margin << ":" << y1 + margin << "]\n";
+  }
   int object = 1;
   auto circle = [&](const Circle& c, const char* colour) {
     s << "set object " << object++ << " circle at " << c.x << "," << c.y << " size " << c.radius

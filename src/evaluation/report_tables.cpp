@@ -94,21 +94,21 @@ std::string avoidanceSummaryTable(const std::vector<AvoidanceMetrics>& trials) {
   };
   const std::vector<Row> rows = {
       {"Max. lateral deviation (m)", [](const M& m) { return m.max_abs_lateral_deviation; },
-       &paper::kMaxLateralDeviation, "max |e| over the samples"},
+       &paper::kMaxLateralDeviation, "max \\|e\\| over the samples"},
       {"Min. safety margin (m)", [](const M& m) { return m.paper_safety_margin; },
-       &paper::kMinSafetyMargin, "2.25 m − max |e| (paper's definition)"},
+       &paper::kMinSafetyMargin, "2.25 m − max \\|e\\| (paper's definition)"},
       {"Min. footprint clearance (m)", [](const M& m) { return m.min_footprint_clearance; },
        nullptr, "L×W rectangle to nearest obstacle or trunk"},
       {"Avoidance duration (s)", [](const M& m) { return m.avoidance_duration; },
-       &paper::kAvoidanceDuration, "|e| above threshold, start to end"},
+       &paper::kAvoidanceDuration, "\\|e\\| above the threshold, start to end"},
       {"Path length of the manoeuvre (m)", [](const M& m) { return m.avoidance_path_length; },
        &paper::kPathLength, "arc length, start to end"},
       {"Max. heading deviation (rad)", [](const M& m) { return m.max_abs_heading_deviation; },
-       nullptr, "max |θ − ψ_path|"},
-      {"Max. |e| after the manoeuvre (m)",
+       nullptr, "max \\|θ − ψ_path\\|"},
+      {"Max. \\|e\\| after the manoeuvre (m)",
        [](const M& m) { return m.post_avoidance_max_abs_lateral_deviation; }, nullptr,
        "return-to-path overshoot"},
-      {"Final |e| (m)", [](const M& m) { return m.final_abs_lateral_deviation; }, nullptr,
+      {"Final \\|e\\| (m)", [](const M& m) { return m.final_abs_lateral_deviation; }, nullptr,
        "at the last sample"},
   };
   std::ostringstream s;
