@@ -1,6 +1,6 @@
 # orchard_nav_perception: PointCloud2 -> obstacle points in odom. PCL is a PRIVATE dependency:
 # it appears only in src/perception/*.cpp, never in include/orchard_nav/perception/.
-find_package(PCL 1.10 REQUIRED COMPONENTS common filters kdtree)
+find_package(PCL 1.10 REQUIRED COMPONENTS common filters octree search)
 
 add_library(orchard_nav_perception STATIC
   cloud_decoder.cpp

@@ -1,5 +1,6 @@
 #include "orchard_nav/perception/obstacle_pipeline.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <optional>
@@ -9,6 +10,23 @@
 #include "region_filters.hpp"
 
 namespace orchard_nav::perception {
+namespace {
+
+// Microseconds since the previous call (starts at construction).
+class LapTimer {
+ public:
+  double lap() {
+    const auto now = std::chrono::steady_clock::now();
+    const double us = std::chrono::duration<double, std::micro>(now - last_).count();
+    last_ = now;
+    return us;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace
 
 struct ObstaclePipeline::Impl {
   Impl(const Parameters& p)
@@ -48,14 +66,18 @@ ObstaclePipeline::ObstaclePipeline(const Parameters& parameters) : parameters_(p
 ObstaclePipeline::~ObstaclePipeline() = default;
 
 ProcessResult ObstaclePipeline::process(const PointCloudData& cloud, const PoseBuffer& poses) {
+  LapTimer timer;
   ProcessResult result;
+  StageCounts& counts = result.counts;
+  StageDurations& durations = result.durations;
   result.stamp_ns = toNanoseconds(cloud.stamp_sec, cloud.stamp_nanosec);
-  result.counts.input = static_cast<std::size_t>(static_cast<std::uint64_t>(cloud.width) *
-                                                 static_cast<std::uint64_t>(cloud.height));
+  counts.input = static_cast<std::size_t>(static_cast<std::uint64_t>(cloud.width) *
+                                          static_cast<std::uint64_t>(cloud.height));
 
   const auto tolerance_ns =
       static_cast<std::int64_t>(std::llround(parameters_.pose_tolerance_s * 1e9));
   const PoseLookup pose = poses.lookup(result.stamp_ns, tolerance_ns);
+  durations.pose_lookup_us = timer.lap();
   if (!pose.ok()) {
     result.error = ProcessError::kNoPose;
     result.pose_error = pose.error;
@@ -64,33 +86,38 @@ ProcessResult ObstaclePipeline::process(const PointCloudData& cloud, const PoseB
   }
 
   decodeXyzInto(cloud, parameters_.decode, impl_->decoded);
+  durations.decode_us = timer.lap();
   if (!impl_->decoded.ok()) {
     result.error = ProcessError::kMalformedCloud;
     result.decode_error = impl_->decoded.error;
     result.message = impl_->decoded.message;
     return result;
   }
-  StageCounts& counts = result.counts;
   counts.finite = impl_->decoded.points.size();
 
   std::vector<Point3f>& points = impl_->base_link;
   detail::transformAndCrop(impl_->decoded.points, impl_->mounting, parameters_.crop,
                            parameters_.self_filter, points);
   counts.cropped = points.size();
+  durations.crop_us = timer.lap();
   if (impl_->decimator) {
     impl_->decimator->decimate(points);
   }
   counts.predecimated = points.size();
+  durations.predecimate_us = timer.lap();
   impl_->ground.removeGround(points);
   counts.above_ground = points.size();
+  durations.ground_us = timer.lap();
   impl_->pcl.voxelize(points);
   counts.voxelized = points.size();
+  durations.voxel_us = timer.lap();
   impl_->pcl.removeIsolated(points);
   counts.without_isolated = points.size();
+  durations.outlier_us = timer.lap();
   detail::capPoints(points, parameters_.max_output_points);
   counts.output = points.size();
-
   detail::transformPoints(points, pose.pose.transform(), result.points);
+  durations.to_odom_us = timer.lap();
   return result;
 }
 

@@ -22,7 +22,7 @@ class PclFilters {
   void voxelize(std::vector<Point3f>& points);
 
   /// Drops points with fewer than min_neighbors others within the radius
-  /// (pcl::RadiusOutlierRemoval over a kd-tree), in place.
+  /// (PCL octree radius search), in place.
   void removeIsolated(std::vector<Point3f>& points);
 
  private:

@@ -24,8 +24,8 @@ void transformPoints(const std::vector<Point3f>& in, const Eigen::Isometry3d& tr
                      std::vector<Point3f>& out);
 
 /// Keeps the first point of each cubic cell of edge `cell_size` over `region`, using a
-/// dense bitmap (one bit per cell) that is cleared point by point after each call, so the
-/// cost is O(points) and independent of the region's volume.
+/// dense bitmap (one bit per cell) of which only the words set by a call are cleared after
+/// it, so the cost is O(points) and independent of the region's volume.
 class FirstPointDecimator {
  public:
   /// @throws std::invalid_argument if the bitmap would exceed 2^28 cells (32 MiB).
@@ -37,10 +37,12 @@ class FirstPointDecimator {
  private:
   std::int64_t cellIndex(const Point3f& p) const;  // -1 if outside the region
 
-  double inverse_cell_ = 0.0;
-  AxisBox region_;
+  float inverse_cell_ = 0.0F;
+  float min_[3] = {0.0F, 0.0F, 0.0F};     // region minimum corner, m
+  float extent_[3] = {0.0F, 0.0F, 0.0F};  // cells per axis, as float for the bounds test
   std::int64_t nx_ = 0, ny_ = 0, nz_ = 0;
   std::vector<std::uint64_t> bits_;
+  std::vector<std::size_t> touched_;  // words set during the current call
 };
 
 /// Keeps every k-th point so that at most max_points remain (k = ceil(n / max_points)).

@@ -9,6 +9,13 @@ foreach(topic decoder pose_buffer ground_filter pipeline)
   gtest_discover_tests(test_perception_${topic} TEST_PREFIX "perception." DISCOVERY_TIMEOUT 120)
 endforeach()
 
+# The library's private stages, through their PCL-free internal headers.
+add_executable(test_perception_filters test_filters.cpp)
+target_include_directories(test_perception_filters PRIVATE ${PROJECT_SOURCE_DIR}/src/perception)
+target_link_libraries(test_perception_filters
+  PRIVATE orchard_nav_perception orchard_nav_warnings GTest::gtest_main)
+gtest_discover_tests(test_perception_filters TEST_PREFIX "perception." DISCOVERY_TIMEOUT 120)
+
 # Replays every file of corpus/ through the fuzz target's LLVMFuzzerTestOneInput.
 add_executable(test_perception_fuzz_replay
   fuzz/fuzz_cloud_decoder.cpp fuzz/replay_main.cpp fuzz/cloud_fuzz_input.cpp)

@@ -37,6 +37,19 @@ struct StageCounts {
   std::size_t output = 0;            ///< published (after the max_output_points cap)
 };
 
+/// Wall time spent in each stage of the last process() call, microseconds (for logging and
+/// the benchmark; the stages are those of the file comment).
+struct StageDurations {
+  double pose_lookup_us = 0.0;
+  double decode_us = 0.0;
+  double crop_us = 0.0;
+  double predecimate_us = 0.0;
+  double ground_us = 0.0;
+  double voxel_us = 0.0;
+  double outlier_us = 0.0;
+  double to_odom_us = 0.0;
+};
+
 /// Why a cloud produced no output. The node counts these and warns, rate-limited.
 enum class ProcessError {
   kNone = 0,
@@ -55,6 +68,7 @@ struct ProcessResult {
   std::int64_t stamp_ns = 0;    ///< the cloud's stamp
   std::vector<Point3f> points;  ///< obstacle points in odom
   StageCounts counts;
+  StageDurations durations;
 
   bool ok() const { return error == ProcessError::kNone; }
 };

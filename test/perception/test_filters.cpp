@@ -1,0 +1,130 @@
+// The library's private stages (region filters, pre-decimation, PCL voxel grid and
+// isolated-return removal) on point sets small enough to know the answer by hand.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "pcl_filters.hpp"
+#include "region_filters.hpp"
+
+namespace orchard_nav::perception::detail {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+TEST(RegionFilters, MountingTransformThenCropAndSelfFilter) {
+  // Sensor 1 m up, yawed +90 deg: its +x is base_link's +y.
+  const Eigen::Isometry3d mount = mountingTransform(MountingPose{0.0, 0.0, 1.0, 0.0, 0.0, kPi / 2});
+  const AxisBox crop{-5.0, 5.0, -5.0, 5.0, -1.0, 2.0};
+  const AxisBox self{-0.5, 0.5, -0.5, 0.5, 0.0, 1.5};
+  const std::vector<Point3f> sensor = {
+      {2.0F, 0.0F, 0.0F},   // -> base (0, 2, 1): kept
+      {0.0F, -3.0F, 0.5F},  // -> base (3, 0, 1.5): kept
+      {9.0F, 0.0F, 0.0F},   // -> base (0, 9, 1): outside the crop (y > 5)
+      {0.0F, 0.0F, -2.5F},  // -> base (0, 0, -1.5): outside the crop (z < -1)
+      {0.2F, 0.1F, 0.0F}};  // -> base (-0.1, 0.2, 1): inside the self filter
+  std::vector<Point3f> base;
+  transformAndCrop(sensor, mount, crop, self, base);
+  ASSERT_EQ(base.size(), 2U);
+  EXPECT_NEAR(base[0].x, 0.0F, 1e-6F);
+  EXPECT_NEAR(base[0].y, 2.0F, 1e-6F);
+  EXPECT_NEAR(base[0].z, 1.0F, 1e-6F);
+  EXPECT_NEAR(base[1].x, 3.0F, 1e-6F);
+  EXPECT_NEAR(base[1].y, 0.0F, 1e-6F);
+  EXPECT_NEAR(base[1].z, 1.5F, 1e-6F);
+
+  // A disabled (all-zero) self filter keeps the last point.
+  transformAndCrop(sensor, mount, crop, AxisBox{}, base);
+  EXPECT_EQ(base.size(), 3U);
+}
+
+TEST(RegionFilters, MountingPitchTiltsTheForwardAxisDown) {
+  // Pitch +0.1 rad (REP 103: positive pitch points +x down): sensor (10, 0, 0) is at
+  // base (10 cos 0.1, 0, -10 sin 0.1).
+  const Eigen::Isometry3d mount = mountingTransform(MountingPose{0.0, 0.0, 0.0, 0.0, 0.1, 0.0});
+  const Eigen::Vector3d p = mount * Eigen::Vector3d(10.0, 0.0, 0.0);
+  EXPECT_NEAR(p.x(), 10.0 * std::cos(0.1), 1e-12);
+  EXPECT_NEAR(p.z(), -10.0 * std::sin(0.1), 1e-12);
+}
+
+TEST(FirstPointDecimator, KeepsTheFirstPointOfEachCell) {
+  FirstPointDecimator decimator(0.1, AxisBox{0.0, 1.0, 0.0, 1.0, 0.0, 1.0});
+  const std::vector<Point3f> input = {{0.01F, 0.01F, 0.01F},  // cell (0,0,0): kept
+                                      {0.05F, 0.02F, 0.09F},  // cell (0,0,0): dropped
+                                      {0.15F, 0.01F, 0.01F},  // cell (1,0,0): kept
+                                      {0.01F, 0.01F, 0.95F},  // cell (0,0,9): kept
+                                      {0.11F, 0.05F, 0.05F},  // cell (1,0,0): dropped
+                                      {1.0F, 1.0F, 1.0F}};    // on the max corner: kept
+  for (int call = 0; call < 2; ++call) {  // the second call proves the bitmap was cleared
+    std::vector<Point3f> points = input;
+    decimator.decimate(points);
+    ASSERT_EQ(points.size(), 4U) << "call " << call;
+    EXPECT_EQ(points[0].z, 0.01F);
+    EXPECT_EQ(points[1].x, 0.15F);
+    EXPECT_EQ(points[2].z, 0.95F);
+    EXPECT_EQ(points[3].x, 1.0F);
+  }
+}
+
+TEST(FirstPointDecimator, RefusesAHugeBitmap) {
+  EXPECT_THROW(FirstPointDecimator(0.001, AxisBox{-100.0, 100.0, -100.0, 100.0, -5.0, 5.0}),
+               std::invalid_argument);
+}
+
+TEST(CapPoints, UniformStride) {
+  std::vector<Point3f> points;
+  for (int i = 0; i < 10; ++i) {
+    points.push_back(Point3f{static_cast<float>(i), 0.0F, 0.0F});
+  }
+  capPoints(points, 3);  // stride ceil(10 / 3) = 4: indices 0, 4, 8
+  ASSERT_EQ(points.size(), 3U);
+  EXPECT_EQ(points[0].x, 0.0F);
+  EXPECT_EQ(points[1].x, 4.0F);
+  EXPECT_EQ(points[2].x, 8.0F);
+}
+
+TEST(PclFilters, VoxelGridReturnsCentroids) {
+  PclFilters filters(0.1, 0.3, 2);
+  // Two points in voxel [0, 0.1)^3 and one in [0.5, 0.6) x [0, 0.1) x [0, 0.1).
+  std::vector<Point3f> points = {
+      {0.02F, 0.02F, 0.02F}, {0.06F, 0.04F, 0.08F}, {0.55F, 0.05F, 0.05F}};
+  filters.voxelize(points);
+  ASSERT_EQ(points.size(), 2U);
+  std::sort(points.begin(), points.end(),
+            [](const Point3f& a, const Point3f& b) { return a.x < b.x; });
+  EXPECT_NEAR(points[0].x, 0.04F, 1e-6F);
+  EXPECT_NEAR(points[0].y, 0.03F, 1e-6F);
+  EXPECT_NEAR(points[0].z, 0.05F, 1e-6F);
+  EXPECT_NEAR(points[1].x, 0.55F, 1e-6F);
+}
+
+TEST(PclFilters, IsolatedReturnsNeedMinNeighborsOthersInRadius) {
+  // Five points 0.1 m apart on a line, plus one 1 m away. Radius 0.25, at least 3 others:
+  // the ends have 2 (at 0.1 and 0.2), the next ones 3, the middle 4, the far point 0.
+  std::vector<Point3f> points;
+  for (int i = 0; i < 5; ++i) {
+    points.push_back(Point3f{0.1F * i, 0.0F, 0.0F});
+  }
+  points.push_back(Point3f{1.4F, 0.0F, 0.0F});
+  PclFilters three(0.1, 0.25, 3);
+  std::vector<Point3f> kept = points;
+  three.removeIsolated(kept);
+  ASSERT_EQ(kept.size(), 3U);
+  EXPECT_NEAR(kept[0].x, 0.1F, 1e-6F);
+  EXPECT_NEAR(kept[2].x, 0.3F, 1e-6F);
+
+  PclFilters two(0.1, 0.25, 2);  // the line ends stay, the far point goes
+  kept = points;
+  two.removeIsolated(kept);
+  EXPECT_EQ(kept.size(), 5U);
+
+  PclFilters off(0.1, 0.25, 0);  // 0 disables the stage
+  kept = points;
+  off.removeIsolated(kept);
+  EXPECT_EQ(kept.size(), 6U);
+}
+
+}  // namespace
+}  // namespace orchard_nav::perception::detail
