@@ -1,0 +1,67 @@
+// Time per simulated Ouster scan in an orchard world, single thread.
+//
+//   bench_sim_lidar [repetitions=20]
+//
+// Prints, for 64×1024 and 64×2048 scans from the alley centre of a 4-row, 60 m orchard with
+// one obstacle: median / mean / min time per scan and the share of beams with a return.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <numeric>
+#include <random>
+#include <vector>
+
+#include "orchard_nav/sim/lidar.hpp"
+#include "sim_test_worlds.hpp"
+
+namespace {
+
+using orchard_nav::sim::Lidar;
+using orchard_nav::sim::LidarParameters;
+using orchard_nav::sim::LidarScan;
+using orchard_nav::sim::World;
+using Clock = std::chrono::steady_clock;
+
+void benchmarkScan(const World& world, int columns, int repetitions) {
+  LidarParameters p;
+  p.columns = columns;
+  const Lidar lidar(p);
+  std::mt19937_64 rng(1);
+  Eigen::Isometry3d sensor = Eigen::Isometry3d::Identity();
+  sensor.translation() = Eigen::Vector3d(2.0, 0.0, world.ground().height(2.0, 0.0) + p.mount_z);
+
+  std::vector<double> ms;
+  std::size_t returns = 0;
+  std::size_t beams = 0;
+  for (int r = 0; r < repetitions; ++r) {
+    // Move a little each time, as the robot would, so no two scans are alike.
+    sensor.translation().x() += 0.06;
+    const auto start = Clock::now();
+    const LidarScan scan = lidar.scan(world, sensor, 0.1 * r, rng);
+    ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+    beams = scan.ranges.size();
+    returns = static_cast<std::size_t>(std::count_if(scan.ranges.begin(), scan.ranges.end(),
+                                                     [](float v) { return !std::isnan(v); }));
+  }
+  std::sort(ms.begin(), ms.end());
+  const double mean = std::accumulate(ms.begin(), ms.end(), 0.0) / ms.size();
+  std::printf("scan %dx%-5d  median %7.2f ms  mean %7.2f ms  min %7.2f ms  returns %5.1f %%\n",
+              p.beams, columns, ms[ms.size() / 2], mean, ms.front(),
+              100.0 * static_cast<double>(returns) / static_cast<double>(beams));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int repetitions = argc > 1 ? std::max(1, std::atoi(argv[1])) : 20;
+  const auto start = Clock::now();
+  const World world(orchard_nav::sim::testing::orchardDescription(4), 1);
+  const double build_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  std::printf("world: %zu trees, %zu boxes, built in %.2f ms; %d repetitions per size\n",
+              world.trees().size(), world.boxes().size(), build_ms, repetitions);
+  benchmarkScan(world, 1024, repetitions);
+  benchmarkScan(world, 2048, repetitions);
+  return 0;
+}

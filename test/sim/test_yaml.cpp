@@ -1,0 +1,127 @@
+// The YAML loaders: values land in the right fields, defaults stay, and unknown keys, wrong
+// types and invalid values are errors naming the key.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "orchard_nav/sim/sim_yaml.hpp"
+
+namespace orchard_nav::sim {
+namespace {
+
+// Runs f and returns the std::invalid_argument message ("" if nothing was thrown).
+template <class F>
+std::string errorOf(F&& f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+bool contains(const std::string& s, const std::string& part) {
+  return s.find(part) != std::string::npos;
+}
+
+TEST(SimYaml, WorldValuesAndDefaults) {
+  const YAML::Node node = YAML::Load(R"(
+rows: {count: 3, spacing: 4.0}
+rows.length: 12.5
+trees:
+  canopy: false
+ground: {amplitude: 0.02, waves: 2}
+boxes:
+  - {name: crate, x: 8, y: 0.2, yaw: 0.1, length: 0.6, width: 0.8, height: 0.9}
+cylinders:
+  - {x: 12, y: -0.5, radius: 0.3}
+)");
+  const WorldDescription w = worldDescriptionFromYaml(node);
+  EXPECT_EQ(w.rows.count, 3);
+  EXPECT_DOUBLE_EQ(w.rows.spacing, 4.0);
+  EXPECT_DOUBLE_EQ(w.rows.length, 12.5);
+  EXPECT_DOUBLE_EQ(w.rows.plant_spacing, 1.5);  // default kept
+  EXPECT_FALSE(w.trees.canopy);
+  EXPECT_EQ(w.ground.waves, 2);
+  ASSERT_EQ(w.boxes.size(), 1u);
+  EXPECT_EQ(w.boxes[0].name, "crate");
+  EXPECT_DOUBLE_EQ(w.boxes[0].height, 0.9);
+  ASSERT_EQ(w.cylinders.size(), 1u);
+  EXPECT_DOUBLE_EQ(w.cylinders[0].radius, 0.3);
+  EXPECT_DOUBLE_EQ(w.cylinders[0].height, 1.0);  // default kept
+  // Null or missing: all defaults.
+  EXPECT_EQ(worldDescriptionFromYaml(YAML::Node()).rows.count, WorldDescription{}.rows.count);
+}
+
+TEST(SimYaml, SimulatorValuesNestedAndDotted) {
+  const YAML::Node node = YAML::Load(R"(
+physics_dt: 0.005
+lidar_enabled: false
+vehicle: {max_linear_speed: 0.8, length: 1.1}
+vehicle.width: 0.7
+lidar: {columns: 2048, range_noise_stddev: 0.01, frame_id: os_lidar}
+localisation.yaw_stddev: 0.004
+)");
+  const SimulatorParameters p = simulatorParametersFromYaml(node);
+  EXPECT_DOUBLE_EQ(p.physics_dt, 0.005);
+  EXPECT_FALSE(p.lidar_enabled);
+  EXPECT_DOUBLE_EQ(p.vehicle.max_linear_speed, 0.8);
+  EXPECT_DOUBLE_EQ(p.vehicle.length, 1.1);
+  EXPECT_DOUBLE_EQ(p.vehicle.width, 0.7);
+  EXPECT_EQ(p.lidar.columns, 2048);
+  EXPECT_EQ(p.lidar.beams, 64);  // default kept
+  EXPECT_EQ(p.lidar.frame_id, "os_lidar");
+  EXPECT_DOUBLE_EQ(p.localisation.yaw_stddev, 0.004);
+}
+
+TEST(SimYaml, UnknownKeysAreErrorsWithTheirPath) {
+  std::string e = errorOf([] { worldDescriptionFromYaml(YAML::Load("rows: {spcing: 4.5}")); });
+  EXPECT_TRUE(contains(e, "world.rows")) << e;
+  EXPECT_TRUE(contains(e, "unknown key 'spcing'")) << e;
+  EXPECT_TRUE(contains(e, "spacing")) << e;  // the list of accepted keys
+  e = errorOf([] { simulatorParametersFromYaml(YAML::Load("vehicle.max_speed: 1.0")); });
+  EXPECT_TRUE(contains(e, "sim.vehicle: unknown key 'max_speed'")) << e;
+  e = errorOf([] { simulatorParametersFromYaml(YAML::Load("lidar_rate: 10")); });
+  EXPECT_TRUE(contains(e, "unknown key 'lidar_rate'")) << e;
+  e = errorOf([] { worldDescriptionFromYaml(YAML::Load("boxes: [{x: 1, colour: red}]")); });
+  EXPECT_TRUE(contains(e, "world.boxes[0]: unknown key 'colour'")) << e;
+}
+
+TEST(SimYaml, WrongTypesAreErrorsSayingWhatWasExpected) {
+  std::string e = errorOf([] { worldDescriptionFromYaml(YAML::Load("rows: {count: 1.5}")); });
+  EXPECT_TRUE(contains(e, "world.rows.count: expected an integer, got '1.5'")) << e;
+  e = errorOf([] { worldDescriptionFromYaml(YAML::Load("rows: {spacing: wide}")); });
+  EXPECT_TRUE(contains(e, "world.rows.spacing: expected a finite number, got 'wide'")) << e;
+  e = errorOf([] { worldDescriptionFromYaml(YAML::Load("rows: {spacing: [1, 2]}")); });
+  EXPECT_TRUE(contains(e, "world.rows.spacing: expected a finite number, got a list")) << e;
+  e = errorOf([] { worldDescriptionFromYaml(YAML::Load("trees: {canopy: maybe}")); });
+  EXPECT_TRUE(contains(e, "world.trees.canopy: expected true or false")) << e;
+  e = errorOf([] { worldDescriptionFromYaml(YAML::Load("rows: 3")); });
+  EXPECT_TRUE(contains(e, "world.rows: expected a map")) << e;
+  e = errorOf([] { worldDescriptionFromYaml(YAML::Load("boxes: {x: 1}")); });
+  EXPECT_TRUE(contains(e, "world.boxes: expected a list")) << e;
+  e = errorOf([] { worldDescriptionFromYaml(YAML::Load("boxes: [3]")); });
+  EXPECT_TRUE(contains(e, "world.boxes[0]: expected a map")) << e;
+  e = errorOf([] { simulatorParametersFromYaml(YAML::Load("physics_dt: .nan")); });
+  EXPECT_TRUE(contains(e, "sim.physics_dt: expected a finite number")) << e;
+  e = errorOf([] { simulatorParametersFromYaml(YAML::Load("[1, 2]")); });
+  EXPECT_TRUE(contains(e, "sim: expected a map")) << e;
+}
+
+TEST(SimYaml, InvalidValuesAreErrorsNamingTheField) {
+  std::string e = errorOf([] { worldDescriptionFromYaml(YAML::Load("rows: {spacing: -4.5}")); });
+  EXPECT_TRUE(contains(e, "rows.spacing")) << e;
+  e = errorOf([] { simulatorParametersFromYaml(YAML::Load("lidar: {columns: 3}")); });
+  EXPECT_TRUE(contains(e, "lidar.columns")) << e;
+  e = errorOf(
+      [] { simulatorParametersFromYaml(YAML::Load("vehicle: {length: 1}\nvehicle.length: 2")); });
+  EXPECT_TRUE(contains(e, "sim.vehicle.length: given more than once")) << e;
+}
+
+TEST(SimYaml, UnreadableFileNamesTheFile) {
+  const std::string e = errorOf([] { loadYamlFile("/nonexistent/sim.yaml"); });
+  EXPECT_TRUE(contains(e, "/nonexistent/sim.yaml")) << e;
+}
+
+}  // namespace
+}  // namespace orchard_nav::sim
