@@ -1,0 +1,25 @@
+// Dense post-check of a trajectory against the obstacle cloud (DESIGN 4.6).
+//
+// Sphere tracing in time: at p(t) the nearest obstacle is d away, so every point within d - d_safe
+// of p(t) is at least d_safe from all obstacles. The curve moves at most v_bound * h in time h
+// (v_bound = max ||V_i||, convex hull of the derivative), so the next check is at
+// t + (d - d_safe) / v_bound. A point with d < d_safe + min_step counts as a collision, so every
+// step is at least min_step long and every point of the continuous curve that passes the check is
+// at least d_safe from every obstacle point (conservative by min_step).
+#pragma once
+
+#include <optional>
+
+#include "orchard_nav/planner/obstacle_index.hpp"
+#include "orchard_nav/planner/uniform_bspline.hpp"
+
+namespace orchard_nav::planner {
+
+/// First time found at which the curve comes closer than safe_distance + min_step to an obstacle,
+/// or nullopt if the whole curve keeps >= safe_distance.
+/// @pre safe_distance >= 0, min_step > 0.
+std::optional<double> firstCollisionTime(const UniformBSpline& curve,
+                                         const ObstacleIndex& obstacles, double safe_distance,
+                                         double min_step);
+
+}  // namespace orchard_nav::planner

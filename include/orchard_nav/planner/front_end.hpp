@@ -1,0 +1,86 @@
+// Collision-free initial trajectory generator (paper, "front-end"): collision set, guiding path
+// tau by A* on the inflated OctoMap occupancy, and one anchor p_i on tau per colliding index.
+//
+// For each run of consecutive colliding control points (d_obs(Q_i) < d_safe) A* searches from the
+// last free control point before the run to the first free one after it (stepping further out
+// while those sit in inflated cells). The colliding Q_i of the run, i in (a, b), get the anchors
+// p_i = tau((i - a) / (b - a) * length(tau)): distinct, ordered like the indices and spaced like
+// the uniform knots.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "orchard_nav/planner/cost_terms.hpp"
+#include "orchard_nav/planner/grid_astar.hpp"
+#include "orchard_nav/planner/inflated_occupancy.hpp"
+#include "orchard_nav/planner/obstacle_index.hpp"
+
+namespace orchard_nav::planner {
+
+/// Why the front-end found no usable collision set.
+enum class FrontEndFailure {
+  kNone,         ///< feasible
+  kNoGuidePath,  ///< A* found no path around a colliding run (e.g. row blocked)
+};
+
+struct FrontEndResult {
+  /// False when some colliding run has no guiding path.
+  bool feasible = true;
+  FrontEndFailure failure = FrontEndFailure::kNone;
+  /// Why it is infeasible (empty when feasible).
+  std::string reason;
+  /// New anchors (indices not yet anchored), sorted by index.
+  std::vector<CollisionAnchor> anchors;
+  /// Guiding paths found, one polyline per (merged) colliding run, from Q_a to Q_b ...
+  std::vector<std::vector<Eigen::Vector2d>> guide_paths;
+  /// ... and the (a, b) index pair of each.
+  std::vector<std::pair<int, int>> runs;
+  /// Number of A* searches and nodes they expanded.
+  int searches = 0;
+  int expansions = 0;
+};
+
+class FrontEnd {
+ public:
+  /// @pre safe_distance > 0, resolution in [0.01, 10], clearance_margin >= 0.
+  ///      The occupancy is inflated by safe_distance + clearance_margin.
+  FrontEnd(double safe_distance, double resolution, double clearance_margin);
+
+  /// Sets the obstacles and the window of this cycle; the OctoMap is built lazily, only when
+  /// a collision run needs A*.
+  void beginCycle(const std::vector<Eigen::Vector2d>* window_points, const Eigen::Vector2d& lo,
+                  const Eigen::Vector2d& hi);
+
+  /// Collision set and anchors for control points q.
+  /// @param fixed_front, fixed_back  numbers of fixed points at each end; they cannot move, so they
+  ///        are never part of the collision set (the dense post-check judges the curve itself).
+  /// @param anchored  per index, whether it already has an anchor (retries); may be empty.
+  /// @param forced    per index, whether to treat it as colliding although d_obs >= d_safe
+  ///        (retries: the control points supporting a curve segment that still collides);
+  ///        may be empty.
+  FrontEndResult run(const Eigen::Matrix2Xd& q, int fixed_front, int fixed_back,
+                     const ObstacleIndex& obstacles, const std::vector<bool>& anchored,
+                     const std::vector<bool>& forced = {});
+
+  /// The occupancy of this cycle (built on first use).
+  const InflatedOccupancy& occupancy();
+  bool occupancyBuilt() const { return built_; }
+
+ private:
+  double safe_distance_;
+  double resolution_;
+  double clearance_margin_;
+  const std::vector<Eigen::Vector2d>* points_ = nullptr;
+  Eigen::Vector2d lo_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d hi_ = Eigen::Vector2d::Ones();
+  bool built_ = false;
+  InflatedOccupancy occupancy_;
+  GridAStar astar_;
+};
+
+/// The point at arc length fraction `fraction` in [0, 1] along a polyline. @pre non-empty.
+Eigen::Vector2d pointAlongPolyline(const std::vector<Eigen::Vector2d>& polyline, double fraction);
+
+}  // namespace orchard_nav::planner

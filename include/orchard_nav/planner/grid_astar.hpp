@@ -1,0 +1,38 @@
+// A* (Hart et al. 1968) on the inflated occupancy: 8-connected moves of cost 1 and sqrt(2) cells,
+// octile-distance heuristic (admissible and consistent, so the first path found is shortest on the
+// grid). The grid path is then shortened by line-of-sight shortcuts checked against the same
+// inflated grid, giving the guiding path tau as a polyline from `start` to `goal`.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <vector>
+
+#include "orchard_nav/planner/inflated_occupancy.hpp"
+
+namespace orchard_nav::planner {
+
+class GridAStar {
+ public:
+  /// Shortest collision-free path from start to goal, or nullopt when none exists in the window.
+  /// The start and goal cells are treated as free (their control points were found free by the
+  /// exact k-d tree check, which the conservative inflated grid may disagree with).
+  /// @pre start and goal finite; cells outside the grid give nullopt.
+  std::optional<std::vector<Eigen::Vector2d>> search(const InflatedOccupancy& grid,
+                                                     const Eigen::Vector2d& start,
+                                                     const Eigen::Vector2d& goal);
+
+  /// Nodes expanded by the last search.
+  int lastExpansions() const { return expansions_; }
+
+ private:
+  bool lineFree(const InflatedOccupancy& grid, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                const Eigen::Vector2i& start_cell, const Eigen::Vector2i& goal_cell) const;
+
+  std::vector<float> g_;
+  std::vector<int> parent_;
+  std::vector<std::uint8_t> closed_;
+  int expansions_ = 0;
+};
+
+}  // namespace orchard_nav::planner

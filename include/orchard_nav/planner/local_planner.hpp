@@ -1,0 +1,58 @@
+// Smooth-Planner (DESIGN section 4): one replanning cycle per plan() call.
+//
+//   1. Phi_0: uniform B-spline along the next `horizon` of the task path, first p control points
+//      fixed by the robot state (leaves tangent to the heading), last p on the path.
+//   2. Collision set: control points with d_obs < d_safe (k-d tree over the projected cloud).
+//   3. Guiding path tau: A* on the OctoMap occupancy inflated by d_safe; one anchor per index.
+//   4. J = lambda_s J_s + lambda_c J_c + lambda_k J_k (+ optional curvature extension).
+//   5. L-BFGS from the previous solution shifted to now (hot start) or from Phi_0 with the
+//      colliding points moved onto their anchors (cold start).
+//   6. Dense post-check; up to max_retries re-runs of 2-5 with a stronger lambda_c; otherwise a
+//      stopping trajectory with the reason - never a colliding trajectory.
+// Not thread-safe: one planner per node, called from one thread.
+#pragma once
+
+#include <optional>
+
+#include "orchard_nav/planner/front_end.hpp"
+#include "orchard_nav/planner/obstacle_index.hpp"
+#include "orchard_nav/planner/parameters.hpp"
+#include "orchard_nav/planner/planning_types.hpp"
+#include "orchard_nav/planner/uniform_bspline.hpp"
+
+namespace orchard_nav::planner {
+
+class LocalPlanner {
+ public:
+  /// @throws std::invalid_argument if params.validate() fails.
+  explicit LocalPlanner(const Parameters& params);
+
+  /// One planning cycle. Never throws on bad input: an invalid request gives kInvalidInput with
+  /// the reason.
+  PlanningResult plan(const PlanningRequest& request);
+
+  /// Forgets the previous solution, so the next cycle starts cold (e.g. after a new task path).
+  void resetHotStart() { previous_.reset(); }
+
+  const Parameters& parameters() const { return params_; }
+
+ private:
+  /// The previous cycle's solution in the planning frame, its t = 0 at start_time.
+  struct PreviousSolution {
+    UniformBSpline spline;
+    double start_time;
+  };
+
+  PlanningResult planValidated(const PlanningRequest& request);
+
+  Parameters params_;
+  FrontEnd front_end_;
+  ObstacleIndex obstacles_;
+  std::optional<PreviousSolution> previous_;
+};
+
+/// Why a request is invalid, or nullopt when it is acceptable.
+std::optional<std::string> validateRequest(const PlanningRequest& request,
+                                           const Parameters& params);
+
+}  // namespace orchard_nav::planner

@@ -1,0 +1,34 @@
+// Nearest-obstacle distance d_obs(q) in the plane over the obstacle cloud projected to (x, y),
+// answered by a k-d tree (nanoflann, kept out of this header).
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+namespace orchard_nav::planner {
+
+class ObstacleIndex {
+ public:
+  ObstacleIndex();
+  ~ObstacleIndex();
+  ObstacleIndex(ObstacleIndex&&) noexcept;
+  ObstacleIndex& operator=(ObstacleIndex&&) noexcept;
+  ObstacleIndex(const ObstacleIndex&) = delete;
+  ObstacleIndex& operator=(const ObstacleIndex&) = delete;
+
+  /// Replaces the indexed points. @pre every point finite (throws std::invalid_argument).
+  void build(std::vector<Eigen::Vector2d> points);
+
+  bool empty() const;
+  const std::vector<Eigen::Vector2d>& points() const;
+
+  /// min_k ||q - o_k||, or +infinity when there are no points.
+  double nearestDistance(const Eigen::Vector2d& q) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace orchard_nav::planner

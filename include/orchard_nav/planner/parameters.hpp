@@ -1,0 +1,106 @@
+// Parameters of the Smooth-Planner local planner (one struct, every field documented where it is
+// declared: unit, meaning, default, valid range). Defaults marked [paper] come from the
+// Smooth-Planner paper; the others are documented choices for a Bunker-class tracked robot.
+#pragma once
+
+namespace orchard_nav::planner {
+
+struct Parameters {
+  // --- Robot footprint (paper eq. 2: d_safe = sqrt((L/2)^2 + (W/2)^2) + delta) ---------------
+  /// L, robot length [m]. Default 1.0 (Bunker-class chassis; the paper does not give it). > 0.
+  double robot_length = 1.0;
+  /// W, robot width [m]. Default 0.75 (documented choice). > 0.
+  double robot_width = 0.75;
+  /// delta, safety buffer added to the circumscribed radius [m]. Default 0.10. >= 0.
+  double safety_buffer = 0.10;
+
+  // --- Trajectory representation ---------------------------------------------------------------
+  /// P_b, degree of the uniform B-spline. Default 3 [paper: cubic]. Range [2, 5].
+  int spline_degree = 3;
+  /// Delta t, uniform knot interval [s]. Default 0.5 (0.3 m between control points at 0.6 m/s).
+  /// Range (0, 5].
+  double knot_interval = 0.5;
+  /// Length of task path planned over [m]. Default 8.0. Range (0, 100].
+  double horizon = 8.0;
+  /// Speed used where the task path gives none [m/s]. Default 0.6 [paper: constant forward speed
+  /// of the field trials]. Range (0, max_speed].
+  double nominal_speed = 0.6;
+
+  // --- Cost weights (paper eq. 5 and 8) ---------------------------------------------------------
+  /// lambda_s, weight of the smoothness term J_s = sum ||A_i||^2. Default 1.0. > 0.
+  double lambda_smoothness = 1.0;
+  /// lambda_c, weight of the collision term J_c = sum d_i^3. Default 100 (pulls a colliding
+  /// control point to within a few cm of its anchor against the smoothness term). > 0.
+  double lambda_collision = 100.0;
+  /// lambda_k, weight of the feasibility term J_k. Default 1.0. >= 0.
+  double lambda_feasibility = 1.0;
+  /// lambda_v, weight of the velocity penalties inside J_k. Default 10.0. >= 0.
+  double lambda_velocity = 10.0;
+  /// lambda_a, weight of the acceleration penalties inside J_k. Default 10.0. >= 0.
+  double lambda_acceleration = 10.0;
+  /// Extension (not in the paper, off by default): weight of the control-polygon curvature
+  /// penalty sum g(kappa_i, curvature_max). 0 disables it. Default 0. >= 0.
+  double lambda_curvature = 0.0;
+  /// kappa_max of the curvature extension [1/m]; use the track controller's 1/R_min. Default 10
+  /// (controller paper: R_min = 0.10 m). > 0.
+  double curvature_max = 10.0;
+
+  // --- Kinematic limits (soft, through J_k) -----------------------------------------------------
+  /// v_max [m/s]. Default 1.0 [paper: the kinematic model holds at low speed, < 1 m/s]. > 0.
+  double max_speed = 1.0;
+  /// a_max [m/s^2]. Default 1.0 (documented choice for a tracked chassis on soft ground). > 0.
+  double max_acceleration = 1.0;
+
+  // --- Front-end ---------------------------------------------------------------------------------
+  /// Cell size of the OctoMap occupancy and of the A* grid [m]. Default 0.10. Range [0.02, 1].
+  double astar_resolution = 0.10;
+  /// Margin added around the initial trajectory's control points to form the local window in
+  /// which obstacles are considered and A* searches [m]. Default 3.0. Range [0.5, 50].
+  double window_margin = 3.0;
+
+  // --- Optimiser (L-BFGS, LBFGS++) ---------------------------------------------------------------
+  /// Iteration cap per L-BFGS solve. Default 200. Range [1, 100000].
+  int max_iterations = 200;
+  /// Wall-time cap of the whole optimisation of one cycle, retries included [s]. Default 0.02.
+  /// Range (0, 10].
+  double max_solve_time = 0.02;
+  /// Stop when ||grad J|| <= gradient_tolerance * max(1, ||x||). Default 1e-5. Range (0, 1).
+  double gradient_tolerance = 1e-5;
+  /// Stop when the cost decreased by less than this fraction over 3 iterations. Default 1e-6.
+  /// Range [0, 1).
+  double relative_cost_tolerance = 1e-6;
+
+  // --- Post-check and retries --------------------------------------------------------------------
+  /// Extra optimisations when the dense post-check still finds a collision. Default 2. [0, 10].
+  int max_retries = 2;
+  /// Factor applied to lambda_c on each retry. Default 4. Range [1, 100].
+  double retry_collision_gain = 4.0;
+  /// Smallest step of the dense post-check along the curve [m]. The check is exact for the
+  /// continuous curve except within this step. Default 0.01. Range (0, 0.5].
+  double check_min_step = 0.01;
+
+  // --- Hot start ---------------------------------------------------------------------------------
+  /// Use the previous cycle's solution (shifted to now) as initial guess. Default true.
+  bool hot_start = true;
+  /// The previous solution is reused only if it passes this close to the robot now [m].
+  /// Default 0.3. > 0.
+  double hot_start_max_deviation = 0.3;
+
+  // --- Output ------------------------------------------------------------------------------------
+  /// Arc-length spacing of the output samples [m]. Default 0.10. Range [0.01, 2].
+  double output_spacing = 0.10;
+
+  // --- Input limits (oversized inputs are refused, not processed) -------------------------------
+  /// Most obstacle points accepted per request. Default 500000. >= 1.
+  int max_obstacle_points = 500000;
+  /// Most task-path points accepted per request. Default 100000. >= 2.
+  int max_path_points = 100000;
+
+  /// d_safe = sqrt((L/2)^2 + (W/2)^2) + delta (paper eq. 2) [m].
+  double safeDistance() const;
+
+  /// Throws std::invalid_argument naming the first field out of range and what was expected.
+  void validate() const;
+};
+
+}  // namespace orchard_nav::planner

@@ -1,0 +1,25 @@
+# Smooth-Planner core library (no DDS): B-spline, front-end (k-d tree, OctoMap, A*), cost terms,
+# L-BFGS optimiser and the LocalPlanner cycle.
+find_package(octomap REQUIRED)
+
+add_library(orchard_nav_planner STATIC
+  bspline_fit.cpp
+  collision_check.cpp
+  cost_terms.cpp
+  front_end.cpp
+  grid_astar.cpp
+  hot_start.cpp
+  inflated_occupancy.cpp
+  local_planner.cpp
+  obstacle_index.cpp
+  parameters.cpp
+  reference_trajectory.cpp
+  trajectory_optimizer.cpp
+  trajectory_output.cpp
+  uniform_bspline.cpp)
+target_include_directories(orchard_nav_planner PUBLIC ${PROJECT_SOURCE_DIR}/include)
+# OctoMap, nanoflann and LBFGS++ stay private: no public header includes them.
+target_include_directories(orchard_nav_planner SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+target_link_libraries(orchard_nav_planner
+  PUBLIC orchard_nav_geometry Eigen3::Eigen
+  PRIVATE orchard_nav_warnings ${OCTOMAP_LIBRARIES})

@@ -1,0 +1,136 @@
+#include "orchard_nav/planner/bspline_fit.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace orchard_nav::planner {
+namespace {
+
+constexpr double kRegulariserWeight = 1e-6;
+
+/// Row r: weights of Q_j..Q_{j+p} in d^r p / du^r at local parameter u.
+Eigen::MatrixXd derivativeWeights(const Eigen::MatrixXd& basis, int degree, double u) {
+  Eigen::MatrixXd w(degree + 1, degree + 1);
+  for (int r = 0; r <= degree; ++r) {
+    Eigen::VectorXd powers = Eigen::VectorXd::Zero(degree + 1);
+    double fall = 1.0;
+    for (int i = r; i <= degree; ++i) {
+      fall = 1.0;
+      for (int m = 0; m < r; ++m) fall *= (i - m);
+      powers(i) = fall * std::pow(u, i - r);
+    }
+    w.row(r) = (basis.transpose() * powers).transpose();
+  }
+  return w;
+}
+
+Eigen::Matrix<double, Eigen::Dynamic, 2> stateRhs(const BoundaryState& s, int degree, double dt) {
+  Eigen::Matrix<double, Eigen::Dynamic, 2> rhs =
+      Eigen::Matrix<double, Eigen::Dynamic, 2>::Zero(degree, 2);
+  rhs.row(0) = s.position.transpose();
+  rhs.row(1) = (s.velocity * dt).transpose();
+  if (degree >= 3) rhs.row(2) = (s.acceleration * dt * dt).transpose();
+  return rhs;
+}
+
+void checkState(const BoundaryState& s, int degree, double dt) {
+  if (degree < 2 || degree > 7) throw std::invalid_argument("boundary state: degree in [2, 7]");
+  if (!(dt > 0.0) || !std::isfinite(dt)) throw std::invalid_argument("boundary state: dt > 0");
+  if (!s.position.allFinite() || !s.velocity.allFinite() || !s.acceleration.allFinite()) {
+    throw std::invalid_argument("boundary state must be finite");
+  }
+}
+
+}  // namespace
+
+Eigen::Matrix2Xd startControlPoints(const BoundaryState& s, int degree, double dt) {
+  checkState(s, degree, dt);
+  const Eigen::MatrixXd w = derivativeWeights(uniformBasisMatrix(degree), degree, 0.0);
+  // Derivatives 0..p-1 at u = 0 do not involve Q_p: solve the p x p block.
+  const Eigen::MatrixXd a = w.topLeftCorner(degree, degree);
+  const Eigen::MatrixXd sol = a.fullPivLu().solve(stateRhs(s, degree, dt));
+  return sol.transpose();
+}
+
+Eigen::VectorXd startAccelerationWeights(int degree, double dt) {
+  checkState(BoundaryState{}, degree, dt);
+  if (degree < 3) return Eigen::VectorXd();
+  const Eigen::MatrixXd w = derivativeWeights(uniformBasisMatrix(degree), degree, 0.0);
+  const Eigen::MatrixXd inv = w.topLeftCorner(degree, degree).inverse();
+  return inv.col(2) * dt * dt;
+}
+
+Eigen::Matrix2Xd endControlPoints(const BoundaryState& s, int degree, double dt) {
+  checkState(s, degree, dt);
+  const Eigen::MatrixXd w = derivativeWeights(uniformBasisMatrix(degree), degree, 1.0);
+  // Derivatives 0..p-1 at u = 1 do not involve the first point of the last segment.
+  const Eigen::MatrixXd a = w.topRightCorner(degree, degree);
+  const Eigen::MatrixXd sol = a.fullPivLu().solve(stateRhs(s, degree, dt));
+  return sol.transpose();
+}
+
+UniformBSpline fitUniformBSpline(const std::vector<FitTarget>& targets, int num_control_points,
+                                 int degree, double dt, const BoundaryState& start,
+                                 const std::optional<BoundaryState>& end) {
+  const int p = degree;
+  const int n = num_control_points;
+  if (n < p + 1 || (end && n < 2 * p)) {
+    throw std::invalid_argument("fitUniformBSpline: too few control points for the boundaries");
+  }
+  Eigen::Matrix2Xd q = Eigen::Matrix2Xd::Zero(2, n);
+  q.leftCols(p) = startControlPoints(start, p, dt);
+  if (end) q.rightCols(p) = endControlPoints(*end, p, dt);
+
+  const int first_free = p;
+  const int end_free = end ? n - p : n;  // exclusive
+  const int n_free = end_free - first_free;
+  if (n_free <= 0) return UniformBSpline(q, p, dt);
+
+  const Eigen::MatrixXd basis = uniformBasisMatrix(p);
+  const double duration = (n - p) * dt;
+  Eigen::MatrixXd h = Eigen::MatrixXd::Zero(n_free, n_free);
+  Eigen::MatrixXd g = Eigen::MatrixXd::Zero(n_free, 2);
+  Eigen::VectorXd powers(p + 1);
+
+  // Accumulates the normal equations of one residual row sum_k c_k Q_{idx_k} - y.
+  auto addRow = [&](const std::vector<std::pair<int, double>>& coeffs, const Eigen::Vector2d& y,
+                    double weight) {
+    Eigen::Vector2d rhs = y;
+    for (const auto& [idx, c] : coeffs) {
+      if (idx < first_free || idx >= end_free) rhs -= c * q.col(idx);
+    }
+    for (const auto& [i, ci] : coeffs) {
+      if (i < first_free || i >= end_free) continue;
+      g.row(i - first_free) += weight * ci * rhs.transpose();
+      for (const auto& [j, cj] : coeffs) {
+        if (j < first_free || j >= end_free) continue;
+        h(i - first_free, j - first_free) += weight * ci * cj;
+      }
+    }
+  };
+
+  std::vector<std::pair<int, double>> coeffs(p + 1);
+  for (const FitTarget& target : targets) {
+    if (!std::isfinite(target.t) || !target.position.allFinite() || target.t < -1e-9 ||
+        target.t > duration + 1e-9) {
+      throw std::invalid_argument("fitUniformBSpline: target outside [0, duration] or not finite");
+    }
+    const double x = std::clamp(target.t, 0.0, duration) / dt;
+    const int j = std::clamp(static_cast<int>(std::floor(x)), 0, n - p - 1);
+    const double u = std::clamp(x - j, 0.0, 1.0);
+    for (int i = 0; i <= p; ++i) powers(i) = std::pow(u, i);
+    const Eigen::VectorXd w = basis.transpose() * powers;
+    for (int k = 0; k <= p; ++k) coeffs[k] = {j + k, w(k)};
+    addRow(coeffs, target.position, 1.0);
+  }
+  for (int i = 1; i + 1 < n; ++i) {
+    addRow({{i - 1, 1.0}, {i, -2.0}, {i + 1, 1.0}}, Eigen::Vector2d::Zero(), kRegulariserWeight);
+  }
+  const Eigen::MatrixXd sol = h.ldlt().solve(g);
+  q.middleCols(first_free, n_free) = sol.transpose();
+  return UniformBSpline(q, p, dt);
+}
+
+}  // namespace orchard_nav::planner

@@ -1,0 +1,26 @@
+#include "orchard_nav/planner/collision_check.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace orchard_nav::planner {
+
+std::optional<double> firstCollisionTime(const UniformBSpline& curve,
+                                         const ObstacleIndex& obstacles, double safe_distance,
+                                         double min_step) {
+  if (!(safe_distance >= 0.0) || !(min_step > 0.0)) {
+    throw std::invalid_argument("firstCollisionTime: safe_distance >= 0 and min_step > 0");
+  }
+  if (obstacles.empty()) return std::nullopt;
+  const double v_bound = curve.speedBound();
+  const double total = curve.duration();
+  double t = 0.0;
+  while (true) {
+    const double d = obstacles.nearestDistance(curve.value(t));
+    if (d < safe_distance + min_step) return t;
+    if (t >= total || v_bound <= 0.0) return std::nullopt;
+    t = std::min(total, t + (d - safe_distance) / v_bound);
+  }
+}
+
+}  // namespace orchard_nav::planner

@@ -1,0 +1,119 @@
+#include "orchard_nav/planner/front_end.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace orchard_nav::planner {
+
+Eigen::Vector2d pointAlongPolyline(const std::vector<Eigen::Vector2d>& polyline, double fraction) {
+  if (polyline.empty()) throw std::invalid_argument("pointAlongPolyline: empty polyline");
+  double total = 0.0;
+  for (std::size_t i = 1; i < polyline.size(); ++i) total += (polyline[i] - polyline[i - 1]).norm();
+  if (total <= 0.0) return polyline.front();
+  double remaining = std::clamp(fraction, 0.0, 1.0) * total;
+  for (std::size_t i = 1; i < polyline.size(); ++i) {
+    const double seg = (polyline[i] - polyline[i - 1]).norm();
+    if (remaining <= seg && seg > 0.0) {
+      return polyline[i - 1] + (polyline[i] - polyline[i - 1]) * (remaining / seg);
+    }
+    remaining -= seg;
+  }
+  return polyline.back();
+}
+
+FrontEnd::FrontEnd(double safe_distance, double resolution, double clearance_margin)
+    : safe_distance_(safe_distance), resolution_(resolution), clearance_margin_(clearance_margin) {
+  if (!(safe_distance > 0.0) || !(resolution >= 0.01 && resolution <= 10.0) ||
+      !(clearance_margin >= 0.0)) {
+    throw std::invalid_argument(
+        "FrontEnd: safe_distance > 0, resolution in [0.01, 10], margin >= 0");
+  }
+}
+
+void FrontEnd::beginCycle(const std::vector<Eigen::Vector2d>* window_points,
+                          const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
+  points_ = window_points;
+  lo_ = lo;
+  hi_ = hi;
+  built_ = false;
+}
+
+const InflatedOccupancy& FrontEnd::occupancy() {
+  if (!built_) {
+    static const std::vector<Eigen::Vector2d> kNone;
+    occupancy_.build(points_ != nullptr ? *points_ : kNone, lo_, hi_, resolution_,
+                     safe_distance_ + clearance_margin_);
+    built_ = true;
+  }
+  return occupancy_;
+}
+
+FrontEndResult FrontEnd::run(const Eigen::Matrix2Xd& q, int fixed_front, int fixed_back,
+                             const ObstacleIndex& obstacles, const std::vector<bool>& anchored,
+                             const std::vector<bool>& forced) {
+  FrontEndResult out;
+  const int n = static_cast<int>(q.cols());
+  std::vector<bool> colliding(n, false);
+  for (int i = 0; i < n; ++i) colliding[i] = obstacles.nearestDistance(q.col(i)) < safe_distance_;
+
+  auto fail = [&out](FrontEndFailure kind, const std::string& why) {
+    out.feasible = false;
+    out.failure = kind;
+    out.reason = why;
+    out.anchors.clear();
+    return out;
+  };
+  for (int i = fixed_front; i < n - fixed_back; ++i) {
+    if (!forced.empty() && forced[i]) colliding[i] = true;
+  }
+
+  // Runs [a, b] of free-to-free index intervals enclosing colliding points not yet anchored,
+  // merged when they overlap.
+  std::vector<std::pair<int, int>> intervals;
+  for (int i = fixed_front; i < n - fixed_back; ++i) {
+    const bool needs = colliding[i] && (anchored.empty() || !anchored[i]);
+    if (!needs) continue;
+    int a = i - 1;
+    while (a > 0 && colliding[a]) --a;
+    int b = i + 1;
+    while (b < n - 1 && colliding[b]) ++b;
+    if (!intervals.empty() && a <= intervals.back().second) {
+      intervals.back().second = std::max(intervals.back().second, b);
+    } else {
+      intervals.emplace_back(a, b);
+    }
+    i = b - 1;
+  }
+  if (intervals.empty()) return out;
+
+  const InflatedOccupancy& grid = occupancy();
+  for (auto [a, b] : intervals) {
+    // Endpoints in inflated cells (free by the exact check but within the conservative margin)
+    // are moved outwards along the control polygon while possible.
+    while (a > 0 && grid.blocked(grid.cellOf(q.col(a)))) --a;
+    while (b < n - 1 && grid.blocked(grid.cellOf(q.col(b)))) ++b;
+    ++out.searches;
+    auto path = astar_.search(grid, q.col(a), q.col(b));
+    out.expansions += astar_.lastExpansions();
+    if (!path) {
+      std::ostringstream os;
+      const Eigen::Vector2d mid = 0.5 * (q.col(a) + q.col(b));
+      os << "no collision-free guiding path between control points " << a << " and " << b
+         << " (blocked near x = " << mid.x() << ", y = " << mid.y() << ")";
+      return fail(FrontEndFailure::kNoGuidePath, os.str());
+    }
+    for (int i = a + 1; i < b; ++i) {
+      if (!colliding[i] || (!anchored.empty() && anchored[i])) continue;
+      if (i < fixed_front || i >= n - fixed_back) continue;
+      const double fraction = static_cast<double>(i - a) / (b - a);
+      out.anchors.push_back({i, pointAlongPolyline(*path, fraction)});
+    }
+    out.guide_paths.push_back(std::move(*path));
+    out.runs.emplace_back(a, b);
+  }
+  return out;
+}
+
+}  // namespace orchard_nav::planner

@@ -1,0 +1,114 @@
+#include "orchard_nav/planner/grid_astar.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+
+namespace orchard_nav::planner {
+namespace {
+
+constexpr float kSqrt2 = 1.41421356f;
+
+float octile(const Eigen::Vector2i& a, const Eigen::Vector2i& b) {
+  const int dx = std::abs(a.x() - b.x());
+  const int dy = std::abs(a.y() - b.y());
+  return static_cast<float>(std::max(dx, dy)) + (kSqrt2 - 1.0f) * std::min(dx, dy);
+}
+
+struct OpenEntry {
+  float f;
+  int index;
+  bool operator>(const OpenEntry& o) const { return f > o.f; }
+};
+
+}  // namespace
+
+bool GridAStar::lineFree(const InflatedOccupancy& grid, const Eigen::Vector2d& a,
+                         const Eigen::Vector2d& b, const Eigen::Vector2i& start_cell,
+                         const Eigen::Vector2i& goal_cell) const {
+  const double len = (b - a).norm();
+  const int steps = std::max(1, static_cast<int>(std::ceil(len / (0.25 * grid.resolution()))));
+  for (int k = 0; k <= steps; ++k) {
+    const Eigen::Vector2i c = grid.cellOf(a + (b - a) * (static_cast<double>(k) / steps));
+    if (c == start_cell || c == goal_cell) continue;
+    if (grid.blocked(c)) return false;
+  }
+  return true;
+}
+
+std::optional<std::vector<Eigen::Vector2d>> GridAStar::search(const InflatedOccupancy& grid,
+                                                              const Eigen::Vector2d& start,
+                                                              const Eigen::Vector2d& goal) {
+  expansions_ = 0;
+  if (!start.allFinite() || !goal.allFinite()) return std::nullopt;
+  const Eigen::Vector2i s = grid.cellOf(start);
+  const Eigen::Vector2i t = grid.cellOf(goal);
+  if (!grid.inside(s) || !grid.inside(t)) return std::nullopt;
+
+  const int w = grid.width();
+  const std::size_t n = static_cast<std::size_t>(w) * grid.height();
+  g_.assign(n, std::numeric_limits<float>::infinity());
+  parent_.assign(n, -1);
+  closed_.assign(n, 0);
+  auto index = [w](const Eigen::Vector2i& c) { return c.y() * w + c.x(); };
+  auto passable = [&](const Eigen::Vector2i& c) {
+    return grid.inside(c) && (c == s || c == t || !grid.blocked(c));
+  };
+
+  std::priority_queue<OpenEntry, std::vector<OpenEntry>, std::greater<OpenEntry>> open;
+  g_[index(s)] = 0.0f;
+  open.push({octile(s, t), index(s)});
+  static const int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+  static const int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+  bool found = false;
+  while (!open.empty()) {
+    const int cur = open.top().index;
+    open.pop();
+    if (closed_[cur] != 0) continue;
+    closed_[cur] = 1;
+    ++expansions_;
+    if (cur == index(t)) {
+      found = true;
+      break;
+    }
+    const Eigen::Vector2i c(cur % w, cur / w);
+    for (int k = 0; k < 8; ++k) {
+      const Eigen::Vector2i nb(c.x() + kDx[k], c.y() + kDy[k]);
+      if (!passable(nb)) continue;
+      // No corner cutting: a diagonal move needs both orthogonal neighbours passable.
+      if (k >= 4 && (!passable({c.x() + kDx[k], c.y()}) || !passable({c.x(), c.y() + kDy[k]}))) {
+        continue;
+      }
+      const int ni = index(nb);
+      const float g = g_[cur] + (k < 4 ? 1.0f : kSqrt2);
+      if (g < g_[ni]) {
+        g_[ni] = g;
+        parent_[ni] = cur;
+        open.push({g + octile(nb, t), ni});
+      }
+    }
+  }
+  if (!found) return std::nullopt;
+
+  std::vector<Eigen::Vector2d> cells;
+  for (int i = index(t); i != -1; i = parent_[i]) {
+    cells.push_back(grid.centreOf(Eigen::Vector2i(i % w, i / w)));
+  }
+  std::reverse(cells.begin(), cells.end());
+  cells.front() = start;
+  cells.back() = goal;
+
+  // Line-of-sight shortcuts: from each kept vertex jump as far ahead as stays visible.
+  std::vector<Eigen::Vector2d> path{cells.front()};
+  std::size_t i = 0;
+  while (i + 1 < cells.size()) {
+    std::size_t j = i + 1;
+    while (j + 1 < cells.size() && lineFree(grid, cells[i], cells[j + 1], s, t)) ++j;
+    path.push_back(cells[j]);
+    i = j;
+  }
+  return path;
+}
+
+}  // namespace orchard_nav::planner

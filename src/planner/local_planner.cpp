@@ -1,0 +1,281 @@
+#include "orchard_nav/planner/local_planner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <sstream>
+
+#include "orchard_nav/planner/collision_check.hpp"
+#include "orchard_nav/planner/cost_terms.hpp"
+#include "orchard_nav/planner/hot_start.hpp"
+#include "orchard_nav/planner/reference_trajectory.hpp"
+#include "orchard_nav/planner/trajectory_optimizer.hpp"
+#include "orchard_nav/planner/trajectory_output.hpp"
+
+namespace orchard_nav::planner {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+/// Below this speed [m/s] the start state gets a forward acceleration instead, so that the curve
+/// still leaves along the heading.
+constexpr double kStandstillSpeed = 0.05;
+
+}  // namespace
+
+const char* toString(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::kSuccess:
+      return "success";
+    case PlanStatus::kGoalReached:
+      return "goal_reached";
+    case PlanStatus::kBlocked:
+      return "blocked";
+    case PlanStatus::kCollisionUnresolved:
+      return "collision_unresolved";
+    case PlanStatus::kStartInCollision:
+      return "start_in_collision";
+    case PlanStatus::kInvalidInput:
+      return "invalid_input";
+  }
+  return "unknown";
+}
+
+std::optional<std::string> validateRequest(const PlanningRequest& r, const Parameters& params) {
+  if (!isFinite(r.pose)) return "robot pose is not finite";
+  if (!std::isfinite(r.speed)) return "robot speed is not finite";
+  if (!std::isfinite(r.time)) return "request time is not finite";
+  if (r.path.size() < 2)
+    return "task path needs at least 2 points, got " + std::to_string(r.path.size());
+  if (r.path.size() > static_cast<std::size_t>(params.max_path_points)) {
+    return "task path has " + std::to_string(r.path.size()) +
+           " points, more than max_path_points = " + std::to_string(params.max_path_points);
+  }
+  for (std::size_t i = 0; i < r.path.size(); ++i) {
+    if (!r.path[i].allFinite()) return "task path point " + std::to_string(i) + " is not finite";
+  }
+  if (!r.path_speeds.empty()) {
+    if (r.path_speeds.size() != r.path.size()) {
+      return "path_speeds has " + std::to_string(r.path_speeds.size()) + " values for " +
+             std::to_string(r.path.size()) + " path points";
+    }
+    for (std::size_t i = 0; i < r.path_speeds.size(); ++i) {
+      if (!std::isfinite(r.path_speeds[i]) || r.path_speeds[i] < 0.0) {
+        return "path speed " + std::to_string(i) + " is not finite and >= 0";
+      }
+    }
+  }
+  const std::size_t n_obs = r.obstacle_points.size() + r.obstacle_points_2d.size();
+  if (n_obs > static_cast<std::size_t>(params.max_obstacle_points)) {
+    return "obstacle cloud has " + std::to_string(n_obs) +
+           " points, more than max_obstacle_points = " + std::to_string(params.max_obstacle_points);
+  }
+  for (std::size_t i = 0; i < r.obstacle_points.size(); ++i) {
+    if (!r.obstacle_points[i].allFinite())
+      return "obstacle point " + std::to_string(i) + " is not finite";
+  }
+  for (std::size_t i = 0; i < r.obstacle_points_2d.size(); ++i) {
+    if (!r.obstacle_points_2d[i].allFinite()) {
+      return "planar obstacle point " + std::to_string(i) + " is not finite";
+    }
+  }
+  return std::nullopt;
+}
+
+LocalPlanner::LocalPlanner(const Parameters& params)
+    : params_((params.validate(), params)),
+      front_end_(params.safeDistance(), params.astar_resolution, params.astar_resolution) {}
+
+PlanningResult LocalPlanner::plan(const PlanningRequest& request) {
+  const auto t0 = Clock::now();
+  PlanningResult result;
+  if (auto why = validateRequest(request, params_)) {
+    result.status = PlanStatus::kInvalidInput;
+    result.reason = *why;
+    if (isFinite(request.pose)) {
+      result.samples =
+          stoppingTrajectory(request.pose, 0.0, params_.max_acceleration, params_.output_spacing,
+                             std::isfinite(request.time) ? request.time : 0.0);
+    }
+    previous_.reset();
+    return result;
+  }
+  try {
+    result = planValidated(request);
+  } catch (const std::exception& e) {
+    // Invariant violations inside the planner must still never move the robot.
+    result = PlanningResult{};
+    result.status = PlanStatus::kInvalidInput;
+    result.reason = std::string("planner error: ") + e.what();
+    result.samples =
+        stoppingTrajectory(request.pose, std::max(0.0, request.speed), params_.max_acceleration,
+                           params_.output_spacing, request.time);
+  }
+  if (!result.ok()) previous_.reset();
+  result.stats.total_time = secondsSince(t0);
+  result.stats.front_end_time = result.stats.total_time - result.stats.optimization_time;
+  return result;
+}
+
+PlanningResult LocalPlanner::planValidated(const PlanningRequest& request) {
+  const Parameters& P = params_;
+  const int p = P.spline_degree;
+  const double d_safe = P.safeDistance();
+  const Eigen::Vector2d origin(request.pose.x, request.pose.y);
+  const double v0 = std::max(0.0, request.speed);
+  PlanningResult result;
+  auto stop = [&](PlanStatus status, std::string reason) {
+    result.status = status;
+    result.reason = std::move(reason);
+    result.samples =
+        stoppingTrajectory(request.pose, v0, P.max_acceleration, P.output_spacing, request.time);
+    result.trajectory.reset();
+    return result;
+  };
+
+  // Everything below works in a frame translated to the robot (numerically and for the
+  // L-BFGS relative tolerance), and is translated back on output.
+  const PathWindow window = extractPathWindow(request, P, origin);
+  if (window.reaches_path_end && window.remaining_length <= P.output_spacing) {
+    return stop(PlanStatus::kGoalReached, "end of the task path reached");
+  }
+
+  // Local window: the planned part of the path and the robot, with a margin.
+  Eigen::Vector2d lo = Eigen::Vector2d::Zero();
+  Eigen::Vector2d hi = Eigen::Vector2d::Zero();
+  for (const auto& q : window.points) {
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  }
+  lo.array() -= P.window_margin;
+  hi.array() += P.window_margin;
+  std::vector<Eigen::Vector2d> local_points;
+  local_points.reserve(request.obstacle_points.size() + request.obstacle_points_2d.size());
+  auto keep = [&](const Eigen::Vector2d& q) {
+    if ((q.array() >= lo.array()).all() && (q.array() <= hi.array()).all())
+      local_points.push_back(q);
+  };
+  for (const auto& q : request.obstacle_points) keep(q.head<2>().cast<double>() - origin);
+  for (const auto& q : request.obstacle_points_2d) keep(q - origin);
+  result.stats.obstacle_points = static_cast<int>(local_points.size());
+  obstacles_.build(std::move(local_points));
+  front_end_.beginCycle(&obstacles_.points(), lo, hi);
+
+  const double d_start = obstacles_.nearestDistance(Eigen::Vector2d::Zero());
+  if (d_start < d_safe) {
+    std::ostringstream os;
+    os << "robot is " << d_start << " m from an obstacle, closer than d_safe = " << d_safe << " m";
+    return stop(PlanStatus::kStartInCollision, os.str());
+  }
+
+  const Eigen::Vector2d heading(std::cos(request.pose.theta), std::sin(request.pose.theta));
+  BoundaryState start;
+  start.velocity = v0 * heading;
+  if (v0 < kStandstillSpeed) start.acceleration = 0.5 * P.max_acceleration * heading;
+  auto is_free = [&](const Eigen::Vector2d& q) { return obstacles_.nearestDistance(q) >= d_safe; };
+  std::optional<ReferenceTrajectory> reference = buildReference(window, start, P, is_free);
+  if (!reference) return stop(PlanStatus::kBlocked, "no collision-free end point on the task path");
+  const Eigen::Matrix2Xd& q_ref = reference->spline.controlPoints();
+  const int n = static_cast<int>(q_ref.cols());
+
+  // Front-end on Phi_0.
+  FrontEndResult fe = front_end_.run(q_ref, p, p, obstacles_, {});
+  result.stats.astar_expansions += fe.expansions;
+  if (!fe.feasible) return stop(PlanStatus::kBlocked, fe.reason);
+  std::vector<CollisionAnchor> anchors = fe.anchors;
+  std::vector<bool> anchored(n, false);
+  for (const auto& a : anchors) anchored[a.index] = true;
+
+  // Guiding path for output: Phi_0's control polygon with the colliding runs replaced.
+  {
+    std::size_t run = 0;
+    for (int i = 0; i < n; ++i) {
+      if (run < fe.runs.size() && i == fe.runs[run].first) {
+        for (const auto& g : fe.guide_paths[run]) result.guide_path.push_back(g + origin);
+        i = fe.runs[run].second;
+        ++run;
+        continue;
+      }
+      result.guide_path.push_back(q_ref.col(i) + origin);
+    }
+  }
+
+  // Initial guess.
+  Eigen::Matrix2Xd q = q_ref;
+  if (P.hot_start && previous_) {
+    const double elapsed = request.time - previous_->start_time;
+    if (elapsed >= 0.0 && elapsed < previous_->spline.duration() &&
+        (previous_->spline.value(elapsed) - origin).norm() <= P.hot_start_max_deviation) {
+      q = shiftPreviousSolution(previous_->spline, elapsed, origin, *reference).controlPoints();
+      result.stats.hot_started = true;
+    }
+  }
+  if (!result.stats.hot_started) {
+    for (const auto& a : anchors) q.col(a.index) = a.anchor;
+  }
+
+  // Optimise, check, retry.
+  CostWeights weights{P.lambda_smoothness, P.lambda_collision, P.lambda_feasibility,
+                      P.lambda_curvature};
+  const SmoothnessCost smoothness(P.knot_interval);
+  const FeasibilityCost feasibility(P.knot_interval, P.max_speed, P.max_acceleration,
+                                    P.lambda_velocity, P.lambda_acceleration);
+  const CurvatureCost curvature(P.curvature_max);
+  const Eigen::VectorXd accel_weights = startAccelerationWeights(p, P.knot_interval);
+  double budget = P.max_solve_time;
+  for (int attempt = 0;; ++attempt) {
+    const TrajectoryCost cost(smoothness, CollisionCost(anchors), feasibility, curvature, weights);
+    const auto t_opt = Clock::now();
+    const OptimizerReport rep =
+        optimizeControlPoints(cost, q, p, p,
+                              {P.max_iterations, P.gradient_tolerance, P.relative_cost_tolerance,
+                               std::max(budget, 1e-6), accel_weights});
+    const double spent = secondsSince(t_opt);
+    budget -= spent;
+    result.stats.optimization_time += spent;
+    result.stats.iterations += rep.iterations;
+    result.stats.evaluations += rep.evaluations;
+    result.stats.retries = attempt;
+
+    UniformBSpline spline(q, p, P.knot_interval);
+    const std::optional<double> hit =
+        firstCollisionTime(spline, obstacles_, d_safe, P.check_min_step);
+    if (!hit) {
+      result.status = PlanStatus::kSuccess;
+      result.stats.colliding_points = static_cast<int>(anchors.size());
+      result.samples =
+          sampleTrajectory(spline, origin, request.time, P.output_spacing, request.pose.theta);
+      Eigen::Matrix2Xd world = q;
+      world.colwise() += origin;
+      result.trajectory = UniformBSpline(world, p, P.knot_interval);
+      previous_ = PreviousSolution{*result.trajectory, request.time};
+      return result;
+    }
+    if (attempt >= P.max_retries || budget <= 0.0) {
+      std::ostringstream os;
+      const Eigen::Vector2d at = spline.value(*hit) + origin;
+      os << "trajectory still within d_safe of an obstacle at t = " << *hit << " s (x = " << at.x()
+         << ", y = " << at.y() << ") after " << attempt << " retries";
+      return stop(PlanStatus::kCollisionUnresolved, os.str());
+    }
+    // Retry: the control points supporting the colliding segment join the collision set.
+    const int segment = std::clamp(static_cast<int>(*hit / P.knot_interval), 0, n - p - 1);
+    std::vector<bool> forced(n, false);
+    for (int i = segment; i <= segment + p; ++i) forced[i] = true;
+    FrontEndResult more = front_end_.run(q, p, p, obstacles_, anchored, forced);
+    result.stats.astar_expansions += more.expansions;
+    if (!more.feasible) return stop(PlanStatus::kBlocked, more.reason);
+    for (const auto& a : more.anchors) {
+      anchors.push_back(a);
+      anchored[a.index] = true;
+    }
+    weights.collision *= P.retry_collision_gain;
+  }
+}
+
+}  // namespace orchard_nav::planner

@@ -1,0 +1,136 @@
+#include "orchard_nav/planner/uniform_bspline.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace orchard_nav::planner {
+namespace {
+
+double binomial(int n, int k) {
+  if (k < 0 || k > n) return 0.0;
+  double r = 1.0;
+  for (int i = 1; i <= k; ++i) r = r * (n - k + i) / i;
+  return r;
+}
+
+double factorial(int n) {
+  double r = 1.0;
+  for (int i = 2; i <= n; ++i) r *= i;
+  return r;
+}
+
+}  // namespace
+
+Eigen::MatrixXd uniformBasisMatrix(int degree) {
+  if (degree < 1 || degree > 7) {
+    throw std::invalid_argument("uniformBasisMatrix: degree must be in [1, 7]");
+  }
+  const int p = degree;
+  Eigen::MatrixXd m(p + 1, p + 1);
+  // Qin (2000): m_ij = C(p, i) / p! * sum_{s=j}^{p} (-1)^(s-j) C(p+1, s-j) (p-s)^(p-i).
+  for (int i = 0; i <= p; ++i) {
+    for (int j = 0; j <= p; ++j) {
+      double sum = 0.0;
+      for (int s = j; s <= p; ++s) {
+        const double sign = ((s - j) % 2 == 0) ? 1.0 : -1.0;
+        sum += sign * binomial(p + 1, s - j) * std::pow(static_cast<double>(p - s), p - i);
+      }
+      m(i, j) = binomial(p, i) / factorial(p) * sum;
+    }
+  }
+  return m;
+}
+
+UniformBSpline::UniformBSpline(Eigen::Matrix2Xd control_points, int degree, double knot_interval)
+    : q_(std::move(control_points)), degree_(degree), dt_(knot_interval) {
+  if (degree < 1 || degree > 7) {
+    throw std::invalid_argument("UniformBSpline: degree must be in [1, 7]");
+  }
+  if (q_.cols() < degree + 1) {
+    throw std::invalid_argument("UniformBSpline: needs at least degree + 1 control points");
+  }
+  if (!std::isfinite(knot_interval) || knot_interval <= 0.0) {
+    throw std::invalid_argument("UniformBSpline: knot_interval must be finite and > 0");
+  }
+  if (!q_.allFinite()) {
+    throw std::invalid_argument("UniformBSpline: control points must be finite");
+  }
+  basis_ = uniformBasisMatrix(degree);
+}
+
+void UniformBSpline::locate(double t, int* segment, double* u) const {
+  const double tc = std::clamp(t, 0.0, duration());
+  const double x = tc / dt_;
+  int j = static_cast<int>(std::floor(x));
+  j = std::clamp(j, 0, numSegments() - 1);
+  *segment = j;
+  *u = std::clamp(x - j, 0.0, 1.0);
+}
+
+Eigen::Vector2d UniformBSpline::value(double t) const { return derivative(t, 0); }
+
+Eigen::Vector2d UniformBSpline::derivative(double t, int order) const {
+  if (order < 0) throw std::invalid_argument("UniformBSpline::derivative: order must be >= 0");
+  if (order > degree_) return Eigen::Vector2d::Zero();
+  int j = 0;
+  double u = 0.0;
+  locate(t, &j, &u);
+  // d^r/du^r u^i = i!/(i-r)! u^(i-r); chain rule du/dt = 1/dt.
+  Eigen::VectorXd powers = Eigen::VectorXd::Zero(degree_ + 1);
+  for (int i = order; i <= degree_; ++i) {
+    powers(i) = factorial(i) / factorial(i - order) * std::pow(u, i - order);
+  }
+  const Eigen::VectorXd weights = basis_.transpose() * powers;
+  Eigen::Vector2d out = q_.middleCols(j, degree_ + 1) * weights;
+  return out / std::pow(dt_, order);
+}
+
+double UniformBSpline::speedBound() const {
+  double vmax = 0.0;
+  for (int i = 0; i + 1 < numControlPoints(); ++i) {
+    vmax = std::max(vmax, (q_.col(i + 1) - q_.col(i)).norm());
+  }
+  return vmax / dt_;
+}
+
+std::vector<double> UniformBSpline::timesByStep(double step) const {
+  if (!(step > 0.0)) throw std::invalid_argument("timesByStep: step must be > 0");
+  std::vector<double> times;
+  const double total = duration();
+  const int n = static_cast<int>(std::floor(total / step));
+  times.reserve(n + 2);
+  for (int k = 0; k <= n; ++k) times.push_back(k * step);
+  if (total - times.back() > 1e-9) times.push_back(total);
+  return times;
+}
+
+std::vector<double> UniformBSpline::timesByArcLength(double spacing) const {
+  if (!(spacing > 0.0)) throw std::invalid_argument("timesByArcLength: spacing must be > 0");
+  const double total = duration();
+  const double chord = spacing / 8.0;
+  const int substeps = std::max(4, static_cast<int>(std::ceil(speedBound() * dt_ / chord)));
+  const double h = dt_ / substeps;
+  const int steps = numSegments() * substeps;
+
+  std::vector<double> times{0.0};
+  double s = 0.0;
+  double next = spacing;
+  Eigen::Vector2d prev = value(0.0);
+  for (int k = 1; k <= steps; ++k) {
+    const double t = std::min(k * h, total);
+    const Eigen::Vector2d cur = value(t);
+    const double ds = (cur - prev).norm();
+    while (ds > 0.0 && s + ds >= next) {
+      const double frac = (next - s) / ds;  // linear in the chord, exact to O(chord^2)
+      times.push_back(t - h + frac * h);
+      next += spacing;
+    }
+    s += ds;
+    prev = cur;
+  }
+  if (total - times.back() > 1e-9) times.push_back(total);
+  return times;
+}
+
+}  // namespace orchard_nav::planner

@@ -1,0 +1,143 @@
+// Front-end: OctoMap occupancy and its inflation, A*, anchors.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "orchard_nav/planner/front_end.hpp"
+#include "orchard_nav/planner/grid_astar.hpp"
+#include "orchard_nav/planner/inflated_occupancy.hpp"
+#include "orchard_nav/planner/obstacle_index.hpp"
+#include "scenes.hpp"
+
+namespace orchard_nav::planner {
+namespace {
+
+std::vector<Eigen::Vector2d> planar(const std::vector<Eigen::Vector3f>& cloud) {
+  std::vector<Eigen::Vector2d> out;
+  for (const auto& p : cloud) out.push_back(p.head<2>().cast<double>());
+  return out;
+}
+
+TEST(ObstacleIndex, NearestDistanceMatchesBruteForce) {
+  const auto pts = planar(scenes::rowWithObstacle(6.0).cloud);
+  ObstacleIndex index;
+  EXPECT_TRUE(std::isinf(index.nearestDistance({0, 0})));
+  index.build(pts);
+  for (double x = -1.0; x < 12.0; x += 0.37) {
+    for (double y = -2.0; y < 2.0; y += 0.41) {
+      double best = INFINITY;
+      for (const auto& p : pts) best = std::min(best, (p - Eigen::Vector2d(x, y)).norm());
+      EXPECT_NEAR(index.nearestDistance({x, y}), best, 1e-12);
+    }
+  }
+}
+
+TEST(InflatedOccupancy, OneOctoMapVoxelPerOccupiedCellAndDiscInflation) {
+  // Two points in one 0.1 m cell and one in another: two voxels.
+  const std::vector<Eigen::Vector2d> pts{{1.01, 1.01}, {1.07, 1.09}, {2.55, 1.05}};
+  InflatedOccupancy occ;
+  occ.build(pts, {0.0, 0.0}, {4.0, 3.0}, 0.1, 0.5);
+  EXPECT_EQ(occ.occupiedVoxels(), 2u);
+  // Voxel centre (1.05, 1.05): a cell centre 0.45 m away is blocked, 0.55 m away is free.
+  EXPECT_TRUE(occ.blocked(occ.cellOf({1.05 + 0.45, 1.05})));
+  EXPECT_FALSE(occ.blocked(occ.cellOf({1.05, 1.05 + 0.55})));
+  EXPECT_FALSE(occ.blocked(occ.cellOf({0.25, 2.75})));
+  // Outside the window counts as blocked.
+  EXPECT_TRUE(occ.blocked(occ.cellOf({-1.0, 1.0})));
+}
+
+TEST(InflatedOccupancy, LargeOdometryCoordinatesStayInsideOctoMapKeyRange) {
+  // 5 km from the origin: more than OctoMap's +-3276.8 m key range at 0.1 m.
+  const std::vector<Eigen::Vector2d> pts{{5000.05, -4000.05}};
+  InflatedOccupancy occ;
+  occ.build(pts, {4998.0, -4002.0}, {5002.0, -3998.0}, 0.1, 0.3);
+  EXPECT_EQ(occ.occupiedVoxels(), 1u);
+  EXPECT_TRUE(occ.blocked(occ.cellOf({5000.05, -4000.05})));
+}
+
+TEST(GridAStar, FindsAPathAroundAnObstacleKeepingTheInflatedClearance) {
+  const auto scene = scenes::rowWithObstacle(6.0);
+  const auto pts = planar(scene.cloud);
+  InflatedOccupancy occ;
+  const double inflation = 0.825;
+  occ.build(pts, {0.0, -3.0}, {12.0, 3.0}, 0.1, inflation);
+  GridAStar astar;
+  const auto path = astar.search(occ, {3.0, 0.0}, {9.0, 0.0});
+  ASSERT_TRUE(path.has_value());
+  EXPECT_GT(astar.lastExpansions(), 0);
+  EXPECT_EQ(path->front(), Eigen::Vector2d(3.0, 0.0));
+  EXPECT_EQ(path->back(), Eigen::Vector2d(9.0, 0.0));
+  // Every point along tau keeps at least inflation - cell diagonal from every obstacle point.
+  ObstacleIndex index;
+  index.build(pts);
+  double min_clearance = INFINITY;
+  for (std::size_t i = 0; i + 1 < path->size(); ++i) {
+    for (double f = 0.0; f <= 1.0; f += 0.01) {
+      min_clearance = std::min(
+          min_clearance, index.nearestDistance((*path)[i] + f * ((*path)[i + 1] - (*path)[i])));
+    }
+  }
+  EXPECT_GE(min_clearance, inflation - 0.1 * std::sqrt(2.0));
+  // It passes beside the obstacle: lateral offset at least obstacle radius + clearance.
+  double max_offset = 0.0;
+  for (const auto& p : *path) max_offset = std::max(max_offset, std::abs(p.y()));
+  EXPECT_GT(max_offset, scenes::kObstacleRadius + 0.7);
+}
+
+TEST(GridAStar, ReportsNoPathWhenTheRowIsBlocked) {
+  const auto pts = planar(scenes::blockedRow(6.0).cloud);
+  InflatedOccupancy occ;
+  occ.build(pts, {0.0, -3.0}, {12.0, 3.0}, 0.1, 0.825);
+  GridAStar astar;
+  EXPECT_FALSE(astar.search(occ, {3.0, 0.0}, {9.0, 0.0}).has_value());
+}
+
+TEST(FrontEnd, AnchorsEveryCollidingControlPointOnceInOrderOnTau) {
+  const auto scene = scenes::rowWithObstacle(6.0);
+  const auto pts = planar(scene.cloud);
+  ObstacleIndex index;
+  index.build(pts);
+  // Straight control polygon along y = 0 every 0.3 m from x = 0 to 12.
+  Eigen::Matrix2Xd q(2, 41);
+  for (int i = 0; i < 41; ++i) q.col(i) = Eigen::Vector2d(0.3 * i, 0.0);
+  const double d_safe = 0.725;
+  FrontEnd fe(d_safe, 0.1, 0.1);
+  fe.beginCycle(&index.points(), {-3.0, -3.0}, {15.0, 3.0});
+  const FrontEndResult r = fe.run(q, 3, 3, index, {});
+  ASSERT_TRUE(r.feasible) << r.reason;
+  // Colliding: |x - 6| < 0.25 + 0.725 -> x in (5.025, 6.975) -> i = 17..23 (x = 5.1 .. 6.9).
+  ASSERT_EQ(r.anchors.size(), 7u);
+  for (std::size_t k = 0; k < r.anchors.size(); ++k) {
+    EXPECT_EQ(r.anchors[k].index, 17 + static_cast<int>(k));
+    EXPECT_GE(index.nearestDistance(r.anchors[k].anchor), d_safe);
+    if (k > 0) {
+      EXPECT_GT(r.anchors[k].anchor.x(), r.anchors[k - 1].anchor.x());
+    }
+  }
+  ASSERT_EQ(r.runs.size(), 1u);
+  EXPECT_EQ(r.runs[0], std::make_pair(16, 24));
+}
+
+TEST(FrontEnd, BlockedRowIsInfeasibleWithAReason) {
+  const auto pts = planar(scenes::blockedRow(6.0).cloud);
+  ObstacleIndex index;
+  index.build(pts);
+  Eigen::Matrix2Xd q(2, 41);
+  for (int i = 0; i < 41; ++i) q.col(i) = Eigen::Vector2d(0.3 * i, 0.0);
+  FrontEnd fe(0.725, 0.1, 0.1);
+  fe.beginCycle(&index.points(), {-3.0, -3.0}, {15.0, 3.0});
+  const FrontEndResult r = fe.run(q, 3, 3, index, {});
+  EXPECT_FALSE(r.feasible);
+  EXPECT_EQ(r.failure, FrontEndFailure::kNoGuidePath);
+  EXPECT_NE(r.reason.find("no collision-free guiding path"), std::string::npos);
+}
+
+TEST(PointAlongPolyline, InterpolatesByArcLength) {
+  const std::vector<Eigen::Vector2d> l{{0, 0}, {1, 0}, {1, 3}};  // length 4
+  EXPECT_LT((pointAlongPolyline(l, 0.5) - Eigen::Vector2d(1, 1)).norm(), 1e-12);
+  EXPECT_LT((pointAlongPolyline(l, 0.125) - Eigen::Vector2d(0.5, 0)).norm(), 1e-12);
+  EXPECT_LT((pointAlongPolyline(l, 2.0) - Eigen::Vector2d(1, 3)).norm(), 1e-12);
+}
+
+}  // namespace
+}  // namespace orchard_nav::planner

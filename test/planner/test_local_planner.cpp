@@ -1,0 +1,222 @@
+// LocalPlanner on orchard scenes: open row, the paper's avoidance scene (single cycle and closed
+// loop), blocked row, hot start, curvature extension, invalid input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "orchard_nav/planner/cost_terms.hpp"
+#include "orchard_nav/planner/local_planner.hpp"
+#include "scenes.hpp"
+
+namespace orchard_nav::planner {
+namespace {
+
+/// Brute-force minimum planar distance from p to the cloud (independent of the k-d tree).
+double clearance(const Eigen::Vector2d& p, const std::vector<Eigen::Vector3f>& cloud) {
+  double best = INFINITY;
+  for (const auto& o : cloud) best = std::min(best, (o.head<2>().cast<double>() - p).norm());
+  return best;
+}
+
+TEST(LocalPlanner, OpenRowPlanStaysOnTheTaskPath) {
+  LocalPlanner planner{Parameters{}};
+  const auto scene = scenes::openRow();
+  const PlanningResult r = planner.plan(scenes::makeRequest(scene, 1.0, 0.0, 0.0, 0.6, 0.0));
+  ASSERT_TRUE(r.ok()) << r.reason;
+  ASSERT_GT(r.samples.size(), 50u);
+  for (const auto& s : r.samples) EXPECT_LT(std::abs(s.y), 0.02) << "at x = " << s.x;
+  // 8 m horizon.
+  EXPECT_NEAR(r.samples.back().x - r.samples.front().x, 8.0, 0.05);
+  EXPECT_EQ(r.stats.colliding_points, 0);
+}
+
+TEST(LocalPlanner, AvoidanceScenePlanIsClearTangentAndWithinLimits) {
+  Parameters params;
+  LocalPlanner planner{params};
+  const auto scene = scenes::rowWithObstacle(6.0);
+  const double theta = 0.0;
+  const PlanningResult r = planner.plan(scenes::makeRequest(scene, 1.0, 0.0, theta, 0.6, 10.0));
+  ASSERT_TRUE(r.ok()) << r.reason;
+  ASSERT_TRUE(r.trajectory.has_value());
+  EXPECT_GT(r.stats.colliding_points, 0);
+  const UniformBSpline& traj = *r.trajectory;
+  const double d_safe = params.safeDistance();
+  double max_lateral = 0.0;
+  for (double t = 0.0; t <= traj.duration(); t += 0.005) {  // <= 5 mm apart at <= 1 m/s
+    const Eigen::Vector2d p = traj.value(t);
+    ASSERT_GE(clearance(p, scene.cloud), d_safe) << "t = " << t;
+    // Soft limit: documented tolerance 5 % over v_max.
+    EXPECT_LE(traj.derivative(t, 1).norm(), params.max_speed * 1.05) << "t = " << t;
+    max_lateral = std::max(max_lateral, std::abs(p.y()));
+  }
+  for (const auto& s : r.samples) EXPECT_LE(s.v, params.max_speed * 1.05);
+  // It went around the obstacle: lateral offset of at least obstacle radius + d_safe.
+  EXPECT_GT(max_lateral, scenes::kObstacleRadius + d_safe);
+  // Leaves tangent to the heading at the current speed, samples stamped from request.time.
+  const Eigen::Vector2d v0 = traj.derivative(0.0, 1);
+  EXPECT_NEAR(v0.x(), 0.6, 1e-9);
+  EXPECT_NEAR(v0.y(), 0.0, 1e-9);
+  EXPECT_NEAR(r.samples.front().theta, theta, 1e-9);
+  EXPECT_DOUBLE_EQ(r.samples.front().t, 10.0);
+  // Ends back on the task path (y = 0) at the horizon.
+  EXPECT_NEAR(r.samples.back().y, 0.0, 1e-6);
+  EXPECT_FALSE(r.guide_path.empty());
+}
+
+TEST(LocalPlanner, ClosedLoopAvoidanceKeepsClearanceAndReturnsToThePath) {
+  // Perfect tracking at 10 Hz: each cycle the robot moves along the plan for 0.1 s.
+  Parameters params;
+  LocalPlanner planner{params};
+  const auto scene = scenes::rowWithObstacle(6.0);
+  Pose2D pose{0.0, 0.0, 0.0};
+  double speed = 0.6;
+  double time = 0.0;
+  double max_lateral = 0.0;
+  int hot = 0;
+  while (pose.x < 14.0 && time < 60.0) {
+    PlanningRequest req = scenes::makeRequest(scene, pose.x, pose.y, pose.theta, speed, time);
+    const PlanningResult r = planner.plan(req);
+    ASSERT_TRUE(r.ok()) << "at x = " << pose.x << ": " << r.reason;
+    hot += r.stats.hot_started ? 1 : 0;
+    const Eigen::Vector2d p = r.trajectory->value(0.1);
+    const Eigen::Vector2d v = r.trajectory->derivative(0.1, 1);
+    pose = {p.x(), p.y(), std::atan2(v.y(), v.x())};
+    speed = v.norm();
+    time += 0.1;
+    ASSERT_GE(clearance(p, scene.cloud), params.safeDistance()) << "x = " << p.x();
+    max_lateral = std::max(max_lateral, std::abs(p.y()));
+  }
+  EXPECT_GT(max_lateral, scenes::kObstacleRadius + params.safeDistance());
+  // Inside the row: at least d_safe from the tree lines.
+  EXPECT_LT(max_lateral, scenes::kRowHalfWidth - scenes::kTrunkRadius - params.safeDistance());
+  EXPECT_GT(hot, 100);  // every cycle after the first should hot start
+}
+
+TEST(LocalPlanner, BlockedRowGivesAStoppingPlanWithItsReason) {
+  Parameters params;
+  LocalPlanner planner{params};
+  const auto scene = scenes::blockedRow(5.0);
+  const PlanningResult r = planner.plan(scenes::makeRequest(scene, 1.0, 0.0, 0.0, 0.6, 3.0));
+  EXPECT_EQ(r.status, PlanStatus::kBlocked);
+  EXPECT_NE(r.reason.find("guiding path"), std::string::npos) << r.reason;
+  EXPECT_FALSE(r.trajectory.has_value());
+  ASSERT_FALSE(r.samples.empty());
+  // Braking at a_max from 0.6 m/s: 0.6^2 / (2 * 1.0) = 0.18 m, 0.6 s, ending at rest.
+  EXPECT_NEAR(r.samples.back().x, 1.18, 1e-9);
+  EXPECT_NEAR(r.samples.back().t, 3.6, 1e-9);
+  EXPECT_DOUBLE_EQ(r.samples.back().v, 0.0);
+  for (const auto& s : r.samples) EXPECT_DOUBLE_EQ(s.y, 0.0);
+}
+
+TEST(LocalPlanner, HotStartNeedsFewerIterationsThanColdStartOnTheNextCycle) {
+  const auto scene = scenes::rowWithObstacle(6.0);
+  LocalPlanner hot_planner{Parameters{}};
+  const PlanningResult first =
+      hot_planner.plan(scenes::makeRequest(scene, 1.0, 0.0, 0.0, 0.6, 0.0));
+  ASSERT_TRUE(first.ok()) << first.reason;
+  const Eigen::Vector2d p = first.trajectory->value(0.1);
+  const Eigen::Vector2d v = first.trajectory->derivative(0.1, 1);
+  const PlanningRequest next =
+      scenes::makeRequest(scene, p.x(), p.y(), std::atan2(v.y(), v.x()), v.norm(), 0.1);
+  const PlanningResult hot = hot_planner.plan(next);
+  LocalPlanner cold_planner{Parameters{}};
+  const PlanningResult cold = cold_planner.plan(next);
+  ASSERT_TRUE(hot.ok() && cold.ok());
+  EXPECT_TRUE(hot.stats.hot_started);
+  EXPECT_FALSE(cold.stats.hot_started);
+  EXPECT_LT(hot.stats.iterations, cold.stats.iterations);
+}
+
+TEST(LocalPlanner, RobotInsideTheSafetyDistanceStops) {
+  LocalPlanner planner{Parameters{}};
+  const auto scene = scenes::rowWithObstacle(6.0);
+  const PlanningResult r = planner.plan(scenes::makeRequest(scene, 5.5, 0.0, 0.0, 0.0, 0.0));
+  EXPECT_EQ(r.status, PlanStatus::kStartInCollision);
+  ASSERT_EQ(r.samples.size(), 1u);  // standing still: one sample at the pose
+  EXPECT_DOUBLE_EQ(r.samples[0].x, 5.5);
+  EXPECT_DOUBLE_EQ(r.samples[0].v, 0.0);
+}
+
+TEST(LocalPlanner, EndOfThePathIsReportedAsGoalReached) {
+  LocalPlanner planner{Parameters{}};
+  const auto scene = scenes::openRow();
+  const PlanningResult r = planner.plan(scenes::makeRequest(scene, 40.0, 0.0, 0.0, 0.0, 0.0));
+  EXPECT_EQ(r.status, PlanStatus::kGoalReached);
+}
+
+TEST(LocalPlanner, ApproachingThePathEndSlowsToAStop) {
+  LocalPlanner planner{Parameters{}};
+  const auto scene = scenes::openRow();
+  const PlanningResult r = planner.plan(scenes::makeRequest(scene, 36.0, 0.0, 0.0, 0.6, 0.0));
+  ASSERT_TRUE(r.ok()) << r.reason;
+  EXPECT_NEAR(r.samples.back().x, 40.0, 1e-6);
+  EXPECT_NEAR(r.samples.back().v, 0.0, 1e-9);
+}
+
+TEST(LocalPlanner, CurvatureExtensionLowersThePolygonCurvature) {
+  // Measured against the paper's form: same scene, extension off and on.
+  const auto scene = scenes::rowWithObstacle(6.0);
+  const auto req = scenes::makeRequest(scene, 1.0, 0.0, 0.0, 0.6, 0.0);
+  auto maxCurvature = [](const UniformBSpline& s) {
+    const auto& q = s.controlPoints();
+    double k = 0.0;
+    for (int i = 1; i + 1 < q.cols(); ++i) {
+      k = std::max(k, CurvatureCost::mengerCurvature(q.col(i - 1), q.col(i), q.col(i + 1)));
+    }
+    return k;
+  };
+  Parameters paper;
+  const PlanningResult off = LocalPlanner(paper).plan(req);
+  ASSERT_TRUE(off.ok()) << off.reason;
+  const double k_off = maxCurvature(*off.trajectory);
+  Parameters ext = paper;
+  ext.curvature_max = 0.6 * k_off;
+  ext.lambda_curvature = 10.0;
+  const PlanningResult on = LocalPlanner(ext).plan(req);
+  ASSERT_TRUE(on.ok()) << on.reason;
+  EXPECT_LT(maxCurvature(*on.trajectory), 0.85 * k_off) << "k_off = " << k_off;
+}
+
+TEST(LocalPlanner, InvalidRequestsAreRefusedWithAReason) {
+  Parameters params;
+  params.max_obstacle_points = 100;
+  LocalPlanner planner{params};
+  const auto scene = scenes::openRow();
+  auto expectInvalid = [&](const PlanningRequest& req, const std::string& fragment) {
+    const PlanningResult r = planner.plan(req);
+    EXPECT_EQ(r.status, PlanStatus::kInvalidInput);
+    EXPECT_NE(r.reason.find(fragment), std::string::npos) << r.reason;
+    EXPECT_FALSE(r.trajectory.has_value());
+  };
+  PlanningRequest req = scenes::makeRequest(scene, 1.0, 0.0, 0.0, 0.6, 0.0);
+  req.obstacle_points.clear();
+  PlanningRequest bad = req;
+  bad.path.clear();
+  expectInvalid(bad, "at least 2 points");
+  bad = req;
+  bad.pose.theta = NAN;
+  expectInvalid(bad, "pose");
+  bad = req;
+  bad.path[3].x() = INFINITY;
+  expectInvalid(bad, "task path point 3");
+  bad = req;
+  bad.path_speeds = {0.5};
+  expectInvalid(bad, "path_speeds");
+  bad = req;
+  bad.obstacle_points = scene.cloud;  // thousands > 100
+  expectInvalid(bad, "max_obstacle_points");
+  bad = req;
+  bad.obstacle_points_2d = {{1.0, NAN}};
+  expectInvalid(bad, "not finite");
+  // An empty cloud is valid: nothing around.
+  EXPECT_TRUE(planner.plan(req).ok());
+}
+
+TEST(LocalPlanner, ConstructorValidatesParameters) {
+  Parameters p;
+  p.horizon = -1.0;
+  EXPECT_THROW(LocalPlanner{p}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace orchard_nav::planner
