@@ -1,0 +1,161 @@
+// Typed DDS endpoints behind the ROS-style API. A publisher or subscription owns one
+// DataWriter or DataReader on its `rt/` topic, with the QoS and USER_DATA rmw_fastrtps gives.
+#pragma once
+
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "orchard_nav/ros/context.hpp"
+#include "orchard_nav/ros/messages.hpp"
+#include "orchard_nav/ros/qos.hpp"
+
+namespace orchard_nav::ros {
+
+/// Counts matched remote endpoints, from the DDS listener thread, and wakes the executor so
+/// that a spinUntil() waiting for a match re-checks at once.
+class MatchCounter : public eprosima::fastdds::dds::DataWriterListener,
+                     public eprosima::fastdds::dds::DataReaderListener {
+ public:
+  explicit MatchCounter(Executor& executor) : executor_(executor) {}
+  void on_publication_matched(eprosima::fastdds::dds::DataWriter*,
+                              const eprosima::fastdds::dds::PublicationMatchedStatus& s) override {
+    matched_ = s.current_count;
+    onMatched(s.last_subscription_handle, s.current_count_change > 0);
+    executor_.wake();
+  }
+  void on_subscription_matched(eprosima::fastdds::dds::DataReader*,
+                               const eprosima::fastdds::dds::SubscriptionMatchedStatus& s) override {
+    matched_ = s.current_count;
+    executor_.wake();
+  }
+  int matched() const { return matched_.load(); }
+
+ protected:
+  virtual void onMatched(const eprosima::fastrtps::rtps::InstanceHandle_t&, bool) {}
+  Executor& executor_;
+
+ private:
+  std::atomic<int> matched_{0};
+};
+
+/// The untyped part of a writer: creation with our QoS, graph registration, deletion.
+class WriterHandle {
+ public:
+  WriterHandle(Context& context, const std::string& node_ns, const std::string& node_name,
+               const std::string& dds_topic, eprosima::fastdds::dds::TypeSupport type,
+               const std::string& ros_type, const Qos& qos,
+               eprosima::fastdds::dds::DataWriterListener* listener);
+  ~WriterHandle();
+  WriterHandle(const WriterHandle&) = delete;
+  WriterHandle& operator=(const WriterHandle&) = delete;
+
+  eprosima::fastdds::dds::DataWriter& writer() { return *writer_; }
+  Gid gid() const { return toGid(writer_->guid()); }
+  const std::string& topicName() const { return topic_name_; }
+
+ private:
+  Context& context_;
+  std::string node_ns_, node_name_, topic_name_;
+  eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
+};
+
+/// The untyped part of a reader.
+class ReaderHandle {
+ public:
+  ReaderHandle(Context& context, const std::string& node_ns, const std::string& node_name,
+               const std::string& dds_topic, eprosima::fastdds::dds::TypeSupport type,
+               const std::string& ros_type, const Qos& qos,
+               eprosima::fastdds::dds::DataReaderListener* listener);
+  ~ReaderHandle();
+  ReaderHandle(const ReaderHandle&) = delete;
+  ReaderHandle& operator=(const ReaderHandle&) = delete;
+
+  eprosima::fastdds::dds::DataReader& reader() { return *reader_; }
+  Gid gid() const { return toGid(reader_->guid()); }
+  const std::string& topicName() const { return topic_name_; }
+
+ private:
+  Context& context_;
+  std::string node_ns_, node_name_, topic_name_;
+  eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+};
+
+template <typename Message>
+class Publisher {
+ public:
+  Publisher(Context& context, const std::string& node_ns, const std::string& node_name,
+            const std::string& dds_topic, const Qos& qos)
+      : listener_(context.executor()),
+        handle_(context, node_ns, node_name, dds_topic,
+                eprosima::fastdds::dds::TypeSupport(new typename MessageTraits<Message>::PubSubType()),
+                MessageTraits<Message>::kName, qos, &listener_) {}
+
+  /// Writes one sample; false if Fast DDS refused it (e.g. history full while reliable).
+  bool publish(const Message& message) {
+    return handle_.writer().write(const_cast<Message*>(&message));
+  }
+  int matchedSubscriptions() const { return listener_.matched(); }
+  Gid gid() const { return handle_.gid(); }
+  const std::string& topicName() const { return handle_.topicName(); }
+
+ private:
+  MatchCounter listener_;
+  WriterHandle handle_;
+};
+
+/// Samples are taken on the DDS thread and handed to the executor; the callback runs on the
+/// spinning thread, never after the subscription is destroyed.
+template <typename Message>
+class Subscription {
+ public:
+  using Callback = std::function<void(const std::shared_ptr<const Message>&)>;
+
+  Subscription(Context& context, const std::string& node_ns, const std::string& node_name,
+               const std::string& dds_topic, const Qos& qos, Callback callback)
+      : callback_(std::make_shared<Callback>(std::move(callback))),
+        listener_(context.executor(), callback_),
+        handle_(context, node_ns, node_name, dds_topic,
+                eprosima::fastdds::dds::TypeSupport(new typename MessageTraits<Message>::PubSubType()),
+                MessageTraits<Message>::kName, qos, &listener_) {}
+
+  ~Subscription() { callback_.reset(); }
+
+  int matchedPublishers() const { return listener_.matched(); }
+  Gid gid() const { return handle_.gid(); }
+  const std::string& topicName() const { return handle_.topicName(); }
+
+ private:
+  class Listener : public MatchCounter {
+   public:
+    Listener(Executor& executor, const std::shared_ptr<Callback>& callback)
+        : MatchCounter(executor), callback_(callback) {}
+    void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
+      eprosima::fastdds::dds::SampleInfo info;
+      auto message = std::make_shared<Message>();
+      while (reader->take_next_sample(message.get(), &info) == ReturnCode_t::RETCODE_OK) {
+        if (!info.valid_data) continue;
+        executor_.post([weak = callback_, message] {
+          if (const auto callback = weak.lock()) (*callback)(message);
+        });
+        message = std::make_shared<Message>();
+      }
+    }
+
+   private:
+    std::weak_ptr<Callback> callback_;
+  };
+
+  std::shared_ptr<Callback> callback_;
+  Listener listener_;
+  ReaderHandle handle_;
+};
+
+}  // namespace orchard_nav::ros

@@ -1,0 +1,88 @@
+#include "orchard_nav/ros/node.hpp"
+
+#include <stdexcept>
+
+namespace orchard_nav::ros {
+namespace {
+
+std::string remappedNodeName(const NodeOptions& options) {
+  std::string name = options.name;
+  for (const RemapRule& r : options.args.remaps) {
+    if (r.from == "__node" && (r.node.empty() || r.node == options.name)) name = r.to;
+  }
+  if (!isValidNodeName(name)) throw std::invalid_argument("invalid node name '" + name + "'");
+  return name;
+}
+
+std::string remappedNamespace(const NodeOptions& options) {
+  std::string ns = options.ns;
+  for (const RemapRule& r : options.args.remaps) {
+    if (r.from == "__ns" && (r.node.empty() || r.node == options.name)) ns = r.to;
+  }
+  return normaliseNamespace(ns);
+}
+
+std::string loggerName(const std::string& ns, const std::string& name) {
+  // rcutils names a node's logger `ns.name` with dots for slashes.
+  std::string out = ns == "/" ? name : ns.substr(1) + "/" + name;
+  for (char& c : out) c = c == '/' ? '.' : c;
+  return out;
+}
+
+std::string fqName(const std::string& ns, const std::string& name) {
+  return ns == "/" ? "/" + name : ns + "/" + name;
+}
+
+}  // namespace
+
+Node::Node(Context& context, NodeOptions options)
+    : context_(context),
+      options_(std::move(options)),
+      name_(remappedNodeName(options_)),
+      ns_(remappedNamespace(options_)),
+      logger_(loggerName(ns_, name_)),
+      parameters_(fqName(ns_, name_), options_.args) {
+  const bool use_sim_time = parameters_.declare<bool>(
+      "use_sim_time", false, "follow /clock instead of the system clock");
+  clock_ = std::make_unique<Clock>(use_sim_time);
+}
+
+Node::~Node() {
+  clock_subscription_.reset();
+  if (finished_) context_.removeNode(ns_, name_);
+}
+
+void Node::finishParameters() {
+  if (finished_) return;
+  parameters_.checkAllDeclared();
+  context_.addNode(ns_, name_);
+  finished_ = true;
+  if (clock_->isSimTime()) {
+    clock_subscription_ = createSubscription<rosgraph_msgs::msg::Clock>(
+        "/clock", Qos::bestEffortLatest(),
+        [this](const std::shared_ptr<const rosgraph_msgs::msg::Clock>& msg) {
+          clock_->setSimTime(static_cast<std::int64_t>(msg->clock().sec()) * 1000000000 +
+                             msg->clock().nanosec());
+          executor().wake();
+        });
+  }
+}
+
+std::string Node::resolve(const std::string& name) const {
+  return remapName(resolveName(name, ns_, name_), options_.args.remaps, ns_, name_);
+}
+
+std::unique_ptr<Timer> Node::createTimer(std::chrono::nanoseconds period,
+                                         std::function<void()> callback) {
+  return std::make_unique<Timer>(executor(), executor().addTimer(period, *clock_, std::move(callback)));
+}
+
+void Node::requireFinished() const {
+  if (!finished_) {
+    throw std::logic_error("node " + fqName(ns_, name_) +
+                           ": declare parameters and call finishParameters() before creating "
+                           "endpoints");
+  }
+}
+
+}  // namespace orchard_nav::ros

@@ -1,0 +1,294 @@
+#include "orchard_nav/ros/parameters.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <regex>
+#include <sstream>
+
+namespace orchard_nav::ros {
+namespace {
+
+std::string nodeNameOf(const std::string& fq) { return fq.substr(fq.rfind('/') + 1); }
+
+// YAML scalar → typed value, following YAML 1.2 core-schema resolution as ROS 2 does;
+// quoted scalars are always strings.
+ParameterValue scalarValue(const YAML::Node& node) {
+  const std::string text = node.Scalar();
+  if (node.Tag() == "!") return text;
+  static const std::regex kInt(R"([-+]?[0-9]+)");
+  static const std::regex kFloat(R"([-+]?(\.[0-9]+|[0-9]+(\.[0-9]*)?)([eE][-+]?[0-9]+)?)");
+  if (text == "true" || text == "True" || text == "TRUE") return true;
+  if (text == "false" || text == "False" || text == "FALSE") return false;
+  if (std::regex_match(text, kInt)) {
+    try {
+      return static_cast<std::int64_t>(std::stoll(text));
+    } catch (const std::out_of_range&) {
+      return text;
+    }
+  }
+  if (std::regex_match(text, kFloat)) return std::stod(text);
+  return text;
+}
+
+struct Parsed {
+  ParameterValue value;
+  bool empty_array = false;
+};
+
+Parsed yamlValue(const YAML::Node& node, const std::string& where) {
+  if (node.IsScalar()) return {scalarValue(node)};
+  if (!node.IsSequence()) {
+    throw ParameterError(where + ": expected a scalar or a list");
+  }
+  if (node.size() == 0) return {std::vector<std::string>{}, true};
+  std::vector<ParameterValue> items;
+  for (const auto& item : node) {
+    if (!item.IsScalar()) throw ParameterError(where + ": lists may only hold scalars");
+    items.push_back(scalarValue(item));
+  }
+  const auto all = [&](auto pred) {
+    for (const auto& v : items) {
+      if (!pred(v)) return false;
+    }
+    return true;
+  };
+  const auto is_int = [](const ParameterValue& v) { return std::holds_alternative<std::int64_t>(v); };
+  const auto is_number = [](const ParameterValue& v) {
+    return std::holds_alternative<std::int64_t>(v) || std::holds_alternative<double>(v);
+  };
+  if (all(is_int)) {
+    std::vector<std::int64_t> out;
+    for (const auto& v : items) out.push_back(std::get<std::int64_t>(v));
+    return {out};
+  }
+  if (all(is_number)) {
+    std::vector<double> out;
+    for (const auto& v : items) {
+      out.push_back(is_int(v) ? static_cast<double>(std::get<std::int64_t>(v)) : std::get<double>(v));
+    }
+    return {out};
+  }
+  if (all([](const ParameterValue& v) { return std::holds_alternative<std::string>(v); })) {
+    std::vector<std::string> out;
+    for (const auto& v : items) out.push_back(std::get<std::string>(v));
+    return {out};
+  }
+  throw ParameterError(where + ": a list must hold values of one type");
+}
+
+void flatten(const YAML::Node& map, const std::string& prefix, const std::string& origin,
+             std::map<std::string, Parsed>& out) {
+  for (const auto& entry : map) {
+    const std::string key = prefix + entry.first.as<std::string>();
+    if (entry.second.IsMap()) {
+      flatten(entry.second, key + ".", origin, out);
+    } else if (entry.second.IsNull()) {
+      throw ParameterError(origin + ": parameter '" + key + "' has no value");
+    } else {
+      out[key] = yamlValue(entry.second, origin + ": parameter '" + key + "'");
+    }
+  }
+}
+
+std::string rangeText(const ParameterDescriptor& d) {
+  std::ostringstream out;
+  if (d.min && d.max) {
+    out << " in [" << *d.min << ", " << *d.max << "]";
+  } else if (d.min) {
+    out << " >= " << *d.min;
+  } else if (d.max) {
+    out << " <= " << *d.max;
+  }
+  if (!d.choices.empty()) {
+    out << " (one of";
+    for (const auto& c : d.choices) out << " '" << c << "'";
+    out << ")";
+  }
+  return out.str();
+}
+
+// Converts a given value to the declared type where that loses nothing (integer → double).
+std::optional<ParameterValue> coerce(const ParameterValue& given, bool empty_array,
+                                     const ParameterValue& declared) {
+  if (given.index() == declared.index()) return given;
+  if (std::holds_alternative<double>(declared) && std::holds_alternative<std::int64_t>(given)) {
+    return static_cast<double>(std::get<std::int64_t>(given));
+  }
+  if (std::holds_alternative<std::vector<double>>(declared) &&
+      std::holds_alternative<std::vector<std::int64_t>>(given)) {
+    const auto& ints = std::get<std::vector<std::int64_t>>(given);
+    return std::vector<double>(ints.begin(), ints.end());
+  }
+  if (empty_array) {
+    if (std::holds_alternative<std::vector<double>>(declared)) return std::vector<double>{};
+    if (std::holds_alternative<std::vector<std::int64_t>>(declared)) {
+      return std::vector<std::int64_t>{};
+    }
+    if (std::holds_alternative<std::vector<std::string>>(declared)) {
+      return std::vector<std::string>{};
+    }
+  }
+  return std::nullopt;
+}
+
+bool inRange(double x, const ParameterDescriptor& d) {
+  return std::isfinite(x) && (!d.min || x >= *d.min) && (!d.max || x <= *d.max);
+}
+
+bool valueInRange(const ParameterValue& v, const ParameterDescriptor& d) {
+  if (const auto* i = std::get_if<std::int64_t>(&v)) return inRange(static_cast<double>(*i), d);
+  if (const auto* x = std::get_if<double>(&v)) return inRange(*x, d);
+  if (const auto* xs = std::get_if<std::vector<double>>(&v)) {
+    for (double x : *xs) {
+      if (!inRange(x, d)) return false;
+    }
+  }
+  if (const auto* is = std::get_if<std::vector<std::int64_t>>(&v)) {
+    for (auto i : *is) {
+      if (!inRange(static_cast<double>(i), d)) return false;
+    }
+  }
+  if (const auto* s = std::get_if<std::string>(&v); s && !d.choices.empty()) {
+    for (const auto& c : d.choices) {
+      if (c == *s) return true;
+    }
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::string typeName(const ParameterValue& value) {
+  static const char* kNames[] = {"bool",          "integer",      "double",      "string",
+                                 "integer array", "double array", "string array"};
+  return kNames[value.index()];
+}
+
+std::string toYaml(const ParameterValue& value) {
+  std::ostringstream out;
+  std::visit(
+      [&out](const auto& v) {
+        using T = std::decay_t<decltype(v)>;
+        if constexpr (std::is_same_v<T, bool>) {
+          out << (v ? "true" : "false");
+        } else if constexpr (std::is_same_v<T, std::string>) {
+          out << '"' << v << '"';
+        } else if constexpr (std::is_same_v<T, std::int64_t> || std::is_same_v<T, double>) {
+          out << v;
+        } else {
+          out << '[';
+          for (std::size_t i = 0; i < v.size(); ++i) {
+            out << (i ? ", " : "");
+            if constexpr (std::is_same_v<T, std::vector<std::string>>) {
+              out << '"' << v[i] << '"';
+            } else {
+              out << v[i];
+            }
+          }
+          out << ']';
+        }
+      },
+      value);
+  return out.str();
+}
+
+bool parameterKeyMatches(const std::string& key, const std::string& fq) {
+  if (key == "/**") return true;
+  if (key.rfind("/**/", 0) == 0) return key.substr(4) == nodeNameOf(fq);
+  const std::string absolute = key[0] == '/' ? key : "/" + key;
+  return absolute == fq;
+}
+
+ParameterStore::ParameterStore(const std::string& fq, const RosArgs& args) : node_(fq) {
+  for (const std::string& file : args.params_files) {
+    YAML::Node root;
+    try {
+      root = YAML::LoadFile(file);
+    } catch (const YAML::BadFile&) {
+      throw ParameterError(file + ": cannot open parameter file");
+    } catch (const YAML::Exception& e) {
+      throw ParameterError(file + ": not valid YAML: " + e.what());
+    }
+    if (!root.IsMap()) {
+      throw ParameterError(file + ": expected a map of node names to 'ros__parameters'");
+    }
+    for (const auto& entry : root) {
+      const std::string key = entry.first.as<std::string>();
+      if (!parameterKeyMatches(key, fq)) continue;
+      const YAML::Node params = entry.second["ros__parameters"];
+      if (!entry.second.IsMap() || !params || !params.IsMap() || entry.second.size() != 1) {
+        throw ParameterError(file + ": node '" + key +
+                             "' must hold exactly one map 'ros__parameters'");
+      }
+      std::map<std::string, Parsed> values;
+      flatten(params, "", file, values);
+      for (auto& [name, parsed] : values) {
+        given_[name] = Given{parsed.value, file, parsed.empty_array};
+      }
+    }
+  }
+  const std::string node_name = nodeNameOf(fq);
+  for (const ParameterOverride& p : args.params) {
+    if (!p.node.empty() && p.node != node_name) continue;
+    const std::string origin = "command line '-p " + p.name + ":=" + p.yaml_value + "'";
+    YAML::Node node;
+    try {
+      node = YAML::Load(p.yaml_value);
+    } catch (const YAML::Exception& e) {
+      throw ParameterError(origin + ": not valid YAML: " + e.what());
+    }
+    const Parsed parsed = yamlValue(node, origin);
+    given_[p.name] = Given{parsed.value, origin, parsed.empty_array};
+  }
+}
+
+ParameterValue ParameterStore::declare(const ParameterDescriptor& d) {
+  for (const auto& [existing, value] : declared_) {
+    if (existing.name == d.name) {
+      throw ParameterError("parameter '" + d.name + "' of node '" + node_ + "' declared twice");
+    }
+  }
+  ParameterValue value = d.default_value;
+  const auto it = given_.find(d.name);
+  if (it != given_.end()) {
+    const auto coerced = coerce(it->second.value, it->second.empty_array, d.default_value);
+    if (!coerced) {
+      throw ParameterError(it->second.origin + ": parameter '" + d.name + "' of node '" + node_ +
+                           "': expected " + typeName(d.default_value) + rangeText(d) + ", got " +
+                           typeName(it->second.value) + " " + toYaml(it->second.value));
+    }
+    value = *coerced;
+  }
+  if (!valueInRange(value, d)) {
+    const std::string origin = it != given_.end() ? it->second.origin : "default";
+    throw ParameterError(origin + ": parameter '" + d.name + "' of node '" + node_ +
+                         "': expected " + typeName(d.default_value) + rangeText(d) + ", got " +
+                         toYaml(value));
+  }
+  declared_.emplace_back(d, value);
+  return value;
+}
+
+std::string ParameterStore::declareChoice(const std::string& name, const std::string& default_value,
+                                          const std::vector<std::string>& choices,
+                                          const std::string& description) {
+  return std::get<std::string>(
+      declare(ParameterDescriptor{name, default_value, description, {}, {}, choices}));
+}
+
+void ParameterStore::checkAllDeclared() const {
+  for (const auto& [name, given] : given_) {
+    bool known = false;
+    for (const auto& [d, value] : declared_) known = known || d.name == name;
+    if (!known) {
+      std::string names;
+      for (const auto& [d, value] : declared_) names += (names.empty() ? "" : ", ") + d.name;
+      throw ParameterError(given.origin + ": unknown parameter '" + name + "' for node '" + node_ +
+                           "' (known: " + names + ")");
+    }
+  }
+}
+
+}  // namespace orchard_nav::ros

@@ -1,0 +1,1 @@
+# Cyclone DDS interop test (added below)

@@ -1,0 +1,3 @@
+track_controller:
+  ros__parameters:
+    no_such_parameter_for_the_planner: 1
