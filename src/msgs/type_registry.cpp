@@ -72,14 +72,14 @@ std::string sha256Hex(const std::string& data) {
   return hex;
 }
 
-std::string idlElementType(const FieldSpec& f) {
+std::string idlElementType(const FieldSpec& f, bool dds_names) {
   static const std::map<std::string, std::string> kIdl = {
       {"bool", "boolean"}, {"byte", "octet"},    {"char", "uint8"},   {"float32", "float"},
       {"float64", "double"}, {"int8", "int8"},   {"uint8", "uint8"},  {"int16", "int16"},
       {"uint16", "uint16"}, {"int32", "int32"},  {"uint32", "uint32"}, {"int64", "int64"},
       {"uint64", "uint64"}, {"string", "string"}, {"wstring", "wstring"}};
   if (f.isNested()) {
-    std::string scoped = f.type;
+    std::string scoped = dds_names ? ddsTypeName(f.type) : f.type;
     for (std::size_t pos; (pos = scoped.find('/')) != std::string::npos;) {
       scoped.replace(pos, 1, "::");
     }
@@ -176,7 +176,7 @@ std::string TypeRegistry::ros2msgDefinition(const std::string& type_name) const 
   return text;
 }
 
-std::string TypeRegistry::idl(const std::string& type_name) const {
+std::string TypeRegistry::idl(const std::string& type_name, bool dds_names) const {
   const MsgSpec& spec = message(type_name);
   std::ostringstream out;
   std::string guard = type_name + "_IDL";
@@ -190,10 +190,12 @@ std::string TypeRegistry::idl(const std::string& type_name) const {
   for (const std::string& include : includes) out << "#include \"" << include << ".idl\"\n";
   const std::string kind = type_name.substr(spec.package().size() + 1,
                                             type_name.rfind('/') - spec.package().size() - 1);
-  out << "module " << spec.package() << " {\nmodule " << kind << " {\nstruct " << spec.shortName()
+  out << "module " << spec.package() << " {\nmodule " << kind << " {\n"
+      << (dds_names ? "module dds_ {\nstruct " + spec.shortName() + "_"
+                    : "struct " + spec.shortName())
       << " {\n";
   for (const FieldSpec& f : spec.fields) {
-    const std::string element = idlElementType(f);
+    const std::string element = idlElementType(f, dds_names);
     switch (f.array) {
       case ArrayKind::kNone: out << "  " << element << " " << f.name << ";\n"; break;
       case ArrayKind::kFixed:
@@ -205,7 +207,7 @@ std::string TypeRegistry::idl(const std::string& type_name) const {
       case ArrayKind::kUnbounded: out << "  sequence<" << element << "> " << f.name << ";\n"; break;
     }
   }
-  out << "};\n};\n};\n#endif\n";
+  out << "};\n};\n};\n" << (dds_names ? "};\n" : "") << "#endif\n";
   return out.str();
 }
 

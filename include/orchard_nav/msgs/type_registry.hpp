@@ -41,8 +41,10 @@ class TypeRegistry {
   std::string ros2msgDefinition(const std::string& type_name) const;
 
   /// OMG IDL for one message in rosidl's layout (`module pkg { module msg { struct Name`),
-  /// with `#include` lines for the types it uses.
-  std::string idl(const std::string& type_name) const;
+  /// with `#include` lines for the types it uses. With `dds_names`, the layout other DDS
+  /// vendors' IDL compilers need to register the ROS 2 wire name directly
+  /// (`module pkg { module msg { module dds_ { struct Name_`).
+  std::string idl(const std::string& type_name, bool dds_names = false) const;
 
  private:
   std::map<std::string, MsgSpec> messages_;
