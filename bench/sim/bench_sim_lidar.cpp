@@ -3,7 +3,10 @@
 //   bench_sim_lidar [repetitions=20]
 //
 // Prints, for 64×1024 and 64×2048 scans from the alley centre of a 4-row, 60 m orchard with
-// one obstacle: median / mean / min time per scan and the share of beams with a return.
+// one obstacle: median / mean / min wall time per scan, the median thread CPU time (the
+// figure to quote on a shared machine) and the share of beams with a return.
+#include <time.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -24,6 +27,19 @@ using orchard_nav::sim::LidarScan;
 using orchard_nav::sim::World;
 using Clock = std::chrono::steady_clock;
 
+// CPU time of this thread [ms]: unlike wall time it does not grow when other processes share
+// the cores.
+double threadCpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
 void benchmarkScan(const World& world, int columns, int repetitions) {
   LidarParameters p;
   p.columns = columns;
@@ -33,23 +49,27 @@ void benchmarkScan(const World& world, int columns, int repetitions) {
   sensor.translation() = Eigen::Vector3d(2.0, 0.0, world.ground().height(2.0, 0.0) + p.mount_z);
 
   std::vector<double> ms;
+  std::vector<double> cpu_ms;
   std::size_t returns = 0;
   std::size_t beams = 0;
   for (int r = 0; r < repetitions; ++r) {
     // Move a little each time, as the robot would, so no two scans are alike.
     sensor.translation().x() += 0.06;
     const auto start = Clock::now();
+    const double cpu_start = threadCpuMs();
     const LidarScan scan = lidar.scan(world, sensor, 0.1 * r, rng);
+    cpu_ms.push_back(threadCpuMs() - cpu_start);
     ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
     beams = scan.ranges.size();
     returns = static_cast<std::size_t>(std::count_if(scan.ranges.begin(), scan.ranges.end(),
                                                      [](float v) { return !std::isnan(v); }));
   }
-  std::sort(ms.begin(), ms.end());
   const double mean = std::accumulate(ms.begin(), ms.end(), 0.0) / ms.size();
-  std::printf("scan %dx%-5d  median %7.2f ms  mean %7.2f ms  min %7.2f ms  returns %5.1f %%\n",
-              p.beams, columns, ms[ms.size() / 2], mean, ms.front(),
-              100.0 * static_cast<double>(returns) / static_cast<double>(beams));
+  std::printf(
+      "scan %dx%-5d wall: median %6.2f ms, mean %6.2f ms, min %6.2f ms | thread CPU: median "
+      "%6.2f ms | returns %4.1f %%\n",
+      p.beams, columns, median(ms), mean, *std::min_element(ms.begin(), ms.end()), median(cpu_ms),
+      100.0 * static_cast<double>(returns) / static_cast<double>(beams));
 }
 
 }  // namespace

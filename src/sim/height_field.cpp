@@ -9,7 +9,43 @@ namespace {
 
 constexpr double kMinMarchStep = 0.005;       // [m] keeps grazing rays from crawling
 constexpr double kBisectionTolerance = 1e-5;  // [m] in t
+constexpr double kGapTolerance = 1e-7;        // [m] vertical
 constexpr int kMaxMarchSteps = 10000;
+constexpr int kMaxRefineSteps = 60;
+
+// The crossing of f in the bracket f(lo) > 0 ≥ f(hi), by regula falsi with the Illinois
+// modification (the retained end's value is halved when the same end is kept twice), which
+// converges superlinearly on the smooth gap function; every iterate stays in the bracket.
+template <class Gap>
+double refineCrossing(const Gap& gap, double lo, double f_lo, double hi, double f_hi) {
+  int kept = 0;  // +1: lo kept last time, −1: hi kept
+  for (int i = 0; i < kMaxRefineSteps && hi - lo > kBisectionTolerance; ++i) {
+    double t = hi - f_hi * (hi - lo) / (f_hi - f_lo);
+    if (!(t > lo && t < hi)) {
+      t = 0.5 * (lo + hi);
+    }
+    const double f = gap(t);
+    if (std::abs(f) < kGapTolerance) {
+      return t;
+    }
+    if (f > 0.0) {
+      lo = t;
+      f_lo = f;
+      if (kept == -1) {
+        f_hi *= 0.5;
+      }
+      kept = -1;
+    } else {
+      hi = t;
+      f_hi = f;
+      if (kept == 1) {
+        f_lo *= 0.5;
+      }
+      kept = 1;
+    }
+  }
+  return 0.5 * (lo + hi);
+}
 
 }  // namespace
 
@@ -74,8 +110,8 @@ std::optional<SurfaceHit> HeightField::intersect(const Ray& ray, double t_min, d
   } else if (l0 > a) {
     return std::nullopt;
   }
-  if (gap(t_min) <= 0.0) {
-    return std::nullopt;  // starts under the ground
+  if (!(t_lo <= t_hi) || gap(t_min) <= 0.0) {
+    return std::nullopt;  // no crossing possible, or the ray starts under the ground
   }
   if (waves_.empty() || a == 0.0) {
     // A plane: f = ℓ exactly, one crossing at ℓ0 / −ℓ1 when descending relative to it.
@@ -111,18 +147,7 @@ std::optional<SurfaceHit> HeightField::intersect(const Ray& ray, double t_min, d
     const double t_next = std::min(t + std::max(f / lipschitz, kMinMarchStep), t_hi);
     const double f_next = gap(t_next);
     if (f_next <= 0.0) {
-      // Bracketed: f(t) > 0 ≥ f(t_next).
-      double lo = t;
-      double hi = t_next;
-      while (hi - lo > kBisectionTolerance) {
-        const double mid = 0.5 * (lo + hi);
-        if (gap(mid) > 0.0) {
-          lo = mid;
-        } else {
-          hi = mid;
-        }
-      }
-      const double t_hit = 0.5 * (lo + hi);
+      const double t_hit = refineCrossing(gap, t, f, t_next, f_next);
       if (t_hit <= t_min || t_hit >= t_max) {
         return std::nullopt;
       }

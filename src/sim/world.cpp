@@ -180,10 +180,6 @@ std::optional<SurfaceHit> World::intersectObject(const Ray& ray, const ObjectRef
 
 std::optional<WorldHit> World::castRay(const Ray& ray, double t_min, double t_max) const {
   std::optional<WorldHit> best;
-  if (const auto g = ground_.intersect(ray, t_min, t_max)) {
-    best = WorldHit{g->t, g->normal, {ObjectKind::kGround, 0}};
-    t_max = g->t;
-  }
   grid_.traverse(ray, t_min, t_max,
                  [&](const std::uint32_t* first, const std::uint32_t* last, double, double t_out) {
                    for (const std::uint32_t* it = first; it != last; ++it) {
@@ -196,6 +192,10 @@ std::optional<WorldHit> World::castRay(const Ray& ray, double t_min, double t_ma
                    // A hit before this cell's exit cannot be beaten by a later cell.
                    return !(best && best->t <= t_out);
                  });
+  // The ground last: an object hit shortens the stretch to march.
+  if (const auto g = ground_.intersect(ray, t_min, t_max)) {
+    best = WorldHit{g->t, g->normal, {ObjectKind::kGround, 0}};
+  }
   return best;
 }
 

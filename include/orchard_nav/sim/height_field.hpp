@@ -46,7 +46,8 @@ class HeightField {
   /// ℓ(t) = ℓ0 + ℓ1·t, and |f − ℓ| ≤ A = Σ|a_k|, so a crossing can only lie where |ℓ| ≤ A.
   /// Inside that window the ray is marched with steps f(t)/L, where
   /// L = |ℓ1| + Σ|a_k|·|k_k·d_xy| bounds |df/dt|, so no crossing is stepped over; steps never
-  /// shrink below 5 mm, and the crossing is refined by bisection to 10 µm.
+  /// shrink below 5 mm, and the bracketed crossing is refined by Illinois regula falsi to
+  /// 10 µm in t or 0.1 µm in height.
   /// @pre the ray starts above the ground (f(t_min) > 0); otherwise no hit is reported.
   std::optional<SurfaceHit> intersect(const Ray& ray, double t_min, double t_max) const;
 

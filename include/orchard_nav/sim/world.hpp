@@ -66,10 +66,10 @@ class World {
         std::vector<NamedCylinder> cylinders);
 
   /// First hit in (t_min, t_max) over the ground and every object.
-  /// The ground is marched first (see HeightField::intersect) and bounds the object search;
-  /// objects are found by walking the 2D grid cells the ray crosses in order, skipping cells
+  /// Objects are found by walking the 2D grid cells the ray crosses in order, skipping cells
   /// whose objects' z range the ray is above or below, and stopping once the best hit lies
-  /// before the current cell's exit.
+  /// before the current cell's exit; the ground is then marched (see
+  /// HeightField::intersect) only up to the nearest object hit.
   /// @pre ray.direction has unit length.
   std::optional<WorldHit> castRay(const Ray& ray, double t_min, double t_max) const;
 
