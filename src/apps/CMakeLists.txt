@@ -1,0 +1,15 @@
+# One executable per src/apps/<name>_main.cpp, called orchard_nav_<name> (orchard_nav for
+# cli_main.cpp, the user's CLI).
+file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_main.cpp)
+foreach(source IN LISTS app_sources)
+  get_filename_component(stem ${source} NAME_WE)
+  string(REGEX REPLACE "_main$" "" name ${stem})
+  if(name STREQUAL "cli")
+    set(target orchard_nav)
+  else()
+    set(target orchard_nav_${name})
+  endif()
+  add_executable(${target} ${source})
+  target_link_libraries(${target} PRIVATE orchard_nav_components orchard_nav_warnings)
+  install(TARGETS ${target} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endforeach()
