@@ -120,7 +120,8 @@ UniformBSpline fitUniformBSpline(const std::vector<FitTarget>& targets, int num_
     const double x = std::clamp(target.t, 0.0, duration) / dt;
     const int j = std::clamp(static_cast<int>(std::floor(x)), 0, n - p - 1);
     const double u = std::clamp(x - j, 0.0, 1.0);
-    for (int i = 0; i <= p; ++i) powers(i) = std::pow(u, i);
+    powers(0) = 1.0;
+    for (int i = 1; i <= p; ++i) powers(i) = powers(i - 1) * u;
     const Eigen::VectorXd w = basis.transpose() * powers;
     for (int k = 0; k <= p; ++k) coeffs[k] = {j + k, w(k)};
     addRow(coeffs, target.position, 1.0);

@@ -76,14 +76,22 @@ Eigen::Vector2d UniformBSpline::derivative(double t, int order) const {
   int j = 0;
   double u = 0.0;
   locate(t, &j, &u);
-  // d^r/du^r u^i = i!/(i-r)! u^(i-r); chain rule du/dt = 1/dt.
-  Eigen::VectorXd powers = Eigen::VectorXd::Zero(degree_ + 1);
+  // d^r/du^r u^i = i!/(i-r)! u^(i-r); chain rule du/dt = 1/dt. Fixed-capacity vectors and
+  // incremental powers: this is the inner loop of sampling and of the post-check.
+  using Small = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 8, 1>;
+  Small powers = Small::Zero(degree_ + 1);
+  double u_pow = 1.0;
   for (int i = order; i <= degree_; ++i) {
-    powers(i) = factorial(i) / factorial(i - order) * std::pow(u, i - order);
+    double falling = 1.0;
+    for (int m = 0; m < order; ++m) falling *= (i - m);
+    powers(i) = falling * u_pow;
+    u_pow *= u;
   }
-  const Eigen::VectorXd weights = basis_.transpose() * powers;
-  Eigen::Vector2d out = q_.middleCols(j, degree_ + 1) * weights;
-  return out / std::pow(dt_, order);
+  double dt_pow = 1.0;
+  for (int m = 0; m < order; ++m) dt_pow *= dt_;
+  Eigen::Vector2d out = Eigen::Vector2d::Zero();
+  for (int k = 0; k <= degree_; ++k) out += basis_.col(k).dot(powers) * q_.col(j + k);
+  return out / dt_pow;
 }
 
 double UniformBSpline::speedBound() const {
