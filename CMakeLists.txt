@@ -36,7 +36,7 @@ endif()
 # Core libraries (no DDS inside), then the middleware layer, components and apps.
 # Each part lives in src/<part>/ with its tests in test/<part>/.
 set(ORCHARD_NAV_PARTS geometry controller planner perception sim evaluation mcap
-                      msgs ros components apps
+                      msgs ros components runner apps
     CACHE STRING "Parts to build (src/<part>, test/<part>, bench/<part>), in dependency order")
 foreach(part IN LISTS ORCHARD_NAV_PARTS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${part}/CMakeLists.txt)

@@ -16,14 +16,18 @@ packages=(
   # middleware: Fast DDS 2.9.1 and its IDL code generator
   libfastrtps-dev libfastcdr-dev fastddsgen
   # algorithms
-  libeigen3-dev libpcl-dev liboctomap-dev libyaml-cpp-dev liblbfgspp-dev
-  nlohmann-json3-dev libcli11-dev libssl-dev
+  libeigen3-dev libpcl-dev liboctomap-dev libyaml-cpp-dev liblbfgspp-dev libnanoflann-dev
+  nlohmann-json3-dev libcli11-dev libssl-dev zlib1g-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # a second DDS vendor for interoperability tests
   cyclonedds-dev cyclonedds-tools
   # reports: plots
   gnuplot-nox
+  # the MCAP reader test runs the official @mcap/core reader (npm)
+  nodejs npm
+  # process tools used by the scripts
+  procps
 )
 
 apt-get update

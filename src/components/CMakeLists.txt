@@ -1,6 +1,9 @@
 # Components: thin nodes that convert messages and call the core libraries. Every
 # *_component.cpp here is part of the library (one per node, see include/orchard_nav/components/).
 file(GLOB component_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(NOT component_sources)
+  return()
+endif()
 add_library(orchard_nav_components STATIC ${component_sources})
 target_include_directories(orchard_nav_components PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(orchard_nav_components

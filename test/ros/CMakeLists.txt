@@ -10,7 +10,8 @@ add_executable(orchard_nav_test_echo_peer echo_peer.cpp)
 target_link_libraries(orchard_nav_test_echo_peer PRIVATE orchard_nav_ros orchard_nav_warnings)
 
 add_executable(test_ros_two_process two_process_test.cpp discovery_info_test.cpp)
-target_link_libraries(test_ros_two_process PRIVATE orchard_nav_ros orchard_nav_warnings GTest::gtest_main)
+target_link_libraries(test_ros_two_process PRIVATE orchard_nav_ros orchard_nav_warnings
+                                              GTest::gtest_main)
 target_compile_definitions(test_ros_two_process PRIVATE
   ECHO_PEER_PATH="$<TARGET_FILE:orchard_nav_test_echo_peer>")
 add_dependencies(test_ros_two_process orchard_nav_test_echo_peer)

@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# Installs the dependencies, builds, and runs every test under CTest (README's test command).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+if [ "$(id -u)" -eq 0 ]; then
+  bash scripts/install_deps.sh
+  # Large clouds over UDP need socket buffers above the kernel default (docker/README.md).
+  sysctl -q -w net.core.rmem_max=16777216 net.core.wmem_max=16777216 2>/dev/null ||
+    echo "test.sh: could not raise socket buffer limits (not fatal)"
+fi
+bash scripts/build.sh
+cd "${BUILD_DIR:-build}"
+ctest --output-on-failure --timeout 300

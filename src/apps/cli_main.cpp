@@ -1,0 +1,94 @@
+// orchard_nav: the user's command line.
+//   orchard_nav demo [--pattern zigzag|curved|straight] [--spacing 1.0] [--controller MODE]
+//                    [--rtf 2] [--out DIR]
+// runs one waypoint-following trial of the controller paper over Fast DDS: orchard_nav_sim and
+// orchard_nav_track_controller as separate processes, the mission published by this process,
+// progress while it runs, and the waypoint-error table at the end.
+#include <CLI/CLI.hpp>
+#include <unistd.h>
+
+#include <atomic>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "orchard_nav/ros/context.hpp"
+#include "orchard_nav/ros/signal_watcher.hpp"
+#include "orchard_nav/runner/waypoint_trial.hpp"
+
+namespace fs = std::filesystem;
+using namespace orchard_nav;
+
+namespace {
+
+std::string binDir() { return fs::canonical("/proc/self/exe").parent_path().string(); }
+
+// params/ of the source tree: next to the build directory, or the working directory's.
+std::string defaultParamsDir() {
+  for (fs::path p = binDir(); !p.empty() && p != p.root_path(); p = p.parent_path()) {
+    if (fs::exists(p / "params" / "sim.yaml")) return (p / "params").string();
+  }
+  return "params";
+}
+
+int runDemo(const runner::WaypointTrialConfig& config) {
+  std::printf("orchard_nav demo: %s pattern, %.1f m spacing, %s, ROS_DOMAIN_ID=%d\n",
+              controller::toString(config.pattern).c_str(), config.spacing,
+              config.controller_mode.c_str(), config.domain_id);
+  std::printf("starting orchard_nav_sim and orchard_nav_track_controller (logs in %s)\n",
+              config.log_dir.c_str());
+  const auto result = runner::runWaypointTrial(config, [](const std::string& line) {
+    std::printf("  %s\n", line.c_str());
+    std::fflush(stdout);
+  });
+  std::printf("\ntrial ended: %s after %.1f s of simulated time, %zu samples\n",
+              result.end_reason.c_str(), result.duration, result.trajectory.size());
+  if (result.trajectory.size() < 3) {
+    std::printf("no trajectory recorded: did the simulator publish /sim/ground_truth?\n");
+    return 1;
+  }
+  const auto& m = result.metrics.logged;
+  std::printf("\n| metric (0.2 s samples) | value |\n|---|---|\n");
+  std::printf("| waypoint error MAE [m] | %.3f |\n| waypoint error RMSE [m] | %.3f |\n", m.mae,
+              m.rmse);
+  std::printf("| waypoint error max [m] | %.3f (waypoint %zu) |\n", m.max, m.worst_waypoint);
+  std::printf("| kappa max, geometric [rad/m] | %.2f |\n| kappa max, omega/v [rad/m] | %.2f |\n",
+              m.kappa_max_geometric, m.kappa_max_twist);
+  return result.reached_goal && !result.collided ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::atomic<bool> stop{false};
+  ros::SignalWatcher signals([&stop](int) { stop = true; });
+
+  CLI::App app{"orchard_nav: local planning and track control for orchard rows"};
+  app.require_subcommand(1);
+  runner::WaypointTrialConfig config;
+  std::string pattern = "zigzag";
+  std::string out = "out/demo";
+  CLI::App* demo = app.add_subcommand("demo", "one waypoint-following trial over DDS");
+  demo->add_option("--pattern", pattern, "straight, curved or zigzag")
+      ->check(CLI::IsMember({"straight", "curved", "zigzag"}));
+  demo->add_option("--spacing", config.spacing, "waypoint spacing [m]")->check(CLI::Range(0.1, 10.0));
+  demo->add_option("--controller", config.controller_mode, "track controller mode")
+      ->check(CLI::IsMember({"clipped_p2p", "unclipped_p2p", "pure_pursuit"}));
+  demo->add_option("--rtf", config.real_time_factor, "simulation speed-up")->check(CLI::Range(0.1, 20.0));
+  demo->add_option("--out", out, "folder for the nodes' logs");
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    config.pattern = controller::patternFromString(pattern);
+    config.bin_dir = binDir();
+    config.params_dir = defaultParamsDir();
+    config.domain_id = ros::resolveDomainId(-1);
+    fs::create_directories(out);
+    config.log_dir = fs::canonical(out).string();
+    config.stop_requested = &stop;
+    return runDemo(config);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "orchard_nav: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,10 @@
+# The scenario runner: child processes, missions, recording, evaluation.
+file(GLOB runner_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(orchard_nav_runner STATIC ${runner_sources})
+target_include_directories(orchard_nav_runner PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(orchard_nav_runner PRIVATE orchard_nav_warnings)
+foreach(dep ros evaluation controller mcap)
+  if(TARGET orchard_nav_${dep})
+    target_link_libraries(orchard_nav_runner PUBLIC orchard_nav_${dep})
+  endif()
+endforeach()
