@@ -153,14 +153,33 @@ double CurvatureCost::evaluate(const Eigen::Matrix2Xd& q, Eigen::Matrix2Xd* grad
   return cost;
 }
 
+PathAttractionCost::PathAttractionCost(Eigen::Matrix2Xd reference, std::vector<bool> attracted)
+    : reference_(std::move(reference)), attracted_(std::move(attracted)) {}
+
+double PathAttractionCost::evaluate(const Eigen::Matrix2Xd& q, Eigen::Matrix2Xd* grad) const {
+  if (attracted_.empty()) return 0.0;
+  if (q.cols() != reference_.cols() || attracted_.size() != static_cast<std::size_t>(q.cols())) {
+    throw std::invalid_argument("PathAttractionCost: reference and q differ in size");
+  }
+  double cost = 0.0;
+  for (int i = 0; i < q.cols(); ++i) {
+    if (!attracted_[i]) continue;
+    const Eigen::Vector2d d = q.col(i) - reference_.col(i);
+    cost += d.squaredNorm();
+    addTo(grad, i, 2.0 * d);
+  }
+  return cost;
+}
+
 TrajectoryCost::TrajectoryCost(SmoothnessCost smoothness, CollisionCost collision,
                                FeasibilityCost feasibility, CurvatureCost curvature,
-                               CostWeights weights)
+                               CostWeights weights, PathAttractionCost path)
     : smoothness_(smoothness),
       collision_(std::move(collision)),
       feasibility_(feasibility),
       curvature_(curvature),
-      w_(weights) {}
+      w_(weights),
+      path_(std::move(path)) {}
 
 double TrajectoryCost::evaluate(const Eigen::Matrix2Xd& q, Eigen::Matrix2Xd* grad) const {
   Eigen::Matrix2Xd* g = nullptr;
@@ -180,6 +199,7 @@ double TrajectoryCost::evaluate(const Eigen::Matrix2Xd& q, Eigen::Matrix2Xd* gra
   term(w_.collision, [&](Eigen::Matrix2Xd* gg) { return collision_.evaluate(q, gg); });
   term(w_.feasibility, [&](Eigen::Matrix2Xd* gg) { return feasibility_.evaluate(q, gg); });
   term(w_.curvature, [&](Eigen::Matrix2Xd* gg) { return curvature_.evaluate(q, gg); });
+  term(w_.path, [&](Eigen::Matrix2Xd* gg) { return path_.evaluate(q, gg); });
   return total;
 }
 

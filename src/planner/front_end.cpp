@@ -33,7 +33,11 @@ FrontEnd::FrontEnd(double safe_distance, double resolution, double clearance_mar
 }
 
 void FrontEnd::beginCycle(const std::vector<Eigen::Vector2d>* window_points,
-                          const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
+                          const Eigen::Vector2d& lo, const Eigen::Vector2d& hi,
+                          const Eigen::Vector2d& origin) {
+  if (!current_sides_.empty()) previous_sides_ = std::move(current_sides_);
+  current_sides_.clear();
+  origin_ = origin;
   points_ = window_points;
   lo_ = lo;
   hi_ = hi;
@@ -95,11 +99,16 @@ FrontEndResult FrontEnd::run(const Eigen::Matrix2Xd& q, int fixed_front, int fix
     while (a > 0 && grid.blocked(grid.cellOf(q.col(a)))) --a;
     while (b < n - 1 && grid.blocked(grid.cellOf(q.col(b)))) ++b;
     ++out.searches;
-    auto path = astar_.search(grid, q.col(a), q.col(b));
+    // Prefer the side taken last cycle by a detour around the same place (within 2 m).
+    const Eigen::Vector2d mid = 0.5 * (q.col(a) + q.col(b)) + origin_;
+    int preferred = 0;
+    for (const auto& [where, side] : previous_sides_) {
+      if ((where - mid).norm() < 2.0) preferred = side;
+    }
+    auto path = astar_.search(grid, q.col(a), q.col(b), preferred);
     out.expansions += astar_.lastExpansions();
     if (!path) {
       std::ostringstream os;
-      const Eigen::Vector2d mid = 0.5 * (q.col(a) + q.col(b));
       os << "no collision-free guiding path between control points " << a << " and " << b
          << " (blocked near x = " << mid.x() << ", y = " << mid.y() << ")";
       return fail(FrontEndFailure::kNoGuidePath, os.str());
@@ -110,6 +119,7 @@ FrontEndResult FrontEnd::run(const Eigen::Matrix2Xd& q, int fixed_front, int fix
       const double fraction = static_cast<double>(i - a) / (b - a);
       out.anchors.push_back({i, pointAlongPolyline(*path, fraction)});
     }
+    current_sides_.emplace_back(mid, GridAStar::sideOf(*path));
     out.guide_paths.push_back(std::move(*path));
     out.runs.emplace_back(a, b);
   }

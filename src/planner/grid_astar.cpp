@@ -39,7 +39,8 @@ bool GridAStar::lineFree(const InflatedOccupancy& grid, const Eigen::Vector2d& a
 
 std::optional<std::vector<Eigen::Vector2d>> GridAStar::search(const InflatedOccupancy& grid,
                                                               const Eigen::Vector2d& start,
-                                                              const Eigen::Vector2d& goal) {
+                                                              const Eigen::Vector2d& goal,
+                                                              int preferred_side) {
   expansions_ = 0;
   if (!start.allFinite() || !goal.allFinite()) return std::nullopt;
   const Eigen::Vector2i s = grid.cellOf(start);
@@ -56,6 +57,7 @@ std::optional<std::vector<Eigen::Vector2d>> GridAStar::search(const InflatedOccu
     return grid.inside(c) && (c == s || c == t || !grid.blocked(c));
   };
 
+  const Eigen::Vector2d chord = goal - start;
   std::priority_queue<OpenEntry, std::vector<OpenEntry>, std::greater<OpenEntry>> open;
   g_[index(s)] = 0.0f;
   open.push({octile(s, t), index(s)});
@@ -81,7 +83,13 @@ std::optional<std::vector<Eigen::Vector2d>> GridAStar::search(const InflatedOccu
         continue;
       }
       const int ni = index(nb);
-      const float g = g_[cur] + (k < 4 ? 1.0f : kSqrt2);
+      float step = k < 4 ? 1.0f : kSqrt2;
+      if (preferred_side != 0) {
+        const Eigen::Vector2d c_nb = grid.centreOf(nb) - start;
+        const double side = chord.x() * c_nb.y() - chord.y() * c_nb.x();
+        if (side * preferred_side < 0.0) step *= 1.5f;
+      }
+      const float g = g_[cur] + step;
       if (g < g_[ni]) {
         g_[ni] = g;
         parent_[ni] = cur;
@@ -109,6 +117,18 @@ std::optional<std::vector<Eigen::Vector2d>> GridAStar::search(const InflatedOccu
     i = j;
   }
   return path;
+}
+
+int GridAStar::sideOf(const std::vector<Eigen::Vector2d>& path) {
+  if (path.size() < 3) return 0;
+  const Eigen::Vector2d chord = path.back() - path.front();
+  double extreme = 0.0;
+  for (const auto& p : path) {
+    const Eigen::Vector2d d = p - path.front();
+    const double c = chord.x() * d.y() - chord.y() * d.x();
+    if (std::abs(c) > std::abs(extreme)) extreme = c;
+  }
+  return extreme > 1e-9 ? 1 : (extreme < -1e-9 ? -1 : 0);
 }
 
 }  // namespace orchard_nav::planner

@@ -164,7 +164,7 @@ PlanningResult LocalPlanner::planValidated(const PlanningRequest& request) {
   for (const auto& q : request.obstacle_points_2d) keep(q - origin);
   result.stats.obstacle_points = static_cast<int>(local_points.size());
   obstacles_.build(std::move(local_points));
-  front_end_.beginCycle(&obstacles_.points(), lo, hi);
+  front_end_.beginCycle(&obstacles_.points(), lo, hi, origin);
 
   const double d_start = obstacles_.nearestDistance(Eigen::Vector2d::Zero());
   if (d_start < d_safe) {
@@ -221,7 +221,7 @@ PlanningResult LocalPlanner::planValidated(const PlanningRequest& request) {
 
   // Optimise, check, retry.
   CostWeights weights{P.lambda_smoothness, P.lambda_collision, P.lambda_feasibility,
-                      P.lambda_curvature};
+                      P.lambda_curvature, P.lambda_path};
   const SmoothnessCost smoothness(P.knot_interval);
   const FeasibilityCost feasibility(P.knot_interval, P.max_speed, P.max_acceleration,
                                     P.lambda_velocity, P.lambda_acceleration);
@@ -229,7 +229,10 @@ PlanningResult LocalPlanner::planValidated(const PlanningRequest& request) {
   const Eigen::VectorXd accel_weights = startAccelerationWeights(p, P.knot_interval);
   double budget = P.max_solve_time;
   for (int attempt = 0;; ++attempt) {
-    const TrajectoryCost cost(smoothness, CollisionCost(anchors), feasibility, curvature, weights);
+    std::vector<bool> attracted(n);
+    for (int i = 0; i < n; ++i) attracted[i] = !anchored[i];
+    const TrajectoryCost cost(smoothness, CollisionCost(anchors), feasibility, curvature, weights,
+                              PathAttractionCost(q_ref, std::move(attracted)));
     const auto t_opt = Clock::now();
     const OptimizerReport rep =
         optimizeControlPoints(cost, q, p, p,

@@ -113,10 +113,31 @@ TEST(CostGradients, CurvatureMatchesFiniteDifferencesWithActiveLimit) {
   }
 }
 
+TEST(CostGradients, PathAttractionMatchesFiniteDifferences) {
+  std::vector<bool> attracted(14, true);
+  attracted[4] = false;  // an anchored index is not attracted
+  const PathAttractionCost term(randomControlPoints(99), attracted);
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    EXPECT_LT(gradientRelativeError([&](auto& q, auto* g) { return term.evaluate(q, g); },
+                                    randomControlPoints(seed)),
+              1e-5);
+  }
+}
+
+TEST(PathAttractionCost, IsTheSquaredDistanceOfAttractedPoints) {
+  Eigen::Matrix2Xd ref = Eigen::Matrix2Xd::Zero(2, 3);
+  Eigen::Matrix2Xd q(2, 3);
+  q << 3, 1, 0, 4, 1, 2;  // columns (3,4), (1,1), (0,2)
+  // Attracted 0 and 2: 25 + 4 = 29; column 1 is ignored.
+  EXPECT_DOUBLE_EQ(PathAttractionCost(ref, {true, false, true}).evaluate(q, nullptr), 29.0);
+}
+
 TEST(CostGradients, WeightedTotalMatchesFiniteDifferences) {
-  const TrajectoryCost total(SmoothnessCost(0.5), CollisionCost({{4, {1.0, 1.0}}}),
-                             FeasibilityCost(0.5, 0.7, 0.8, 2.0, 3.0), CurvatureCost(0.5),
-                             CostWeights{1.5, 100.0, 0.7, 0.2});
+  const TrajectoryCost total(
+      SmoothnessCost(0.5), CollisionCost({{4, {1.0, 1.0}}}),
+      FeasibilityCost(0.5, 0.7, 0.8, 2.0, 3.0), CurvatureCost(0.5),
+      CostWeights{1.5, 100.0, 0.7, 0.2, 0.4},
+      PathAttractionCost(randomControlPoints(42), std::vector<bool>(14, true)));
   for (unsigned seed = 1; seed <= 5; ++seed) {
     EXPECT_LT(gradientRelativeError([&](auto& q, auto* g) { return total.evaluate(q, g); },
                                     randomControlPoints(seed)),

@@ -72,6 +72,8 @@ TEST(LocalPlanner, ClosedLoopAvoidanceKeepsClearanceAndReturnsToThePath) {
   double speed = 0.6;
   double time = 0.0;
   double max_lateral = 0.0;
+  double final_lateral = INFINITY;
+  int side = 0;
   int hot = 0;
   while (pose.x < 14.0 && time < 60.0) {
     PlanningRequest req = scenes::makeRequest(scene, pose.x, pose.y, pose.theta, speed, time);
@@ -85,7 +87,18 @@ TEST(LocalPlanner, ClosedLoopAvoidanceKeepsClearanceAndReturnsToThePath) {
     time += 0.1;
     ASSERT_GE(clearance(p, scene.cloud), params.safeDistance()) << "x = " << p.x();
     max_lateral = std::max(max_lateral, std::abs(p.y()));
+    // One side only: once the detour has begun it never swaps sides before the obstacle.
+    if (side == 0 && std::abs(p.y()) > 0.2) side = p.y() > 0.0 ? 1 : -1;
+    if (side != 0 && p.x() < scene.obstacle_centre.x()) {
+      EXPECT_GT(side * p.y(), 0.0) << "swapped sides at x = " << p.x();
+    }
+    // Back on the task path (J_path extension) a few metres after the obstacle.
+    if (p.x() > 11.5) {
+      EXPECT_LT(std::abs(p.y()), 0.1) << "not back on the path at x = " << p.x();
+    }
+    final_lateral = std::abs(p.y());
   }
+  EXPECT_LT(final_lateral, 0.05);
   EXPECT_GT(max_lateral, scenes::kObstacleRadius + params.safeDistance());
   // Inside the row: at least d_safe from the tree lines.
   EXPECT_LT(max_lateral, scenes::kRowHalfWidth - scenes::kTrunkRadius - params.safeDistance());

@@ -74,19 +74,38 @@ class CurvatureCost {
   double kmax_;
 };
 
+/// Extension (not in the paper): J_path = sum_{i not in C_obs} ||Q_i - r_i||^2, attraction of the
+/// control points that have no anchor to the initial trajectory Phi_0 built on the task path, so
+/// that after an obstacle the plan returns to the path instead of drifting back over the whole
+/// horizon (the paper's J_s alone is indifferent to where a straight segment lies).
+class PathAttractionCost {
+ public:
+  /// @param reference r_i, one column per control point; @param attracted whether index i is
+  ///        attracted (same length, or empty for none).
+  PathAttractionCost(Eigen::Matrix2Xd reference, std::vector<bool> attracted);
+  /// @pre q has as many columns as the reference (throws std::invalid_argument).
+  double evaluate(const Eigen::Matrix2Xd& q, Eigen::Matrix2Xd* grad) const;
+
+ private:
+  Eigen::Matrix2Xd reference_;
+  std::vector<bool> attracted_;
+};
+
 /// Weights of the total cost.
 struct CostWeights {
   double smoothness = 1.0;   ///< lambda_s
   double collision = 1.0;    ///< lambda_c
   double feasibility = 1.0;  ///< lambda_k
   double curvature = 0.0;    ///< extension weight; 0 = off (the paper's form)
+  double path = 0.0;         ///< extension weight of J_path; 0 = off (the paper's form)
 };
 
-/// J = lambda_s J_s + lambda_c J_c + lambda_k J_k (+ lambda_kappa J_kappa).
+/// J = lambda_s J_s + lambda_c J_c + lambda_k J_k (+ lambda_kappa J_kappa + lambda_p J_path).
 class TrajectoryCost {
  public:
   TrajectoryCost(SmoothnessCost smoothness, CollisionCost collision, FeasibilityCost feasibility,
-                 CurvatureCost curvature, CostWeights weights);
+                 CurvatureCost curvature, CostWeights weights,
+                 PathAttractionCost path = PathAttractionCost(Eigen::Matrix2Xd(), {}));
   /// @pre grad, if given, has the shape of q; it is overwritten (not added to).
   double evaluate(const Eigen::Matrix2Xd& q, Eigen::Matrix2Xd* grad) const;
 
@@ -96,6 +115,7 @@ class TrajectoryCost {
   FeasibilityCost feasibility_;
   CurvatureCost curvature_;
   CostWeights w_;
+  PathAttractionCost path_;
   mutable Eigen::Matrix2Xd scratch_;
 };
 

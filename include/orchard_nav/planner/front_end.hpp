@@ -48,10 +48,12 @@ class FrontEnd {
   ///      The occupancy is inflated by safe_distance + clearance_margin.
   FrontEnd(double safe_distance, double resolution, double clearance_margin);
 
-  /// Sets the obstacles and the window of this cycle; the OctoMap is built lazily, only when
-  /// a collision run needs A*.
+  /// Sets the obstacles and the window of this cycle (in a frame translated by `origin` from the
+  /// planning frame); the OctoMap is built lazily, only when a collision run needs A*. The detour
+  /// sides found in the previous cycle are kept as A* preferences (hysteresis).
   void beginCycle(const std::vector<Eigen::Vector2d>* window_points, const Eigen::Vector2d& lo,
-                  const Eigen::Vector2d& hi);
+                  const Eigen::Vector2d& hi,
+                  const Eigen::Vector2d& origin = Eigen::Vector2d::Zero());
 
   /// Collision set and anchors for control points q.
   /// @param fixed_front, fixed_back  numbers of fixed points at each end; they cannot move, so they
@@ -76,6 +78,9 @@ class FrontEnd {
   Eigen::Vector2d lo_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d hi_ = Eigen::Vector2d::Ones();
   bool built_ = false;
+  Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();
+  /// Detours of the previous and the current cycle: midpoint of the run (planning frame), side.
+  std::vector<std::pair<Eigen::Vector2d, int>> previous_sides_, current_sides_;
   InflatedOccupancy occupancy_;
   GridAStar astar_;
 };

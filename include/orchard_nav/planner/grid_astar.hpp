@@ -17,10 +17,18 @@ class GridAStar {
   /// Shortest collision-free path from start to goal, or nullopt when none exists in the window.
   /// The start and goal cells are treated as free (their control points were found free by the
   /// exact k-d tree check, which the conservative inflated grid may disagree with).
+  /// `preferred_side` (+1 left of start->goal, -1 right, 0 none) makes moves into cells on the
+  /// other side 50 % dearer: hysteresis so that a symmetric obstacle is passed on the same side
+  /// from one cycle to the next (costs only grow, so the heuristic stays admissible).
   /// @pre start and goal finite; cells outside the grid give nullopt.
   std::optional<std::vector<Eigen::Vector2d>> search(const InflatedOccupancy& grid,
                                                      const Eigen::Vector2d& start,
-                                                     const Eigen::Vector2d& goal);
+                                                     const Eigen::Vector2d& goal,
+                                                     int preferred_side = 0);
+
+  /// Side of a path relative to the chord from its first to its last point: the sign of the cross
+  /// product at the point farthest from the chord (0 for a straight path).
+  static int sideOf(const std::vector<Eigen::Vector2d>& path);
 
   /// Nodes expanded by the last search.
   int lastExpansions() const { return expansions_; }

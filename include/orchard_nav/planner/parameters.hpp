@@ -41,6 +41,11 @@ struct Parameters {
   /// Extension (not in the paper, off by default): weight of the control-polygon curvature
   /// penalty sum g(kappa_i, curvature_max). 0 disables it. Default 0. >= 0.
   double lambda_curvature = 0.0;
+  /// Extension (not in the paper): weight of J_path, the pull of control points without an anchor
+  /// towards the initial trajectory on the task path; it makes the plan return to the path after
+  /// an obstacle within a few metres instead of over the whole horizon. 0 gives the paper's cost.
+  /// Default 0.5. >= 0.
+  double lambda_path = 0.5;
   /// kappa_max of the curvature extension [1/m]; use the track controller's 1/R_min. Default 10
   /// (controller paper: R_min = 0.10 m). > 0.
   double curvature_max = 10.0;
