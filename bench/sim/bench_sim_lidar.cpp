@@ -4,7 +4,8 @@
 //
 // Prints, for 64×1024 and 64×2048 scans from the alley centre of a 4-row, 60 m orchard with
 // one obstacle: median / mean / min wall time per scan, the median thread CPU time (the
-// figure to quote on a shared machine) and the share of beams with a return.
+// figure to quote on a shared machine) and the share of beams with a return; then 64×1024
+// again with foliage penetration (canopy_penetration_mean = 0.3 m).
 #include <time.h>
 
 #include <algorithm>
@@ -40,9 +41,10 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-void benchmarkScan(const World& world, int columns, int repetitions) {
+void benchmarkScan(const World& world, int columns, int repetitions, double foliage = 0.0) {
   LidarParameters p;
   p.columns = columns;
+  p.canopy_penetration_mean = foliage;
   const Lidar lidar(p);
   std::mt19937_64 rng(1);
   Eigen::Isometry3d sensor = Eigen::Isometry3d::Identity();
@@ -66,9 +68,10 @@ void benchmarkScan(const World& world, int columns, int repetitions) {
   }
   const double mean = std::accumulate(ms.begin(), ms.end(), 0.0) / ms.size();
   std::printf(
-      "scan %dx%-5d wall: median %6.2f ms, mean %6.2f ms, min %6.2f ms | thread CPU: median "
+      "scan %dx%-5d%s wall: median %6.2f ms, mean %6.2f ms, min %6.2f ms | thread CPU: median "
       "%6.2f ms | returns %4.1f %%\n",
-      p.beams, columns, median(ms), mean, *std::min_element(ms.begin(), ms.end()), median(cpu_ms),
+      p.beams, columns, foliage > 0.0 ? " foliage" : "", median(ms), mean,
+      *std::min_element(ms.begin(), ms.end()), median(cpu_ms),
       100.0 * static_cast<double>(returns) / static_cast<double>(beams));
 }
 
@@ -83,5 +86,6 @@ int main(int argc, char** argv) {
               world.trees().size(), world.boxes().size(), build_ms, repetitions);
   benchmarkScan(world, 1024, repetitions);
   benchmarkScan(world, 2048, repetitions);
+  benchmarkScan(world, 1024, repetitions, 0.3);
   return 0;
 }

@@ -1,5 +1,6 @@
 #include "orchard_nav/sim/lidar.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -12,6 +13,9 @@ namespace {
 
 constexpr const char* kOwner = "LidarParameters";
 constexpr double kPi = 3.141592653589793;
+// Foliage: surfaces a beam may cross before it is given up, and the step past each one [m].
+constexpr int kMaxSurfaceCrossings = 16;
+constexpr double kCrossingEpsilon = 1e-7;
 
 double reflectivity(ObjectKind kind) {
   switch (kind) {
@@ -55,6 +59,8 @@ void LidarParameters::validate() const {
           "min_range", min_range, "a range in [0, max_range)");
   detail::requireRange(kOwner, "range_noise_stddev", range_noise_stddev, 0.0, 1.0,
                        "a value in [0, 1] m");
+  detail::requireRange(kOwner, "canopy_penetration_mean", canopy_penetration_mean, 0.0, 10.0,
+                       "a value in [0, 10] m");
   detail::requireFinite(kOwner, "mount_x", mount_x);
   detail::requireFinite(kOwner, "mount_y", mount_y);
   detail::requireFinite(kOwner, "mount_z", mount_z);
@@ -98,6 +104,42 @@ std::vector<PointFieldData> Lidar::pointFields() {
           {"z", L::kZ, PointFieldData::kFloat32, 1},
           {"intensity", L::kIntensity, PointFieldData::kFloat32, 1},
           {"ring", L::kRing, PointFieldData::kUint16, 1}};
+}
+
+std::optional<WorldHit> Lidar::castBeam(const World& world, const Ray& ray,
+                                        std::mt19937_64& rng) const {
+  const double mean = parameters_.canopy_penetration_mean;
+  if (mean <= 0.0) {
+    return world.castRay(ray, 0.0, parameters_.max_range);
+  }
+  // Walk surface to surface. Entering a canopy schedules a foliage return at entry + δ, kept
+  // while the beam is inside that canopy; the earliest scheduled return wins if it comes before
+  // the next surface.
+  std::exponential_distribution<double> depth(1.0 / mean);
+  std::vector<WorldHit> pending;  // one per canopy the beam is inside
+  double t = 0.0;
+  for (int crossing = 0; crossing < kMaxSurfaceCrossings; ++crossing) {
+    const std::optional<WorldHit> hit = world.castRay(ray, t, parameters_.max_range);
+    const auto first =
+        std::min_element(pending.begin(), pending.end(),
+                         [](const WorldHit& a, const WorldHit& b) { return a.t < b.t; });
+    if (first != pending.end() && (!hit || first->t < hit->t)) {
+      return first->t <= parameters_.max_range ? std::optional<WorldHit>(*first) : std::nullopt;
+    }
+    if (!hit || hit->object.kind != ObjectKind::kCanopy) {
+      return hit;
+    }
+    if (hit->normal.dot(ray.direction) < 0.0) {
+      pending.push_back(WorldHit{hit->t + depth(rng), hit->normal, hit->object});
+    } else {
+      // Leaving a canopy: its scheduled return did not happen.
+      pending.erase(std::remove_if(pending.begin(), pending.end(),
+                                   [&](const WorldHit& w) { return w.object == hit->object; }),
+                    pending.end());
+    }
+    t = hit->t + kCrossingEpsilon;
+  }
+  return std::nullopt;
 }
 
 LidarScan Lidar::scan(const World& world, const Eigen::Isometry3d& world_T_sensor,
@@ -146,7 +188,7 @@ LidarScan Lidar::scan(const World& world, const Eigen::Isometry3d& world_T_senso
       writeUint16(point + LidarPointLayout::kRing, static_cast<std::uint16_t>(i));
       const Eigen::Vector3d& dir_sensor = directions_[k];
       ray.direction = rotation * dir_sensor;
-      const std::optional<WorldHit> hit = world.castRay(ray, 0.0, p.max_range);
+      const std::optional<WorldHit> hit = castBeam(world, ray, rng);
       if (!hit || hit->t < p.min_range) {
         writeFloat(point + LidarPointLayout::kX, nan);
         writeFloat(point + LidarPointLayout::kY, nan);

@@ -9,168 +9,228 @@ namespace {
 
 using detail::YamlSection;
 
-void readRows(YamlSection s, RowsDescription* r) {
-  s.read("count", &r->count);
-  s.read("spacing", &r->spacing);
-  s.read("plant_spacing", &r->plant_spacing);
-  s.read("length", &r->length);
-  s.read("start_x", &r->start_x);
-  s.read("first_row_y", &r->first_row_y);
-  s.read("missing_probability", &r->missing_probability);
-  s.finish();
+// One field list per struct (visit) drives both directions: Reader fills a struct from a
+// strict YamlSection, Writer builds a YAML node from a struct, so the two cannot drift apart.
+
+template <class Io>
+void visit(Io& io, RowsDescription& v) {
+  io.field("count", v.count);
+  io.field("spacing", v.spacing);
+  io.field("plant_spacing", v.plant_spacing);
+  io.field("length", v.length);
+  io.field("start_x", v.start_x);
+  io.field("first_row_y", v.first_row_y);
+  io.field("missing_probability", v.missing_probability);
 }
 
-void readTrees(YamlSection s, TreeDescription* t) {
-  s.read("trunk_radius", &t->trunk_radius);
-  s.read("trunk_radius_jitter", &t->trunk_radius_jitter);
-  s.read("trunk_height", &t->trunk_height);
-  s.read("trunk_height_jitter", &t->trunk_height_jitter);
-  s.read("position_jitter", &t->position_jitter);
-  s.read("canopy", &t->canopy);
-  s.read("canopy_radius", &t->canopy_radius);
-  s.read("canopy_radius_jitter", &t->canopy_radius_jitter);
-  s.read("canopy_half_height", &t->canopy_half_height);
-  s.read("canopy_half_height_jitter", &t->canopy_half_height_jitter);
-  s.finish();
+template <class Io>
+void visit(Io& io, TreeDescription& v) {
+  io.field("trunk_radius", v.trunk_radius);
+  io.field("trunk_radius_jitter", v.trunk_radius_jitter);
+  io.field("trunk_height", v.trunk_height);
+  io.field("trunk_height_jitter", v.trunk_height_jitter);
+  io.field("position_jitter", v.position_jitter);
+  io.field("canopy", v.canopy);
+  io.field("canopy_radius", v.canopy_radius);
+  io.field("canopy_radius_jitter", v.canopy_radius_jitter);
+  io.field("canopy_half_height", v.canopy_half_height);
+  io.field("canopy_half_height_jitter", v.canopy_half_height_jitter);
 }
 
-void readGround(YamlSection s, GroundDescription* g) {
-  s.read("base_height", &g->base_height);
-  s.read("slope_x", &g->slope_x);
-  s.read("slope_y", &g->slope_y);
-  s.read("amplitude", &g->amplitude);
-  s.read("waves", &g->waves);
-  s.read("wavelength_min", &g->wavelength_min);
-  s.read("wavelength_max", &g->wavelength_max);
-  s.finish();
+template <class Io>
+void visit(Io& io, GroundDescription& v) {
+  io.field("base_height", v.base_height);
+  io.field("slope_x", v.slope_x);
+  io.field("slope_y", v.slope_y);
+  io.field("amplitude", v.amplitude);
+  io.field("waves", v.waves);
+  io.field("wavelength_min", v.wavelength_min);
+  io.field("wavelength_max", v.wavelength_max);
 }
 
-BoxObstacleDescription readBox(YamlSection s) {
-  BoxObstacleDescription b;
-  s.read("name", &b.name);
-  s.read("x", &b.x);
-  s.read("y", &b.y);
-  s.read("yaw", &b.yaw);
-  s.read("length", &b.length);
-  s.read("width", &b.width);
-  s.read("height", &b.height);
-  s.finish();
-  return b;
+template <class Io>
+void visit(Io& io, BoxObstacleDescription& v) {
+  io.field("name", v.name);
+  io.field("x", v.x);
+  io.field("y", v.y);
+  io.field("yaw", v.yaw);
+  io.field("length", v.length);
+  io.field("width", v.width);
+  io.field("height", v.height);
 }
 
-CylinderObstacleDescription readCylinder(YamlSection s) {
-  CylinderObstacleDescription c;
-  s.read("name", &c.name);
-  s.read("x", &c.x);
-  s.read("y", &c.y);
-  s.read("radius", &c.radius);
-  s.read("height", &c.height);
-  s.finish();
-  return c;
+template <class Io>
+void visit(Io& io, CylinderObstacleDescription& v) {
+  io.field("name", v.name);
+  io.field("x", v.x);
+  io.field("y", v.y);
+  io.field("radius", v.radius);
+  io.field("height", v.height);
 }
 
-void readVehicle(YamlSection s, TrackedVehicleParameters* v) {
-  s.read("linear_time_constant", &v->linear_time_constant);
-  s.read("angular_time_constant", &v->angular_time_constant);
-  s.read("max_linear_acceleration", &v->max_linear_acceleration);
-  s.read("max_angular_acceleration", &v->max_angular_acceleration);
-  s.read("max_linear_speed", &v->max_linear_speed);
-  s.read("max_reverse_speed", &v->max_reverse_speed);
-  s.read("max_angular_speed", &v->max_angular_speed);
-  s.read("longitudinal_slip", &v->longitudinal_slip);
-  s.read("yaw_slip", &v->yaw_slip);
-  s.read("slip_noise_stddev", &v->slip_noise_stddev);
-  s.read("slip_noise_correlation_time", &v->slip_noise_correlation_time);
-  s.read("lateral_slip_gain", &v->lateral_slip_gain);
-  s.read("length", &v->length);
-  s.read("width", &v->width);
-  s.read("footprint_offset_x", &v->footprint_offset_x);
-  s.finish();
+template <class Io>
+void visit(Io& io, TrackedVehicleParameters& v) {
+  io.field("linear_time_constant", v.linear_time_constant);
+  io.field("angular_time_constant", v.angular_time_constant);
+  io.field("max_linear_acceleration", v.max_linear_acceleration);
+  io.field("max_angular_acceleration", v.max_angular_acceleration);
+  io.field("max_linear_speed", v.max_linear_speed);
+  io.field("max_reverse_speed", v.max_reverse_speed);
+  io.field("max_angular_speed", v.max_angular_speed);
+  io.field("longitudinal_slip", v.longitudinal_slip);
+  io.field("yaw_slip", v.yaw_slip);
+  io.field("slip_noise_stddev", v.slip_noise_stddev);
+  io.field("slip_noise_correlation_time", v.slip_noise_correlation_time);
+  io.field("lateral_slip_gain", v.lateral_slip_gain);
+  io.field("length", v.length);
+  io.field("width", v.width);
+  io.field("footprint_offset_x", v.footprint_offset_x);
 }
 
-void readLidar(YamlSection s, LidarParameters* l) {
-  s.read("beams", &l->beams);
-  s.read("columns", &l->columns);
-  s.read("vertical_fov", &l->vertical_fov);
-  s.read("rate", &l->rate);
-  s.read("min_range", &l->min_range);
-  s.read("max_range", &l->max_range);
-  s.read("range_noise_stddev", &l->range_noise_stddev);
-  s.read("mount_x", &l->mount_x);
-  s.read("mount_y", &l->mount_y);
-  s.read("mount_z", &l->mount_z);
-  s.read("mount_roll", &l->mount_roll);
-  s.read("mount_pitch", &l->mount_pitch);
-  s.read("mount_yaw", &l->mount_yaw);
-  s.read("frame_id", &l->frame_id);
-  s.finish();
+template <class Io>
+void visit(Io& io, LidarParameters& v) {
+  io.field("beams", v.beams);
+  io.field("columns", v.columns);
+  io.field("vertical_fov", v.vertical_fov);
+  io.field("rate", v.rate);
+  io.field("min_range", v.min_range);
+  io.field("max_range", v.max_range);
+  io.field("range_noise_stddev", v.range_noise_stddev);
+  io.field("canopy_penetration_mean", v.canopy_penetration_mean);
+  io.field("mount_x", v.mount_x);
+  io.field("mount_y", v.mount_y);
+  io.field("mount_z", v.mount_z);
+  io.field("mount_roll", v.mount_roll);
+  io.field("mount_pitch", v.mount_pitch);
+  io.field("mount_yaw", v.mount_yaw);
+  io.field("frame_id", v.frame_id);
 }
 
-void readLocalisation(YamlSection s, LocalisationParameters* l) {
-  s.read("position_stddev", &l->position_stddev);
-  s.read("position_bias_stddev", &l->position_bias_stddev);
-  s.read("position_bias_correlation_time", &l->position_bias_correlation_time);
-  s.read("yaw_stddev", &l->yaw_stddev);
-  s.read("linear_velocity_stddev", &l->linear_velocity_stddev);
-  s.read("angular_velocity_stddev", &l->angular_velocity_stddev);
-  s.finish();
+template <class Io>
+void visit(Io& io, LocalisationParameters& v) {
+  io.field("position_stddev", v.position_stddev);
+  io.field("position_bias_stddev", v.position_bias_stddev);
+  io.field("position_bias_correlation_time", v.position_bias_correlation_time);
+  io.field("yaw_stddev", v.yaw_stddev);
+  io.field("linear_velocity_stddev", v.linear_velocity_stddev);
+  io.field("angular_velocity_stddev", v.angular_velocity_stddev);
+}
+
+template <class Io>
+void visit(Io& io, WorldDescription& v) {
+  io.section("rows", v.rows);
+  io.section("trees", v.trees);
+  io.section("ground", v.ground);
+  io.list("boxes", v.boxes);
+  io.list("cylinders", v.cylinders);
+}
+
+template <class Io>
+void visit(Io& io, SimulatorParameters& v) {
+  io.field("physics_dt", v.physics_dt);
+  io.field("localisation_rate", v.localisation_rate);
+  io.field("lidar_enabled", v.lidar_enabled);
+  io.field("follow_terrain", v.follow_terrain);
+  io.field("initial_x", v.initial_x);
+  io.field("initial_y", v.initial_y);
+  io.field("initial_yaw", v.initial_yaw);
+  io.section("vehicle", v.vehicle);
+  io.section("lidar", v.lidar);
+  io.section("localisation", v.localisation);
+}
+
+struct Reader {
+  YamlSection s;
+
+  template <class T>
+  void field(const char* key, T& value) {
+    s.read(key, &value);
+  }
+  template <class S>
+  void section(const char* key, S& value) {
+    Reader sub{s.section(key)};
+    visit(sub, value);
+    sub.s.finish();
+  }
+  // A list given in the file replaces the default list rather than appending to it.
+  template <class E>
+  void list(const char* key, std::vector<E>& values) {
+    std::optional<std::vector<YamlSection>> items = s.list(key);
+    if (!items) {
+      return;
+    }
+    values.clear();
+    for (YamlSection& item : *items) {
+      Reader element{std::move(item)};
+      E value;
+      visit(element, value);
+      element.s.finish();
+      values.push_back(std::move(value));
+    }
+  }
+};
+
+struct Writer {
+  YAML::Node node{YAML::NodeType::Map};
+
+  template <class T>
+  void field(const char* key, const T& value) {
+    node[key] = value;
+  }
+  template <class S>
+  void section(const char* key, S& value) {
+    Writer sub;
+    visit(sub, value);
+    node[key] = sub.node;
+  }
+  template <class E>
+  void list(const char* key, std::vector<E>& values) {
+    YAML::Node sequence(YAML::NodeType::Sequence);
+    for (E& value : values) {
+      Writer element;
+      visit(element, value);
+      sequence.push_back(element.node);
+    }
+    node[key] = sequence;
+  }
+};
+
+template <class P>
+P fromYaml(const YAML::Node& node, const std::string& context, const P& defaults) {
+  P value = defaults;
+  Reader reader{YamlSection(node, context)};
+  visit(reader, value);
+  reader.s.finish();
+  try {
+    value.validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(context + ": " + e.what());
+  }
+  return value;
+}
+
+template <class P>
+YAML::Node toYamlNode(P value) {
+  Writer writer;
+  visit(writer, value);
+  return writer.node;
 }
 
 }  // namespace
 
 WorldDescription worldDescriptionFromYaml(const YAML::Node& node, const std::string& context,
                                           const WorldDescription& defaults) {
-  WorldDescription w = defaults;
-  YamlSection s(node, context);
-  readRows(s.section("rows"), &w.rows);
-  readTrees(s.section("trees"), &w.trees);
-  readGround(s.section("ground"), &w.ground);
-  std::optional<std::vector<YamlSection>> boxes = s.list("boxes");
-  std::optional<std::vector<YamlSection>> cylinders = s.list("cylinders");
-  s.finish();
-  // A list given in the file replaces the default list rather than appending to it.
-  if (boxes) {
-    w.boxes.clear();
-    for (YamlSection& b : *boxes) {
-      w.boxes.push_back(readBox(std::move(b)));
-    }
-  }
-  if (cylinders) {
-    w.cylinders.clear();
-    for (YamlSection& c : *cylinders) {
-      w.cylinders.push_back(readCylinder(std::move(c)));
-    }
-  }
-  try {
-    w.validate();
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(context + ": " + e.what());
-  }
-  return w;
+  return fromYaml(node, context, defaults);
 }
 
 SimulatorParameters simulatorParametersFromYaml(const YAML::Node& node, const std::string& context,
                                                 const SimulatorParameters& defaults) {
-  SimulatorParameters p = defaults;
-  YamlSection s(node, context);
-  s.read("physics_dt", &p.physics_dt);
-  s.read("localisation_rate", &p.localisation_rate);
-  s.read("lidar_enabled", &p.lidar_enabled);
-  s.read("follow_terrain", &p.follow_terrain);
-  s.read("initial_x", &p.initial_x);
-  s.read("initial_y", &p.initial_y);
-  s.read("initial_yaw", &p.initial_yaw);
-  readVehicle(s.section("vehicle"), &p.vehicle);
-  readLidar(s.section("lidar"), &p.lidar);
-  readLocalisation(s.section("localisation"), &p.localisation);
-  s.finish();
-  try {
-    p.validate();
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(context + ": " + e.what());
-  }
-  return p;
+  return fromYaml(node, context, defaults);
 }
+
+YAML::Node toYaml(const WorldDescription& description) { return toYamlNode(description); }
+
+YAML::Node toYaml(const SimulatorParameters& parameters) { return toYamlNode(parameters); }
 
 YAML::Node loadYamlFile(const std::string& path) {
   try {

@@ -5,3 +5,5 @@ foreach(topic shapes lidar vehicle collision world simulator yaml)
                                                   GTest::gtest_main)
   gtest_discover_tests(test_sim_${topic} TEST_PREFIX "sim." DISCOVERY_TIMEOUT 120)
 endforeach()
+target_compile_definitions(test_sim_yaml
+  PRIVATE ORCHARD_NAV_SIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -200,6 +200,55 @@ TEST(Lidar, RangeNoiseHasTheConfiguredSpread) {
   EXPECT_NEAR(stddev, 0.02, 0.02 * 0.03);
 }
 
+TEST(Lidar, FoliagePenetrationFollowsItsExponentialDepth) {
+  // A spherical canopy r = 1 centred 5 m ahead (entry at 4 m, exit at 6 m) and a wall behind
+  // it at 9.5 m. A beam returns from 4 + δ, δ ~ Exp(mean), if δ < 2 m; else it reaches the wall.
+  Tree tree;
+  tree.trunk = VerticalCylinder{5.0, 0.0, 0.05, -10.0, -9.0};  // out of the way, below
+  tree.canopy = Ellipsoid{Eigen::Vector3d(5.0, 0.0, 0.0), Eigen::Vector3d(1.0, 1.0, 1.0)};
+  const World world(testing::farGround(), {tree},
+                    {NamedBox{"wall", OrientedBox{10.0, 0.0, 0.0, 0.5, 20.0, -20.0, 20.0}}}, {});
+  const Ray ray{Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX()};
+  constexpr int kBeams = 5000;
+  std::mt19937_64 rng(3);
+
+  // Opaque (mean 0): the canopy surface itself.
+  LidarParameters p = noiseless(3, 64);
+  EXPECT_NEAR(Lidar(p).castBeam(world, ray, rng)->t, 4.0, 1e-9);
+
+  // Mean 0.3 m: the depth mean truncated at L = 2 m is μ − L·e^(−L/μ)/(1 − e^(−L/μ)) = 0.2975;
+  // the standard error over 5000 beams is 0.3/√5000 = 0.0042, so ±0.015 is > 3.5σ.
+  p.canopy_penetration_mean = 0.3;
+  const Lidar leafy(p);
+  double depth_sum = 0.0;
+  int foliage = 0;
+  for (int k = 0; k < kBeams; ++k) {
+    const auto hit = leafy.castBeam(world, ray, rng);
+    ASSERT_TRUE(hit);
+    if (hit->object.kind == ObjectKind::kCanopy) {
+      EXPECT_GE(hit->t, 4.0);
+      EXPECT_LT(hit->t, 6.0);
+      depth_sum += hit->t - 4.0;
+      ++foliage;
+    }
+  }
+  EXPECT_NEAR(depth_sum / foliage, 0.2975, 0.015);
+
+  // Mean 3 m: P(δ > 2) = e^(−2/3) = 0.513 of the beams reach the wall (σ = 0.007).
+  p.canopy_penetration_mean = 3.0;
+  const Lidar sparse(p);
+  int through = 0;
+  for (int k = 0; k < kBeams; ++k) {
+    const auto hit = sparse.castBeam(world, ray, rng);
+    ASSERT_TRUE(hit);
+    if (hit->object.kind == ObjectKind::kBox) {
+      EXPECT_NEAR(hit->t, 9.5, 1e-9);
+      ++through;
+    }
+  }
+  EXPECT_NEAR(static_cast<double>(through) / kBeams, std::exp(-2.0 / 3.0), 0.03);
+}
+
 TEST(Lidar, InvalidParametersNameTheField) {
   LidarParameters p;
   p.columns = 8;

@@ -2,7 +2,9 @@
 // types and invalid values are errors naming the key.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
+#include <vector>
 
 #include "orchard_nav/sim/sim_yaml.hpp"
 
@@ -116,6 +118,67 @@ TEST(SimYaml, InvalidValuesAreErrorsNamingTheField) {
   e = errorOf(
       [] { simulatorParametersFromYaml(YAML::Load("vehicle: {length: 1}\nvehicle.length: 2")); });
   EXPECT_TRUE(contains(e, "sim.vehicle.length: given more than once")) << e;
+}
+
+std::string emitted(const YAML::Node& node) {
+  YAML::Emitter out;
+  out << node;
+  return out.c_str();
+}
+
+// Every key path of a node ("lidar.beams", "boxes", …), to compare layouts.
+void keyPaths(const YAML::Node& node, const std::string& prefix, std::vector<std::string>* out) {
+  for (const auto& kv : node) {
+    const std::string path = prefix + kv.first.Scalar();
+    out->push_back(path);
+    if (kv.second.IsMap()) {
+      keyPaths(kv.second, path + ".", out);
+    }
+  }
+}
+
+std::vector<std::string> sortedKeyPaths(const YAML::Node& node) {
+  std::vector<std::string> paths;
+  keyPaths(node, "", &paths);
+  std::sort(paths.begin(), paths.end());
+  return paths;
+}
+
+TEST(SimYaml, DefaultFilesListEveryKeyWithItsDefault) {
+  const std::string dir = ORCHARD_NAV_SIM_TEST_DATA;
+  const YAML::Node sim_file = loadYamlFile(dir + "/sim_parameters_defaults.yaml");
+  const YAML::Node world_file = loadYamlFile(dir + "/world_defaults.yaml");
+  // Same values as the struct defaults…
+  EXPECT_EQ(emitted(toYaml(simulatorParametersFromYaml(sim_file))),
+            emitted(toYaml(SimulatorParameters{})));
+  EXPECT_EQ(emitted(toYaml(worldDescriptionFromYaml(world_file))),
+            emitted(toYaml(WorldDescription{})));
+  // …and every key the loader knows is in the files.
+  EXPECT_EQ(sortedKeyPaths(sim_file), sortedKeyPaths(toYaml(SimulatorParameters{})));
+  EXPECT_EQ(sortedKeyPaths(world_file), sortedKeyPaths(toYaml(WorldDescription{})));
+}
+
+TEST(SimYaml, WrittenParametersReadBackUnchanged) {
+  SimulatorParameters p;
+  p.physics_dt = 0.1 / 3.0;  // not a short decimal: needs full precision
+  p.lidar.columns = 2048;
+  p.lidar.frame_id = "os_lidar";
+  p.follow_terrain = false;
+  p.vehicle.yaw_slip = 0.123456789012345;
+  const SimulatorParameters back = simulatorParametersFromYaml(toYaml(p));
+  EXPECT_EQ(back.physics_dt, p.physics_dt);
+  EXPECT_EQ(back.vehicle.yaw_slip, p.vehicle.yaw_slip);
+  EXPECT_EQ(back.lidar.columns, 2048);
+  EXPECT_EQ(back.lidar.frame_id, "os_lidar");
+  EXPECT_FALSE(back.follow_terrain);
+
+  WorldDescription w;
+  w.cylinders.push_back({"post", 3.0, -1.0, 0.2, 1.5});
+  const WorldDescription wb = worldDescriptionFromYaml(toYaml(w));
+  ASSERT_EQ(wb.cylinders.size(), 1u);
+  EXPECT_EQ(wb.cylinders[0].name, "post");
+  EXPECT_EQ(wb.cylinders[0].radius, 0.2);
+  EXPECT_EQ(emitted(toYaml(wb)), emitted(toYaml(w)));
 }
 
 TEST(SimYaml, UnreadableFileNamesTheFile) {

@@ -28,6 +28,12 @@ struct LidarParameters {
   double min_range = 0.3;                    ///< closer returns are dropped [m], [0, max_range)
   double max_range = 100.0;                  ///< farther surfaces give no return [m], (0, 1000]
   double range_noise_stddev = 0.02;  ///< Gaussian range noise σ [m], [0, 1]; OS1 ≈ 0.01–0.03
+  /// Mean depth a beam travels into foliage before it returns [m], [0, 10]. 0: canopies are
+  /// opaque surfaces. > 0: on entering a canopy the beam draws a depth δ ~ Exp(mean) and
+  /// returns from entry + δ unless it leaves the canopy or meets a solid surface first, in
+  /// which case it carries on (leafy canopies give scattered returns and let beams through to
+  /// the trunks and rows behind). 0.2–0.5 m suits a leafy apple canopy.
+  double canopy_penetration_mean = 0.0;
   // Mounting pose of the sensor frame in base_link (x forward, z up), applied as
   // T = Translation(x, y, z) · Rz(yaw) · Ry(pitch) · Rx(roll).
   double mount_x = 0.3;                ///< [m]
@@ -94,11 +100,16 @@ class Lidar {
 
   /// Casts every beam from world_T_sensor into the world. A surface at true range r in
   /// [min_range, max_range] returns r + n, n ~ N(0, σ²) drawn from rng in row-major beam order
-  /// (no draw when σ = 0); others give no return. The measured point is (r + n)·direction.
+  /// (no draw when σ = 0; foliage depths are drawn before the beam's noise); others give no
+  /// return. The measured point is (r + n)·direction.
   /// Intensity is synthetic: 255·ρ·|cos(incidence)| with ρ = 0.15 ground, 0.3 trunk,
   /// 0.2 canopy, 0.6 obstacles. The cloud is stamped with stamp_seconds (≥ 0).
   LidarScan scan(const World& world, const Eigen::Isometry3d& world_T_sensor, double stamp_seconds,
                  std::mt19937_64& rng) const;
+
+  /// The true (noise-free) first return of one beam: the first surface hit within max_range,
+  /// with foliage penetration when canopy_penetration_mean > 0 (draws from rng).
+  std::optional<WorldHit> castBeam(const World& world, const Ray& ray, std::mt19937_64& rng) const;
 
   const LidarParameters& parameters() const { return parameters_; }
 

@@ -41,6 +41,11 @@ SimulatorParameters simulatorParametersFromYaml(const YAML::Node& node,
                                                 const std::string& context = "sim",
                                                 const SimulatorParameters& defaults = {});
 
+/// The same layout written out (every field, nested maps), e.g. to record the configuration
+/// of a trial; worldDescriptionFromYaml(toYaml(w)) == w, doubles round-trip exactly.
+YAML::Node toYaml(const WorldDescription& description);
+YAML::Node toYaml(const SimulatorParameters& parameters);
+
 /// Parses a YAML file; throws std::invalid_argument naming the file (and the line of a
 /// syntax error) when it cannot be read or parsed.
 YAML::Node loadYamlFile(const std::string& path);
