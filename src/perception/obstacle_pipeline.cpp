@@ -96,8 +96,8 @@ ProcessResult ObstaclePipeline::process(const PointCloudData& cloud, const PoseB
   counts.finite = impl_->decoded.points.size();
 
   std::vector<Point3f>& points = impl_->base_link;
-  detail::transformAndCrop(impl_->decoded.points, impl_->mounting, parameters_.crop,
-                           parameters_.self_filter, points);
+  detail::transformAndCrop(impl_->decoded.points, impl_->mounting, parameters_.min_range,
+                           parameters_.crop, parameters_.self_filter, points);
   counts.cropped = points.size();
   durations.crop_us = timer.lap();
   if (impl_->decimator) {

@@ -56,6 +56,7 @@ void Parameters::validate() const {
   requireRange(mounting.pitch, -kPi / 2.0, kPi / 2.0, "mounting.pitch", "rad");
   requireRange(mounting.yaw, -kPi, kPi, "mounting.yaw", "rad");
   requireBox(crop, "crop");
+  requireRange(min_range, 0.0, 10.0, "min_range", "m");
   if (!allZero(self_filter)) {
     requireBox(self_filter, "self_filter");
   }

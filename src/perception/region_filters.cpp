@@ -31,13 +31,18 @@ Eigen::Isometry3d mountingTransform(const MountingPose& mounting) {
 }
 
 void transformAndCrop(const std::vector<Point3f>& in, const Eigen::Isometry3d& transform,
-                      const AxisBox& crop, const AxisBox& self_filter, std::vector<Point3f>& out) {
+                      double min_range, const AxisBox& crop, const AxisBox& self_filter,
+                      std::vector<Point3f>& out) {
   out.clear();
   out.reserve(in.size());
   const Eigen::Matrix3f r = transform.linear().cast<float>();
   const Eigen::Vector3f t = transform.translation().cast<float>();
   const bool use_self_filter = !isDisabled(self_filter);
+  const auto min_range_squared = static_cast<float>(min_range * min_range);
   for (const Point3f& p : in) {
+    if (p.x * p.x + p.y * p.y + p.z * p.z < min_range_squared) {
+      continue;
+    }
     const Eigen::Vector3f q = r * Eigen::Vector3f(p.x, p.y, p.z) + t;
     if (!inside(crop, q.x(), q.y(), q.z())) {
       continue;

@@ -14,10 +14,11 @@ namespace orchard_nav::perception::detail {
 /// T_base_sensor from the mounting parameters.
 Eigen::Isometry3d mountingTransform(const MountingPose& mounting);
 
-/// out = { T p : p in in, T p inside crop, T p outside self_filter } (order kept).
-/// A self_filter with all bounds 0 is disabled.
+/// out = { T p : p in in, |p| >= min_range, T p inside crop, T p outside self_filter }
+/// (order kept). A self_filter with all bounds 0 is disabled.
 void transformAndCrop(const std::vector<Point3f>& in, const Eigen::Isometry3d& transform,
-                      const AxisBox& crop, const AxisBox& self_filter, std::vector<Point3f>& out);
+                      double min_range, const AxisBox& crop, const AxisBox& self_filter,
+                      std::vector<Point3f>& out);
 
 /// out = in transformed by `transform` (order kept).
 void transformPoints(const std::vector<Point3f>& in, const Eigen::Isometry3d& transform,

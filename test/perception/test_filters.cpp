@@ -26,7 +26,7 @@ TEST(RegionFilters, MountingTransformThenCropAndSelfFilter) {
       {0.0F, 0.0F, -2.5F},  // -> base (0, 0, -1.5): outside the crop (z < -1)
       {0.2F, 0.1F, 0.0F}};  // -> base (-0.1, 0.2, 1): inside the self filter
   std::vector<Point3f> base;
-  transformAndCrop(sensor, mount, crop, self, base);
+  transformAndCrop(sensor, mount, 0.0, crop, self, base);
   ASSERT_EQ(base.size(), 2U);
   EXPECT_NEAR(base[0].x, 0.0F, 1e-6F);
   EXPECT_NEAR(base[0].y, 2.0F, 1e-6F);
@@ -36,8 +36,15 @@ TEST(RegionFilters, MountingTransformThenCropAndSelfFilter) {
   EXPECT_NEAR(base[1].z, 1.5F, 1e-6F);
 
   // A disabled (all-zero) self filter keeps the last point.
-  transformAndCrop(sensor, mount, crop, AxisBox{}, base);
+  transformAndCrop(sensor, mount, 0.0, crop, AxisBox{}, base);
   EXPECT_EQ(base.size(), 3U);
+
+  // min_range 0.3: the last point (|p| = 0.224) goes even without a self filter, and so does
+  // a driver's "no return" point at the sensor origin.
+  std::vector<Point3f> with_origin = sensor;
+  with_origin.push_back(Point3f{0.0F, 0.0F, 0.0F});
+  transformAndCrop(with_origin, mount, 0.3, crop, AxisBox{}, base);
+  EXPECT_EQ(base.size(), 2U);
 }
 
 TEST(RegionFilters, MountingPitchTiltsTheForwardAxisDown) {

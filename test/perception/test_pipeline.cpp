@@ -125,8 +125,10 @@ TEST(ObstaclePipeline, OrchardScanKeepsTrunksAndBoxAndRemovesGround) {
   EXPECT_GE(box_points, 30U);
   EXPECT_NEAR(box_top, f.box.max.z(), 0.12);
 
-  // Every trunk within 9 m of the sensor, and inside the crop box, is seen by several
-  // beams; at that range the nearer trunks of the row occlude only part of it.
+  // Every trunk within 9 m of the sensor is seen by many beams: at 9 m the beams are
+  // 0.11 m apart vertically and 0.03 m horizontally, so a 2.5 m trunk less its lowest
+  // 0.15 m spans about 20 voxel rows of 0.1 m, 2 or more voxels wide on the visible side;
+  // the nearer trunks of the row occlude only part of it.
   const Eigen::Vector3d sensor = f.odomFromSensor().translation();
   int near_trunks = 0;
   for (std::size_t i = 0; i < f.scene.trunks.size(); ++i) {
@@ -134,7 +136,7 @@ TEST(ObstaclePipeline, OrchardScanKeepsTrunksAndBoxAndRemovesGround) {
     const double range = std::hypot(t.x - sensor.x(), t.y - sensor.y());
     if (range < 9.0) {
       ++near_trunks;
-      EXPECT_GE(trunk_points[i], 5U) << "trunk at (" << t.x << ", " << t.y << ")";
+      EXPECT_GE(trunk_points[i], 30U) << "trunk at (" << t.x << ", " << t.y << ")";
     }
   }
   EXPECT_GE(near_trunks, 8);
@@ -287,6 +289,9 @@ TEST(Parameters, EachBadFieldIsNamed) {
   p = Parameters{};
   p.decode.max_points = 0;
   expectInvalid(p, "max_input_points");
+  p = Parameters{};
+  p.min_range = -0.1;
+  expectInvalid(p, "min_range");
   p = Parameters{};
   p.self_filter.max_z = -5.0;
   expectInvalid(p, "self_filter.min_z");

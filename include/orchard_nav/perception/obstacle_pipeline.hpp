@@ -3,7 +3,7 @@
 // Stages, in this order (cheapest and most reducing first; PCL only on what remains):
 //   1. pose lookup at the cloud stamp (fails fast: no decoding for a cloud that would be dropped)
 //   2. decode (validating; non-finite points skipped)               sensor frame
-//   3. mounting transform + crop box + self filter                  base_link
+//   3. min range + mounting transform + crop box + self filter      base_link
 //   4. pre-decimation: first point per predecimation_size cell      base_link
 //   5. ground removal (slope-limited lower envelope, ground_filter.hpp)
 //   6. voxel grid (pcl::VoxelGrid, centroid per voxel_size voxel)
@@ -29,7 +29,7 @@ namespace orchard_nav::perception {
 struct StageCounts {
   std::size_t input = 0;             ///< width * height (including NaN holes)
   std::size_t finite = 0;            ///< decoded finite points
-  std::size_t cropped = 0;           ///< inside the crop box, outside the self filter
+  std::size_t cropped = 0;           ///< past min_range, in the crop box, not in the self filter
   std::size_t predecimated = 0;      ///< after the first-point-per-cell pass
   std::size_t above_ground = 0;      ///< after ground removal
   std::size_t voxelized = 0;         ///< after the voxel grid
@@ -73,6 +73,8 @@ struct ProcessResult {
   bool ok() const { return error == ProcessError::kNone; }
 };
 
+/// The stages above with their buffers (reused between clouds, so a warm pipeline does not
+/// allocate apart from the output). Not thread-safe: one instance per callback thread.
 class ObstaclePipeline {
  public:
   /// @throws std::invalid_argument if parameters.validate() does.

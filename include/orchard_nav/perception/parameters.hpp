@@ -51,6 +51,10 @@ struct Parameters {
   /// x [-10, 20], y [-10, 10], z [-2, 3] m. The z range must include the ground seen on
   /// slopes (at 5 deg, ground 20 m ahead is 1.75 m off base_link's plane).
   AxisBox crop{-10.0, 20.0, -10.0, 10.0, -2.0, 3.0};
+  /// Returns closer than this to the sensor origin are dropped, m. Default 0.3. Range
+  /// [0, 10]. Drivers report a missing return either as NaN (skipped by the decoder) or as a
+  /// point at (or within centimetres of) the sensor origin: this catches the latter.
+  double min_range = 0.3;
   /// Returns from the robot itself (base_link box) are dropped. Default x [-0.6, 0.6],
   /// y [-0.5, 0.5], z [-0.2, 1.2] m. Set every bound to 0 to disable.
   AxisBox self_filter{-0.6, 0.6, -0.5, 0.5, -0.2, 1.2};
