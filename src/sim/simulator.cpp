@@ -27,6 +27,11 @@ void validateSection(const P& section, const std::string& prefix) {
   }
 }
 
+SimulatorParameters validated(const SimulatorParameters& parameters) {
+  parameters.validate();
+  return parameters;
+}
+
 }  // namespace
 
 void SimulatorParameters::validate() const {
@@ -44,7 +49,7 @@ void SimulatorParameters::validate() const {
 }
 
 Simulator::Simulator(World world, const SimulatorParameters& parameters, std::uint64_t seed)
-    : parameters_((parameters.validate(), parameters)),
+    : parameters_(validated(parameters)),
       world_(std::move(world)),
       vehicle_(parameters_.vehicle,
                Pose2D{parameters_.initial_x, parameters_.initial_y, parameters_.initial_yaw},

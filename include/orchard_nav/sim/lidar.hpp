@@ -12,6 +12,7 @@
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -65,8 +66,18 @@ struct LidarScan {
   int beams = 0;
   int columns = 0;
 
-  float range(int ring, int column) const { return ranges[index(ring, column)]; }
-  ObjectKind hitKind(int ring, int column) const { return hit_kinds[index(ring, column)]; }
+  /// Throw std::out_of_range outside 0 ≤ ring < beams, 0 ≤ column < columns.
+  float range(int ring, int column) const { return ranges.at(checkedIndex(ring, column)); }
+  ObjectKind hitKind(int ring, int column) const {
+    return hit_kinds.at(checkedIndex(ring, column));
+  }
+  std::size_t checkedIndex(int ring, int column) const {
+    if (ring < 0 || ring >= beams || column < 0 || column >= columns) {
+      throw std::out_of_range("LidarScan: beam (" + std::to_string(ring) + ", " +
+                              std::to_string(column) + ") outside the scan");
+    }
+    return index(ring, column);
+  }
   std::size_t index(int ring, int column) const {
     return static_cast<std::size_t>(ring) * static_cast<std::size_t>(columns) +
            static_cast<std::size_t>(column);

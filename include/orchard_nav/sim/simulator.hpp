@@ -7,6 +7,11 @@
 // reaches the due time. base_link sits on the ground under the vehicle centre; with
 // follow_terrain its z is the ground height and its z axis the ground normal (roll and pitch
 // from the height field), which tilts the LiDAR as on real uneven ground.
+//
+// Frames: the world frame is `odom` (GNSS-RTK gives a pose in a fixed frame), so truePose()
+// and measuredPose() are odom → base_link; scans are in the LiDAR frame (lidar.frame_id).
+// The vehicle body does not occlude the LiDAR (true for a body lower than the sensor's
+// −22.5° beams, about 0.75 m with the default mount). Not thread-safe: one caller at a time.
 #pragma once
 
 #include <Eigen/Geometry>
