@@ -7,7 +7,7 @@
 //   4. pre-decimation: first point per predecimation_size cell      base_link
 //   5. ground removal (slope-limited lower envelope, ground_filter.hpp)
 //   6. voxel grid (pcl::VoxelGrid, centroid per voxel_size voxel)
-//   7. isolated-return removal (pcl::RadiusOutlierRemoval)
+//   7. isolated-return removal (radius test over pcl::search::Octree)
 //   8. cap at max_output_points, transform by the pose at the stamp  odom
 #pragma once
 

@@ -48,8 +48,10 @@ struct Parameters {
   /// Sensor pose in base_link. Default: 1 m above base_link, level, facing forward.
   MountingPose mounting;
   /// Region of interest in base_link; points outside are dropped first. Default
-  /// x [-10, 20], y [-10, 10], z [-2, 3] m. The z range must include the ground seen on
-  /// slopes (at 5 deg, ground 20 m ahead is 1.75 m off base_link's plane).
+  /// x [-10, 20], y [-10, 10], z [-2, 3] m. The z range must include the ground where its
+  /// slope differs from the robot's (5 deg steeper, 20 m ahead: 1.75 m off base_link's plane),
+  /// since ground removal needs ground returns around every obstacle. The ground grid covers
+  /// this box's x/y extent.
   AxisBox crop{-10.0, 20.0, -10.0, 10.0, -2.0, 3.0};
   /// Returns closer than this to the sensor origin are dropped, m. Default 0.3. Range
   /// [0, 10]. Drivers report a missing return either as NaN (skipped by the decoder) or as a
@@ -70,7 +72,8 @@ struct Parameters {
   /// A voxel survives if at least this many other voxels lie within outlier_radius.
   /// Default 2. Range [0, 100]; 0 disables the stage.
   int outlier_min_neighbors = 2;
-  /// Decoder limits (max_points = largest width*height accepted). Default 4,194,304.
+  /// Decoder limits: decode.max_points (named max_input_points in messages and YAML) is the
+  /// largest width*height accepted. Default 4,194,304. Range [1, 2^31].
   DecodeLimits decode;
   /// Cap on output points; above it the output is uniformly subsampled. Default 100,000.
   /// Range [1, 10,000,000].

@@ -51,6 +51,8 @@ struct PoseLookup {
 /// short way round, so yaw 179 deg -> -179 deg passes through 180 deg, not through 0.
 /// Outside the buffered span the nearest end pose is returned (held, not extrapolated) when
 /// it is within tol of t; otherwise, and when the buffer is empty, the lookup fails.
+/// Not thread-safe: a node whose odometry and cloud callbacks run on different threads
+/// guards it with a mutex.
 class PoseBuffer {
  public:
   struct Parameters {
