@@ -24,11 +24,15 @@ packages=(
   cyclonedds-dev cyclonedds-tools
   # reports: plots
   gnuplot-nox
-  # the MCAP reader test runs the official @mcap/core reader (npm)
-  nodejs npm
+  # the MCAP reader test runs the official @mcap/core reader (npm, added below)
+  nodejs
   # process tools used by the scripts
   procps
 )
 
 apt-get update
 apt-get install -y --no-install-recommends "${packages[@]}"
+# Debian packages npm separately from nodejs; a nodejs build that bundles npm conflicts with it.
+if ! command -v npm >/dev/null 2>&1; then
+  apt-get install -y --no-install-recommends npm
+fi

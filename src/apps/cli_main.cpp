@@ -41,8 +41,9 @@ int runDemo(const runner::WaypointTrialConfig& config) {
     std::printf("  %s\n", line.c_str());
     std::fflush(stdout);
   });
-  std::printf("\ntrial ended: %s after %.1f s of simulated time, %zu samples\n",
-              result.end_reason.c_str(), result.duration, result.trajectory.size());
+  std::printf("\ntrial ended: %s after %.1f s of simulated time, %zu samples; recording %s\n",
+              result.end_reason.c_str(), result.duration, result.trajectory.size(),
+              config.mcap_path.c_str());
   if (result.trajectory.size() < 3) {
     std::printf("no trajectory recorded: did the simulator publish /sim/ground_truth?\n");
     return 1;
@@ -85,6 +86,7 @@ int main(int argc, char** argv) {
     config.domain_id = ros::resolveDomainId(-1);
     fs::create_directories(out);
     config.log_dir = fs::canonical(out).string();
+    config.mcap_path = config.log_dir + "/trial.mcap";
     config.stop_requested = &stop;
     return runDemo(config);
   } catch (const std::exception& e) {

@@ -8,6 +8,7 @@
 #include "orchard_nav/geometry/pose2d.hpp"
 #include "orchard_nav/ros/node.hpp"
 #include "orchard_nav/runner/child_process.hpp"
+#include "orchard_nav/runner/topic_recorder.hpp"
 
 namespace orchard_nav::runner {
 namespace {
@@ -71,6 +72,17 @@ WaypointTrialResult runWaypointTrial(const WaypointTrialConfig& config,
   auto collision = node.createSubscription<geometry_msgs::msg::PoseStamped>(
       "/sim/collision", ros::Qos::latched(),
       [&](const auto&) { result.collided = true; });
+
+  std::unique_ptr<TopicRecorder> recorder;
+  if (!config.mcap_path.empty()) {
+    recorder = std::make_unique<TopicRecorder>(node, config.mcap_path);
+    recorder->record<nav_msgs::msg::Odometry>("/odom", ros::Qos::sensorData());
+    recorder->record<nav_msgs::msg::Odometry>("/sim/ground_truth", ros::Qos::sensorData());
+    recorder->record<geometry_msgs::msg::Twist>("/cmd_vel", ros::Qos::sensorData());
+    recorder->record<tf2_msgs::msg::TFMessage>("/tf", ros::Qos::sensorData());
+    recorder->record<geometry_msgs::msg::PoseArray>("/waypoints", ros::Qos::latched());
+    recorder->record<std_msgs::msg::Float32MultiArray>("/waypoint_speeds", ros::Qos::latched());
+  }
 
   // Both latched: the controller gets them whenever it joins.
   geometry_msgs::msg::PoseArray poses;
@@ -140,6 +152,7 @@ WaypointTrialResult runWaypointTrial(const WaypointTrialConfig& config,
   if (result.end_reason.empty()) result.end_reason = "interrupted";
   controller.stop();
   sim.stop();
+  if (recorder) recorder->close();
   if (result.trajectory.size() >= 3) {
     result.metrics = evaluation::evaluateWaypointTrial(result.trajectory, result.waypoints);
   }

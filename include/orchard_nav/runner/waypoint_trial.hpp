@@ -18,6 +18,7 @@ struct WaypointTrialConfig {
   std::string bin_dir;                 ///< where orchard_nav_sim and _track_controller are
   std::string params_dir = "params";   ///< sim.yaml and track_controller.yaml
   std::string log_dir;                 ///< children's logs; empty: discard into /dev/null
+  std::string mcap_path;               ///< recording of every topic; empty: none
   int domain_id = 0;
   controller::Pattern pattern = controller::Pattern::kZigzag;
   double spacing = 1.0;                ///< waypoint spacing [m]
