@@ -3,6 +3,8 @@
 // percentiles of the whole process() call (decode included).
 //
 // Usage: bench_perception_pipeline [--frames N] [--warmup N]   (defaults 300, 20)
+#include <time.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -17,6 +19,14 @@ namespace {
 
 using namespace orchard_nav;
 using namespace orchard_nav::perception;
+
+// CPU time of this thread, ms: unlike wall time it leaves out the time the thread waits
+// while other processes run, so it stays meaningful on a loaded machine.
+double threadCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
+}
 
 double percentile(std::vector<double> values, double q) {
   std::sort(values.begin(), values.end());
@@ -88,14 +98,17 @@ int main(int argc, char** argv) {
   ObstaclePipeline pipeline(parameters);
 
   std::vector<double> total_ms;
+  std::vector<double> cpu_ms;
   std::vector<double> decode_ms;
   StageDurations sum;
   StageCounts last;
   for (int i = 0; i < warmup + frames_to_run; ++i) {
     const Frame& frame = frames[static_cast<std::size_t>(i) % frames.size()];
+    const double cpu_start = threadCpuMs();
     const auto start = std::chrono::steady_clock::now();
     const ProcessResult result = pipeline.process(frame.cloud, frame.poses);
     const auto stop = std::chrono::steady_clock::now();
+    const double cpu_stop = threadCpuMs();
     if (!result.ok()) {
       std::fprintf(stderr, "frame %d failed: %s\n", i, result.message.c_str());
       return 1;
@@ -104,6 +117,7 @@ int main(int argc, char** argv) {
       continue;
     }
     total_ms.push_back(std::chrono::duration<double, std::milli>(stop - start).count());
+    cpu_ms.push_back(cpu_stop - cpu_start);
     decode_ms.push_back(result.durations.decode_us * 1e-3);
     const StageDurations& d = result.durations;
     sum.decode_us += d.decode_us;
@@ -132,7 +146,9 @@ int main(int argc, char** argv) {
       sum.to_odom_us / n * 1e-3);
   std::printf("decode only     ms: p50 %.3f  p99 %.3f\n", percentile(decode_ms, 0.5),
               percentile(decode_ms, 0.99));
-  std::printf("decode+pipeline ms: p50 %.3f  p90 %.3f  p99 %.3f  max %.3f\n",
+  std::printf("decode+pipeline thread CPU ms: p50 %.3f  p99 %.3f\n", percentile(cpu_ms, 0.5),
+              percentile(cpu_ms, 0.99));
+  std::printf("decode+pipeline wall ms: p50 %.3f  p90 %.3f  p99 %.3f  max %.3f\n",
               percentile(total_ms, 0.5), percentile(total_ms, 0.9), percentile(total_ms, 0.99),
               *std::max_element(total_ms.begin(), total_ms.end()));
   return 0;

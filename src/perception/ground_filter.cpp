@@ -41,6 +41,7 @@ GroundFilter::GroundFilter(const GroundParameters& parameters, const AxisBox& re
   const double cells_y = std::ceil(span_y / parameters.cell_size);
   require(cells_x * cells_y <= static_cast<double>(kMaxCells),
           "cell_size too small for the crop box: the grid would exceed 4,194,304 cells");
+  inverse_cell_ = 1.0 / parameters.cell_size;
   nx_ = static_cast<int>(cells_x);
   ny_ = static_cast<int>(cells_y);
   const auto cells = static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_);
@@ -50,8 +51,8 @@ GroundFilter::GroundFilter(const GroundParameters& parameters, const AxisBox& re
 }
 
 int GroundFilter::cellIndex(float x, float y) const {
-  const double fx = (static_cast<double>(x) - region_.min_x) / parameters_.cell_size;
-  const double fy = (static_cast<double>(y) - region_.min_y) / parameters_.cell_size;
+  const double fx = (static_cast<double>(x) - region_.min_x) * inverse_cell_;
+  const double fy = (static_cast<double>(y) - region_.min_y) * inverse_cell_;
   if (!(fx >= 0.0 && fy >= 0.0 && fx < nx_ && fy < ny_)) {
     return -1;
   }
@@ -68,8 +69,11 @@ void GroundFilter::removeGround(std::vector<Point3f>& points) {
   std::fill(count_.begin(), count_.end(), 0);
 
   // 1. Per cell, the `rank` lowest z values, kept sorted by insertion (rank is small).
-  for (const Point3f& p : points) {
+  point_cells_.resize(points.size());
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const Point3f& p = points[k];
     const int cell = cellIndex(p.x, p.y);
+    point_cells_[k] = cell;
     if (cell < 0) {
       continue;
     }
@@ -124,11 +128,14 @@ void GroundFilter::removeGround(std::vector<Point3f>& points) {
 
   // 4. Keep what stands clear of the local ground.
   const auto clearance = static_cast<float>(parameters_.obstacle_height);
-  const auto kept = std::remove_if(points.begin(), points.end(), [&](const Point3f& p) {
-    const int cell = cellIndex(p.x, p.y);
-    return cell >= 0 && p.z <= ground_[static_cast<std::size_t>(cell)] + clearance;
-  });
-  points.erase(kept, points.end());
+  std::size_t kept = 0;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const int cell = point_cells_[k];
+    if (cell < 0 || points[k].z > ground_[static_cast<std::size_t>(cell)] + clearance) {
+      points[kept++] = points[k];
+    }
+  }
+  points.resize(kept);
 }
 
 }  // namespace orchard_nav::perception

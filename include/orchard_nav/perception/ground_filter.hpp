@@ -41,11 +41,13 @@ class GroundFilter {
 
   GroundParameters parameters_;
   AxisBox region_;
+  double inverse_cell_ = 0.0;  // 1 / cell_size
   int nx_ = 0;
   int ny_ = 0;
   std::vector<float> lowest_;        // per cell, rank smallest z, sorted ascending
   std::vector<std::uint8_t> count_;  // per cell, number of values held in lowest_ (<= rank)
   std::vector<float> ground_;        // per cell, envelope G
+  std::vector<int> point_cells_;     // per point of the current call, its cell (-1 outside)
 };
 
 }  // namespace orchard_nav::perception
