@@ -54,6 +54,8 @@ const char* toString(ProcessError error) {
       return "no_pose";
     case ProcessError::kMalformedCloud:
       return "malformed_cloud";
+    case ProcessError::kWrongFrame:
+      return "wrong_frame";
   }
   return "unknown";
 }
@@ -74,6 +76,12 @@ ProcessResult ObstaclePipeline::process(const PointCloudData& cloud, const PoseB
   counts.input = static_cast<std::size_t>(static_cast<std::uint64_t>(cloud.width) *
                                           static_cast<std::uint64_t>(cloud.height));
 
+  if (!parameters_.sensor_frame.empty() && cloud.frame_id != parameters_.sensor_frame) {
+    result.error = ProcessError::kWrongFrame;
+    result.message = "cloud frame_id '" + cloud.frame_id +
+                     "' is not the configured sensor_frame '" + parameters_.sensor_frame + "'";
+    return result;
+  }
   const auto tolerance_ns =
       static_cast<std::int64_t>(std::llround(parameters_.pose_tolerance_s * 1e9));
   const PoseLookup pose = poses.lookup(result.stamp_ns, tolerance_ns);

@@ -210,6 +210,19 @@ TEST(ObstaclePipeline, MalformedCloudIsReportedWithItsReason) {
   EXPECT_TRUE(r.points.empty());
 }
 
+TEST(ObstaclePipeline, CloudInAnotherFrameIsRejectedWhenTheSensorFrameIsSet) {
+  OrchardFixture f;
+  const PointCloudData cloud = f.scan();  // frame_id "os_lidar"
+  f.parameters.sensor_frame = "os_sensor";
+  ObstaclePipeline strict(f.parameters);
+  const ProcessResult r = strict.process(cloud, f.poses);
+  EXPECT_EQ(r.error, ProcessError::kWrongFrame);
+  EXPECT_NE(r.message.find("'os_lidar'"), std::string::npos) << r.message;
+  f.parameters.sensor_frame = "os_lidar";
+  ObstaclePipeline matching(f.parameters);
+  EXPECT_TRUE(matching.process(cloud, f.poses).ok());
+}
+
 TEST(ObstaclePipeline, OutputCapSubsamples) {
   OrchardFixture f;
   f.parameters.max_output_points = 50;

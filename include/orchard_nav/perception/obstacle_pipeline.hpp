@@ -1,7 +1,8 @@
 // PointCloud2 from the LiDAR -> obstacle points in odom (DESIGN.md section 6).
 //
 // Stages, in this order (cheapest and most reducing first; PCL only on what remains):
-//   1. pose lookup at the cloud stamp (fails fast: no decoding for a cloud that would be dropped)
+//   1. frame check, pose lookup at the cloud stamp (fail fast: no decoding for a cloud that
+//      would be dropped)
 //   2. decode (validating; non-finite points skipped)               sensor frame
 //   3. min range + mounting transform + crop box + self filter      base_link
 //   4. pre-decimation: first point per predecimation_size cell      base_link
@@ -55,9 +56,10 @@ enum class ProcessError {
   kNone = 0,
   kNoPose,          ///< no odometry pose within pose_tolerance_s of the stamp (see pose_error)
   kMalformedCloud,  ///< the decoder rejected the cloud (see decode_error)
+  kWrongFrame,      ///< frame_id differs from the configured, non-empty sensor_frame
 };
 
-/// Short stable name ("none", "no_pose", "malformed_cloud").
+/// Short stable name ("none", "no_pose", "malformed_cloud", "wrong_frame").
 const char* toString(ProcessError error);
 
 struct ProcessResult {

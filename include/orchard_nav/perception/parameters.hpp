@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 
 #include "orchard_nav/perception/cloud_decoder.hpp"
 
@@ -45,6 +46,10 @@ struct GroundParameters {
 };
 
 struct Parameters {
+  /// The frame_id the mounting pose belongs to (e.g. "os_sensor"); a cloud in another frame
+  /// is rejected, since applying this mounting pose to it would misplace every point.
+  /// Default "" (accept any frame_id).
+  std::string sensor_frame;
   /// Sensor pose in base_link. Default: 1 m above base_link, level, facing forward.
   MountingPose mounting;
   /// Region of interest in base_link; points outside are dropped first. Default

@@ -4,6 +4,17 @@
 //
 // Beyond "no crash, no out-of-bounds read, no UB", it checks the decoder's contract and
 // aborts when it is broken, so a replay run fails loudly.
+//
+// Run (Debian packages clang and libclang-rt-14-dev), from the repository root:
+//   cmake -S . -B build-fuzz -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++
+//         -DORCHARD_NAV_BUILD_FUZZERS=ON
+//   cmake --build build-fuzz --target fuzz_perception_cloud_decoder
+//   mkdir -p /tmp/corpus && cp test/perception/corpus/* /tmp/corpus/
+//   build-fuzz/test/perception/fuzz_perception_cloud_decoder -max_total_time=180
+//         -max_len=4096 /tmp/corpus
+// then keep only the inputs that add coverage:
+//   build-fuzz/test/perception/fuzz_perception_cloud_decoder -merge=1 test/perception/corpus
+//         /tmp/corpus
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
