@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "orchard_nav/perception/obstacle_pipeline.hpp"
@@ -221,6 +222,22 @@ TEST(ObstaclePipeline, CloudInAnotherFrameIsRejectedWhenTheSensorFrameIsSet) {
   f.parameters.sensor_frame = "os_lidar";
   ObstaclePipeline matching(f.parameters);
   EXPECT_TRUE(matching.process(cloud, f.poses).ok());
+}
+
+TEST(ObstaclePipeline, EmptyAndAllNanCloudsGiveNoPoints) {
+  OrchardFixture f;
+  ObstaclePipeline pipeline(f.parameters);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (std::uint32_t width : {0U, 2048U}) {
+    const std::vector<Eigen::Vector3f> holes(width * 64U, Eigen::Vector3f(nan, nan, nan));
+    PointCloudData cloud = synthetic::packOuster(holes, width == 0 ? 0U : 64U, width);
+    cloud.stamp_sec = 1700000000;
+    cloud.stamp_nanosec = 250'000'000;
+    const ProcessResult r = pipeline.process(cloud, f.poses);
+    ASSERT_TRUE(r.ok()) << r.message;
+    EXPECT_TRUE(r.points.empty());
+    EXPECT_EQ(r.counts.finite, 0U);
+  }
 }
 
 TEST(ObstaclePipeline, OutputCapSubsamples) {
