@@ -1,15 +1,24 @@
 # One executable per src/apps/<name>_main.cpp, called orchard_nav_<name> (orchard_nav for
-# cli_main.cpp, the user's CLI).
+# cli_main.cpp, the user's CLI). Where a core library already has the name orchard_nav_<name>
+# (sim, planner, perception), the executable's target is orchard_nav_<name>_node; the file is
+# still orchard_nav_<name>.
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_main.cpp)
 foreach(source IN LISTS app_sources)
   get_filename_component(stem ${source} NAME_WE)
   string(REGEX REPLACE "_main$" "" name ${stem})
   if(name STREQUAL "cli")
     set(target orchard_nav)
+  elseif(TARGET orchard_nav_${name})
+    set(target orchard_nav_${name}_node)
   else()
     set(target orchard_nav_${name})
   endif()
   add_executable(${target} ${source})
+  if(name STREQUAL "cli")
+    set_target_properties(${target} PROPERTIES OUTPUT_NAME orchard_nav)
+  else()
+    set_target_properties(${target} PROPERTIES OUTPUT_NAME orchard_nav_${name})
+  endif()
   target_link_libraries(${target} PRIVATE orchard_nav_ros orchard_nav_warnings)
   if(TARGET orchard_nav_components)
     target_link_libraries(${target} PRIVATE orchard_nav_components)
