@@ -1,6 +1,4 @@
-// orchard_nav_sim (built as orchard_nav_sim_node until src/apps resolves the clash with the sim
-// core library target orchard_nav_sim): the orchard simulator node, the /clock source (see
-// sim_component.hpp).
+// orchard_nav_sim: the orchard simulator node, the /clock source (see sim_component.hpp).
 #include "orchard_nav/components/component_main.hpp"
 #include "orchard_nav/components/sim_component.hpp"
 
