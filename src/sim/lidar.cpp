@@ -147,6 +147,9 @@ LidarScan Lidar::scan(const World& world, const Eigen::Isometry3d& world_T_senso
   if (!std::isfinite(stamp_seconds) || stamp_seconds < 0.0) {
     throw std::invalid_argument("Lidar::scan: stamp_seconds must be finite and >= 0");
   }
+  if (!world_T_sensor.matrix().allFinite()) {
+    throw std::invalid_argument("Lidar::scan: world_T_sensor must be finite");
+  }
   const LidarParameters& p = parameters_;
   LidarScan out;
   out.beams = p.beams;

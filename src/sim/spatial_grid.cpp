@@ -26,22 +26,25 @@ SpatialGrid::SpatialGrid(const std::vector<AxisAlignedBounds>& items, double cel
     z_min_ = std::min(z_min_, b.z_min);
     z_max_ = std::max(z_max_, b.z_max);
   }
-  constexpr int kMaxCellsPerAxis = 4096;
+  if (!std::isfinite(x_max - x_min) || !std::isfinite(y_max - y_min) || !std::isfinite(z_min_) ||
+      !std::isfinite(z_max_)) {
+    throw std::invalid_argument("SpatialGrid: item bounds must be finite");
+  }
+  constexpr double kMaxCellsPerAxis = 4096.0;
   x0_ = x_min;
   y0_ = y_min;
+  const double extent = std::max(x_max - x_min, y_max - y_min);
+  if (extent / cell_ >= kMaxCellsPerAxis - 1.0) {
+    // A huge world: coarsen the cells rather than allocate an enormous grid.
+    cell_ = extent / (kMaxCellsPerAxis - 2.0);
+  }
   nx_ = static_cast<int>(std::floor((x_max - x_min) / cell_)) + 1;
   ny_ = static_cast<int>(std::floor((y_max - y_min) / cell_)) + 1;
-  if (nx_ > kMaxCellsPerAxis || ny_ > kMaxCellsPerAxis) {
-    // A huge world: coarsen the cells rather than allocate an enormous grid.
-    cell_ = std::max(x_max - x_min, y_max - y_min) / (kMaxCellsPerAxis - 1);
-    nx_ = static_cast<int>(std::floor((x_max - x_min) / cell_)) + 1;
-    ny_ = static_cast<int>(std::floor((y_max - y_min) / cell_)) + 1;
-  }
   const auto cellRange = [&](const AxisAlignedBounds& b, int* ix0, int* iy0, int* ix1, int* iy1) {
-    *ix0 = std::clamp(static_cast<int>(std::floor((b.x_min - x0_) / cell_)), 0, nx_ - 1);
-    *iy0 = std::clamp(static_cast<int>(std::floor((b.y_min - y0_) / cell_)), 0, ny_ - 1);
-    *ix1 = std::clamp(static_cast<int>(std::floor((b.x_max - x0_) / cell_)), 0, nx_ - 1);
-    *iy1 = std::clamp(static_cast<int>(std::floor((b.y_max - y0_) / cell_)), 0, ny_ - 1);
+    *ix0 = cellIndex(b.x_min - x0_, nx_);
+    *iy0 = cellIndex(b.y_min - y0_, ny_);
+    *ix1 = cellIndex(b.x_max - x0_, nx_);
+    *iy1 = cellIndex(b.y_max - y0_, ny_);
   };
 
   const std::size_t cells = static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_);

@@ -180,6 +180,9 @@ std::optional<SurfaceHit> World::intersectObject(const Ray& ray, const ObjectRef
 
 std::optional<WorldHit> World::castRay(const Ray& ray, double t_min, double t_max) const {
   std::optional<WorldHit> best;
+  if (!ray.origin.allFinite() || !ray.direction.allFinite() || !(t_min < t_max)) {
+    return best;  // a broken ray sees nothing
+  }
   grid_.traverse(ray, t_min, t_max,
                  [&](const std::uint32_t* first, const std::uint32_t* last, double, double t_out) {
                    for (const std::uint32_t* it = first; it != last; ++it) {

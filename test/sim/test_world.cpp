@@ -176,5 +176,19 @@ TEST(World, GridCastAgreesWithBruteForce) {
   EXPECT_GT(hits, 10000);
 }
 
+TEST(World, FarApartObjectsAndBrokenRaysDoNotBreakTheCast) {
+  // Objects 10 000 km apart force a coarse grid; the cast must stay exact.
+  const World world = testing::sceneWith(
+      {}, {VerticalCylinder{5.0, 0.0, 0.5, -1.0, 1.0}, VerticalCylinder{1e7, 0.0, 0.5, -1.0, 1.0}});
+  const Ray ray{Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX()};
+  const auto hit = world.castRay(ray, 0.0, 100.0);
+  ASSERT_TRUE(hit);
+  EXPECT_NEAR(hit->t, 4.5, 1e-9);
+  const double nan = std::nan("");
+  EXPECT_FALSE(world.castRay(Ray{Eigen::Vector3d(nan, 0, 0), Eigen::Vector3d::UnitX()}, 0, 100));
+  EXPECT_FALSE(world.castRay(Ray{Eigen::Vector3d(1e300, 0, 0), -Eigen::Vector3d::UnitX()}, 0, 1));
+  EXPECT_FALSE(world.castRay(ray, 5.0, 5.0));
+}
+
 }  // namespace
 }  // namespace orchard_nav::sim

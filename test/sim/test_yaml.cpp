@@ -106,6 +106,10 @@ TEST(SimYaml, WrongTypesAreErrorsSayingWhatWasExpected) {
   EXPECT_TRUE(contains(e, "world.boxes[0]: expected a map")) << e;
   e = errorOf([] { simulatorParametersFromYaml(YAML::Load("physics_dt: .nan")); });
   EXPECT_TRUE(contains(e, "sim.physics_dt: expected a finite number")) << e;
+  e = errorOf([] { worldDescriptionFromYaml(YAML::Load("rows: {count: 99999999999}")); });
+  EXPECT_TRUE(contains(e, "world.rows.count: expected an integer")) << e;
+  e = errorOf([] { worldDescriptionFromYaml(YAML::Load("boxes: [{x: 1e400}]")); });
+  EXPECT_TRUE(contains(e, "world.boxes[0].x: expected a finite number")) << e;
   e = errorOf([] { simulatorParametersFromYaml(YAML::Load("[1, 2]")); });
   EXPECT_TRUE(contains(e, "sim: expected a map")) << e;
 }

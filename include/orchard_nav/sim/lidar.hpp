@@ -114,7 +114,8 @@ class Lidar {
   /// (no draw when σ = 0; foliage depths are drawn before the beam's noise); others give no
   /// return. The measured point is (r + n)·direction.
   /// Intensity is synthetic: 255·ρ·|cos(incidence)| with ρ = 0.15 ground, 0.3 trunk,
-  /// 0.2 canopy, 0.6 obstacles. The cloud is stamped with stamp_seconds (≥ 0).
+  /// 0.2 canopy, 0.6 obstacles. The cloud is stamped with stamp_seconds (≥ 0). Throws
+  /// std::invalid_argument for a negative or non-finite stamp or a non-finite pose.
   LidarScan scan(const World& world, const Eigen::Isometry3d& world_T_sensor, double stamp_seconds,
                  std::mt19937_64& rng) const;
 

@@ -34,6 +34,16 @@ class SpatialGrid {
   int cellsY() const { return ny_; }
 
  private:
+  // Cell of a coordinate offset from the grid origin, clamped to [0, n − 1] before the
+  // conversion to int (a far-away or non-finite value must not overflow it).
+  int cellIndex(double offset, int n) const {
+    const double i = std::floor(offset / cell_);
+    if (!(i >= 0.0)) {
+      return 0;
+    }
+    return i >= n - 1 ? n - 1 : static_cast<int>(i);
+  }
+
   bool cellSkipped(int cell, double z_in, double z_out) const {
     const double lo = std::min(z_in, z_out);
     const double hi = std::max(z_in, z_out);
@@ -89,8 +99,8 @@ void SpatialGrid::traverse(const Ray& ray, double t_min, double t_max, Visit&& v
 
   const double px = o.x() + t0 * d.x();
   const double py = o.y() + t0 * d.y();
-  int ix = std::clamp(static_cast<int>(std::floor((px - x0_) / cell_)), 0, nx_ - 1);
-  int iy = std::clamp(static_cast<int>(std::floor((py - y0_) / cell_)), 0, ny_ - 1);
+  int ix = cellIndex(px - x0_, nx_);
+  int iy = cellIndex(py - y0_, ny_);
   const int step_x = d.x() > 0.0 ? 1 : -1;
   const int step_y = d.y() > 0.0 ? 1 : -1;
   const double delta_x = std::abs(d.x()) < kTiny ? kInf : cell_ / std::abs(d.x());

@@ -70,7 +70,7 @@ class World {
   /// whose objects' z range the ray is above or below, and stopping once the best hit lies
   /// before the current cell's exit; the ground is then marched (see
   /// HeightField::intersect) only up to the nearest object hit.
-  /// @pre ray.direction has unit length.
+  /// @pre ray.direction has unit length. A non-finite ray, or t_min ≥ t_max, hits nothing.
   std::optional<WorldHit> castRay(const Ray& ray, double t_min, double t_max) const;
 
   const HeightField& ground() const { return ground_; }
