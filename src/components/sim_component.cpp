@@ -216,7 +216,9 @@ void SimComponent::State::tick() {
     wall_anchor = after;
     sim_anchor = simulator->time();
     const double wall = std::chrono::duration<double>(after - lag_report_wall).count();
-    if (node.logger().logThrottled(
+    // Rates over less than a second of wall time (start-up, the first scans) mislead.
+    if (wall >= 1.0 &&
+        node.logger().logThrottled(
             ros::LogLevel::kWarn, "behind", kLagLogPeriod,
             "cannot keep real_time_factor " + fixed(settings.real_time_factor, 2) +
                 ": running at " + fixed((simulator->time() - lag_report_sim) / wall, 2) +
