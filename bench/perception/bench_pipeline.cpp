@@ -2,7 +2,8 @@
 // holes) of a sloped orchard row. Prints per-stage counts, mean stage times and the
 // percentiles of the whole process() call (decode included).
 //
-// Usage: bench_perception_pipeline [--frames N] [--warmup N]   (defaults 300, 20)
+// Usage: bench_perception_pipeline [--frames N] [--warmup N] [--predecimation SIZE_M]
+//        (defaults 300, 20 and the Parameters default; SIZE_M 0 turns pre-decimation off)
 #include <time.h>
 
 #include <algorithm>
@@ -85,15 +86,17 @@ std::vector<Frame> makeFrames(const Parameters& parameters) {
 int main(int argc, char** argv) {
   int frames_to_run = 300;
   int warmup = 20;
+  Parameters parameters;  // the defaults, as in params/perception.yaml
   for (int i = 1; i + 1 < argc; i += 2) {
     if (std::strcmp(argv[i], "--frames") == 0) {
       frames_to_run = std::max(1, std::atoi(argv[i + 1]));
     } else if (std::strcmp(argv[i], "--warmup") == 0) {
       warmup = std::max(0, std::atoi(argv[i + 1]));
+    } else if (std::strcmp(argv[i], "--predecimation") == 0) {
+      parameters.predecimation_size = std::atof(argv[i + 1]);
     }
   }
 
-  const Parameters parameters;  // the defaults, as in params/perception.yaml
   const std::vector<Frame> frames = makeFrames(parameters);
   ObstaclePipeline pipeline(parameters);
 

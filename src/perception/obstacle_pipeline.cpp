@@ -3,7 +3,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
-#include <optional>
 
 #include "orchard_nav/perception/ground_filter.hpp"
 #include "pcl_filters.hpp"
@@ -32,16 +31,11 @@ struct ObstaclePipeline::Impl {
   Impl(const Parameters& p)
       : mounting(detail::mountingTransform(p.mounting)),
         ground(p.ground, p.crop),
-        pcl(p.voxel_size, p.outlier_radius, p.outlier_min_neighbors) {
-    if (p.predecimation_size > 0.0) {
-      decimator.emplace(p.predecimation_size, p.crop);
-    }
-  }
+        pcl(p.voxel_size, p.outlier_radius, p.outlier_min_neighbors) {}
 
   Eigen::Isometry3d mounting;
   GroundFilter ground;
   detail::PclFilters pcl;
-  std::optional<detail::FirstPointDecimator> decimator;
   DecodeResult decoded;            // reused between clouds: no allocation once warm
   std::vector<Point3f> base_link;  // reused
 };
@@ -108,9 +102,7 @@ ProcessResult ObstaclePipeline::process(const PointCloudData& cloud, const PoseB
                            parameters_.crop, parameters_.self_filter, points);
   counts.cropped = points.size();
   durations.crop_us = timer.lap();
-  if (impl_->decimator) {
-    impl_->decimator->decimate(points);
-  }
+  detail::thinScanLines(points, parameters_.predecimation_size);
   counts.predecimated = points.size();
   durations.predecimate_us = timer.lap();
   impl_->ground.removeGround(points);

@@ -16,8 +16,6 @@ bool isDisabled(const AxisBox& box) {
          box.min_z == 0.0 && box.max_z == 0.0;
 }
 
-constexpr std::int64_t kMaxBitmapCells = std::int64_t{1} << 28;
-
 }  // namespace
 
 Eigen::Isometry3d mountingTransform(const MountingPose& mounting) {
@@ -67,72 +65,24 @@ void transformPoints(const std::vector<Point3f>& in, const Eigen::Isometry3d& tr
   }
 }
 
-FirstPointDecimator::FirstPointDecimator(double cell_size, const AxisBox& region) {
-  if (!(std::isfinite(cell_size) && cell_size > 0.0)) {
-    throw std::invalid_argument("perception.predecimation_size must be > 0 m");
+void thinScanLines(std::vector<Point3f>& points, double min_spacing) {
+  if (min_spacing <= 0.0 || points.empty()) {
+    return;
   }
-  const double inverse = 1.0 / cell_size;
-  inverse_cell_ = static_cast<float>(inverse);
-  const double cx = std::ceil((region.max_x - region.min_x) * inverse);
-  const double cy = std::ceil((region.max_y - region.min_y) * inverse);
-  const double cz = std::ceil((region.max_z - region.min_z) * inverse);
-  if (!(cx >= 1.0 && cy >= 1.0 && cz >= 1.0) ||
-      cx * cy * cz > static_cast<double>(kMaxBitmapCells)) {
-    throw std::invalid_argument(
-        "perception.predecimation_size is too small for the crop box: the bitmap would exceed "
-        "2^28 cells");
-  }
-  // +1 per axis: a point exactly on a max bound falls in one extra cell.
-  nx_ = static_cast<std::int64_t>(cx) + 1;
-  ny_ = static_cast<std::int64_t>(cy) + 1;
-  nz_ = static_cast<std::int64_t>(cz) + 1;
-  min_[0] = static_cast<float>(region.min_x);
-  min_[1] = static_cast<float>(region.min_y);
-  min_[2] = static_cast<float>(region.min_z);
-  extent_[0] = static_cast<float>(nx_);
-  extent_[1] = static_cast<float>(ny_);
-  extent_[2] = static_cast<float>(nz_);
-  bits_.assign(static_cast<std::size_t>((nx_ * ny_ * nz_ + 63) / 64), 0);
-}
-
-std::int64_t FirstPointDecimator::cellIndex(const Point3f& p) const {
-  // Float is exact enough here (a cell is >= 1 cm; |coordinates| < 1e4 m after the crop) and
-  // twice as fast; a point that lands one cell off only changes which duplicate is kept.
-  const float fx = (p.x - min_[0]) * inverse_cell_;
-  const float fy = (p.y - min_[1]) * inverse_cell_;
-  const float fz = (p.z - min_[2]) * inverse_cell_;
-  if (!(fx >= 0.0F && fy >= 0.0F && fz >= 0.0F && fx < extent_[0] && fy < extent_[1] &&
-        fz < extent_[2])) {
-    return -1;
-  }
-  return (static_cast<std::int64_t>(fz) * ny_ + static_cast<std::int64_t>(fy)) * nx_ +
-         static_cast<std::int64_t>(fx);
-}
-
-void FirstPointDecimator::decimate(std::vector<Point3f>& points) {
-  std::size_t kept = 0;
-  touched_.clear();
-  for (const Point3f& p : points) {
-    const std::int64_t cell = cellIndex(p);
-    if (cell < 0) {
-      continue;
+  const auto spacing_squared = static_cast<float>(min_spacing * min_spacing);
+  std::size_t kept = 1;  // the first point is always kept
+  Point3f last = points.front();
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    const Point3f& p = points[i];
+    const float dx = p.x - last.x;
+    const float dy = p.y - last.y;
+    const float dz = p.z - last.z;
+    if (dx * dx + dy * dy + dz * dz >= spacing_squared) {
+      last = p;
+      points[kept++] = p;
     }
-    const auto word_index = static_cast<std::size_t>(cell >> 6);
-    const std::uint64_t bit = std::uint64_t{1} << (cell & 63);
-    std::uint64_t& word = bits_[word_index];
-    if ((word & bit) != 0) {
-      continue;
-    }
-    if (word == 0) {
-      touched_.push_back(word_index);
-    }
-    word |= bit;
-    points[kept++] = p;
   }
   points.resize(kept);
-  for (const std::size_t word_index : touched_) {
-    bits_[word_index] = 0;
-  }
 }
 
 void capPoints(std::vector<Point3f>& points, std::size_t max_points) {

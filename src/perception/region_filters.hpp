@@ -1,7 +1,6 @@
 // Cheap per-point stages that run before PCL (private to the perception library).
 #pragma once
 
-#include <cstdint>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -24,27 +23,15 @@ void transformAndCrop(const std::vector<Point3f>& in, const Eigen::Isometry3d& t
 void transformPoints(const std::vector<Point3f>& in, const Eigen::Isometry3d& transform,
                      std::vector<Point3f>& out);
 
-/// Keeps the first point of each cubic cell of edge `cell_size` over `region`, using a
-/// dense bitmap (one bit per cell) of which only the words set by a call are cleared after
-/// it, so the cost is O(points) and independent of the region's volume.
-class FirstPointDecimator {
- public:
-  /// @throws std::invalid_argument if the bitmap would exceed 2^28 cells (32 MiB).
-  FirstPointDecimator(double cell_size, const AxisBox& region);
-
-  /// Filters `points` in place. @pre every point lies inside `region` (crop applied).
-  void decimate(std::vector<Point3f>& points);
-
- private:
-  std::int64_t cellIndex(const Point3f& p) const;  // -1 if outside the region
-
-  float inverse_cell_ = 0.0F;
-  float min_[3] = {0.0F, 0.0F, 0.0F};     // region minimum corner, m
-  float extent_[3] = {0.0F, 0.0F, 0.0F};  // cells per axis, as float for the bounds test
-  std::int64_t nx_ = 0, ny_ = 0, nz_ = 0;
-  std::vector<std::uint64_t> bits_;
-  std::vector<std::size_t> touched_;  // words set during the current call
-};
+/// Scan-line thinning: walks the points in order and keeps one only if it lies at least
+/// `min_spacing` from the last point kept. Decoded clouds are in scan order (ring by ring,
+/// column by column), so this thins each ring where it is denser than min_spacing: the near
+/// field, where 2048 columns put returns millimetres apart. One distance per point and no
+/// random memory access, so it costs less than any spatial structure; the voxel grid after
+/// it still merges what neighbouring rings put into one voxel. On an unordered cloud it
+/// only drops exact-neighbour runs, which is harmless. In place, order kept.
+/// @pre min_spacing >= 0 (0 keeps everything)
+void thinScanLines(std::vector<Point3f>& points, double min_spacing);
 
 /// Keeps every k-th point so that at most max_points remain (k = ceil(n / max_points)).
 void capPoints(std::vector<Point3f>& points, std::size_t max_points);

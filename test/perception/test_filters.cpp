@@ -56,28 +56,30 @@ TEST(RegionFilters, MountingPitchTiltsTheForwardAxisDown) {
   EXPECT_NEAR(p.z(), -10.0 * std::sin(0.1), 1e-12);
 }
 
-TEST(FirstPointDecimator, KeepsTheFirstPointOfEachCell) {
-  FirstPointDecimator decimator(0.1, AxisBox{0.0, 1.0, 0.0, 1.0, 0.0, 1.0});
-  const std::vector<Point3f> input = {{0.01F, 0.01F, 0.01F},  // cell (0,0,0): kept
-                                      {0.05F, 0.02F, 0.09F},  // cell (0,0,0): dropped
-                                      {0.15F, 0.01F, 0.01F},  // cell (1,0,0): kept
-                                      {0.01F, 0.01F, 0.95F},  // cell (0,0,9): kept
-                                      {0.11F, 0.05F, 0.05F},  // cell (1,0,0): dropped
-                                      {1.0F, 1.0F, 1.0F}};    // on the max corner: kept
-  for (int call = 0; call < 2; ++call) {  // the second call proves the bitmap was cleared
-    std::vector<Point3f> points = input;
-    decimator.decimate(points);
-    ASSERT_EQ(points.size(), 4U) << "call " << call;
-    EXPECT_EQ(points[0].z, 0.01F);
-    EXPECT_EQ(points[1].x, 0.15F);
-    EXPECT_EQ(points[2].z, 0.95F);
-    EXPECT_EQ(points[3].x, 1.0F);
+TEST(ThinScanLines, KeepsPointsAtLeastTheSpacingApart) {
+  // A ring sampled every 1 cm along x, then a jump to another ring 1 m away.
+  std::vector<Point3f> points;
+  for (int i = 0; i <= 20; ++i) {
+    points.push_back(Point3f{0.01F * i, 0.0F, 0.0F});
   }
+  points.push_back(Point3f{0.0F, 1.0F, 0.0F});
+  points.push_back(Point3f{0.02F, 1.0F, 0.0F});
+  // Spacing 0.045: from x = 0 the next kept is the first at >= 0.045, i.e. 0.05, then 0.10,
+  // 0.15, 0.20 (5 points); the jump is kept; the point 2 cm after it is not.
+  thinScanLines(points, 0.045);
+  ASSERT_EQ(points.size(), 6U);
+  EXPECT_FLOAT_EQ(points[1].x, 0.05F);
+  EXPECT_FLOAT_EQ(points[4].x, 0.20F);
+  EXPECT_FLOAT_EQ(points[5].y, 1.0F);
 }
 
-TEST(FirstPointDecimator, RefusesAHugeBitmap) {
-  EXPECT_THROW(FirstPointDecimator(0.001, AxisBox{-100.0, 100.0, -100.0, 100.0, -5.0, 5.0}),
-               std::invalid_argument);
+TEST(ThinScanLines, ZeroSpacingKeepsEverything) {
+  std::vector<Point3f> points = {{0.0F, 0.0F, 0.0F}, {0.0F, 0.0F, 0.0F}, {1.0F, 0.0F, 0.0F}};
+  thinScanLines(points, 0.0);
+  EXPECT_EQ(points.size(), 3U);
+  std::vector<Point3f> empty;
+  thinScanLines(empty, 0.05);
+  EXPECT_TRUE(empty.empty());
 }
 
 TEST(CapPoints, UniformStride) {

@@ -5,7 +5,7 @@
 //      would be dropped)
 //   2. decode (validating; non-finite points skipped)               sensor frame
 //   3. min range + mounting transform + crop box + self filter      base_link
-//   4. pre-decimation: first point per predecimation_size cell      base_link
+//   4. pre-decimation: scan-line thinning to predecimation_size     base_link
 //   5. ground removal (slope-limited lower envelope, ground_filter.hpp)
 //   6. voxel grid (pcl::VoxelGrid, centroid per voxel_size voxel)
 //   7. isolated-return removal (radius test over pcl::search::Octree)
@@ -31,7 +31,7 @@ struct StageCounts {
   std::size_t input = 0;             ///< width * height (including NaN holes)
   std::size_t finite = 0;            ///< decoded finite points
   std::size_t cropped = 0;           ///< past min_range, in the crop box, not in the self filter
-  std::size_t predecimated = 0;      ///< after the first-point-per-cell pass
+  std::size_t predecimated = 0;      ///< after scan-line thinning
   std::size_t above_ground = 0;      ///< after ground removal
   std::size_t voxelized = 0;         ///< after the voxel grid
   std::size_t without_isolated = 0;  ///< after the radius outlier removal

@@ -66,9 +66,10 @@ struct Parameters {
   /// y [-0.5, 0.5], z [-0.2, 1.2] m. Set every bound to 0 to disable.
   AxisBox self_filter{-0.6, 0.6, -0.5, 0.5, -0.2, 1.2};
   GroundParameters ground;
-  /// Edge of the cheap pre-decimation cells, m: the first point in each cell is kept before
-  /// ground removal and PCL's voxel grid. Default 0.05. Range 0 (off) or
-  /// [0.01, voxel_size]. Thins the dense near field (most of a frame) at O(1) per point.
+  /// Pre-decimation spacing, m: a point closer than this to the previously kept point of
+  /// the scan line is dropped before ground removal and PCL's voxel grid. Default 0.05.
+  /// Range 0 (off) or [0.01, voxel_size]. Thins the dense near field (most of a frame) at one
+  /// distance test per point.
   double predecimation_size = 0.05;
   /// Edge of PCL's voxel grid (centroid per voxel), m. Default 0.1. Range [0.02, 2].
   double voxel_size = 0.1;
