@@ -46,6 +46,14 @@ void PoseBuffer::insert(const StampedPose& pose) {
   StampedPose stored = pose;
   stored.orientation.normalize();
 
+  const auto history_ns = static_cast<std::int64_t>(parameters_.history_s * 1e9);
+  if (!poses_.empty() && static_cast<long double>(stored.stamp_ns) <
+                             static_cast<long double>(poses_.back().stamp_ns) - history_ns) {
+    // Time jumped back by more than the history (simulation or bag restarted): the stored
+    // poses belong to another timeline, and keeping them would make the new ones look stale.
+    poses_.clear();
+  }
+
   const auto at =
       std::lower_bound(poses_.begin(), poses_.end(), stored.stamp_ns,
                        [](const StampedPose& p, std::int64_t stamp) { return p.stamp_ns < stamp; });
@@ -55,7 +63,6 @@ void PoseBuffer::insert(const StampedPose& pose) {
     poses_.insert(at, stored);
   }
 
-  const auto history_ns = static_cast<std::int64_t>(parameters_.history_s * 1e9);
   const std::int64_t oldest_kept = poses_.back().stamp_ns - history_ns;
   while (poses_.size() > 1 &&
          (poses_.front().stamp_ns < oldest_kept || poses_.size() > parameters_.max_poses)) {

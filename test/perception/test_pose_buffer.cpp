@@ -129,6 +129,24 @@ TEST(PoseBuffer, DropsPosesOlderThanTheHistory) {
   EXPECT_EQ(buffer.lookup(1500 * kMs, 100 * kMs).error, PoseLookupError::kOutOfTolerance);
 }
 
+TEST(PoseBuffer, JumpBackInTimeRestartsTheBuffer) {
+  PoseBuffer::Parameters parameters;
+  parameters.history_s = 1.0;
+  PoseBuffer buffer(parameters);
+  for (int i = 0; i < 10; ++i) {
+    buffer.insert(planar((100 + i) * 100 * kMs, i, 0.0, 0.0));  // 10.0 .. 10.9 s
+  }
+  // A simulation restart: 0.5 s is 10.4 s before the newest pose, beyond the 1 s history.
+  buffer.insert(planar(500 * kMs, 42.0, 0.0, 0.0));
+  EXPECT_EQ(buffer.size(), 1U);
+  const PoseLookup r = buffer.lookup(500 * kMs, 0);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_DOUBLE_EQ(r.pose.position.x(), 42.0);
+  // An out-of-order pose within the history is not a jump: 0.45 s joins the buffer.
+  buffer.insert(planar(450 * kMs, 41.0, 0.0, 0.0));
+  EXPECT_EQ(buffer.size(), 2U);
+}
+
 TEST(PoseBuffer, CapsTheNumberOfPoses) {
   PoseBuffer::Parameters parameters;
   parameters.max_poses = 4;

@@ -71,7 +71,9 @@ class PoseBuffer {
   explicit PoseBuffer(const Parameters& parameters);
 
   /// Inserts a pose; out-of-order stamps go to their place and an equal stamp replaces the
-  /// stored pose. Poses older than newest - history_s are dropped.
+  /// stored pose. Poses older than newest - history_s are dropped. A stamp older than
+  /// newest - history_s is a jump back in time (simulation or bag restart): the buffer is
+  /// cleared and restarts from this pose.
   /// @throws std::invalid_argument if the position is not finite or the quaternion is not
   ///         finite or has norm far from 1 (|norm - 1| > 1e-3); it is normalised otherwise.
   void insert(const StampedPose& pose);
