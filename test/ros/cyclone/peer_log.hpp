@@ -1,0 +1,67 @@
+// The Cyclone peer's stdout, read back by the interop test: RECV lines as key=value fields,
+// ENDPOINT and PARTICIPANT lines as written by peer_print.c.
+#pragma once
+
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace orchard_nav::test {
+
+struct PeerLog {
+  /// One map per RECV line, in order: "type" → the message name, then every key=value.
+  std::vector<std::map<std::string, std::string>> received;
+  struct Endpoint {
+    std::string kind, topic, type, user_data;
+  };
+  std::vector<Endpoint> endpoints;
+  std::vector<std::string> participant_user_data;
+
+  /// Reads `path`; a last line without '\n' (still being written) is ignored.
+  static PeerLog read(const std::string& path) {
+    PeerLog log;
+    std::ifstream in(path);
+    const std::string text((std::istreambuf_iterator<char>(in)), {});
+    std::istringstream lines(text.substr(0, text.rfind('\n') + 1));
+    std::string line;
+    while (std::getline(lines, line)) {
+      std::istringstream words(line);
+      std::string tag;
+      words >> tag;
+      if (tag == "RECV") {
+        std::map<std::string, std::string> fields;
+        words >> fields["type"];
+        for (std::string word; words >> word;) {
+          const auto eq = word.find('=');
+          if (eq != std::string::npos) fields[word.substr(0, eq)] = word.substr(eq + 1);
+        }
+        log.received.push_back(fields);
+      } else if (tag == "ENDPOINT") {
+        Endpoint e;
+        words >> e.kind >> e.topic >> e.type >> e.user_data;
+        log.endpoints.push_back(e);
+      } else if (tag == "PARTICIPANT") {
+        std::string user_data;
+        words >> user_data;
+        log.participant_user_data.push_back(user_data);
+      }
+    }
+    return log;
+  }
+
+  /// The last RECV line of `type` whose `key` is `value` (empty key: any), or nullptr.
+  const std::map<std::string, std::string>* lastReceived(const std::string& type,
+                                                         const std::string& key = "",
+                                                         const std::string& value = "") const {
+    for (auto it = received.rbegin(); it != received.rend(); ++it) {
+      if (it->at("type") != type) continue;
+      if (!key.empty() && (it->count(key) == 0 || it->at(key) != value)) continue;
+      return &*it;
+    }
+    return nullptr;
+  }
+};
+
+}  // namespace orchard_nav::test
