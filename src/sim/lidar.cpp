@@ -42,6 +42,12 @@ void writeUint16(std::uint8_t* p, std::uint16_t v) {
   p[1] = static_cast<std::uint8_t>(v >> 8);
 }
 
+void writeUint32(std::uint8_t* p, std::uint32_t v) {
+  for (int b = 0; b < 4; ++b) {
+    p[b] = static_cast<std::uint8_t>((v >> (8 * b)) & 0xFFu);
+  }
+}
+
 }  // namespace
 
 void LidarParameters::validate() const {
@@ -97,13 +103,17 @@ double Lidar::elevation(int ring) const {
 
 double Lidar::azimuth(int column) const { return kPi - 2.0 * kPi * column / parameters_.columns; }
 
-std::vector<PointFieldData> Lidar::pointFields() {
+std::vector<PointFieldData> Lidar::pointFields(bool with_time) {
   using L = LidarPointLayout;
-  return {{"x", L::kX, PointFieldData::kFloat32, 1},
-          {"y", L::kY, PointFieldData::kFloat32, 1},
-          {"z", L::kZ, PointFieldData::kFloat32, 1},
-          {"intensity", L::kIntensity, PointFieldData::kFloat32, 1},
-          {"ring", L::kRing, PointFieldData::kUint16, 1}};
+  std::vector<PointFieldData> fields = {{"x", L::kX, PointFieldData::kFloat32, 1},
+                                        {"y", L::kY, PointFieldData::kFloat32, 1},
+                                        {"z", L::kZ, PointFieldData::kFloat32, 1},
+                                        {"intensity", L::kIntensity, PointFieldData::kFloat32, 1},
+                                        {"ring", L::kRing, PointFieldData::kUint16, 1}};
+  if (with_time) {
+    fields.push_back({"t", L::kTime, PointFieldData::kUint32, 1});
+  }
+  return fields;
 }
 
 std::optional<WorldHit> Lidar::castBeam(const World& world, const Ray& ray,
@@ -144,11 +154,23 @@ std::optional<WorldHit> Lidar::castBeam(const World& world, const Ray& ray,
 
 LidarScan Lidar::scan(const World& world, const Eigen::Isometry3d& world_T_sensor,
                       double stamp_seconds, std::mt19937_64& rng) const {
+  return cast(world, world_T_sensor, world_T_sensor, 0.0, stamp_seconds, rng);
+}
+
+LidarScan Lidar::scanSweep(const World& world, const Eigen::Isometry3d& world_T_start,
+                           const Eigen::Isometry3d& world_T_end, double stamp_seconds,
+                           std::mt19937_64& rng) const {
+  return cast(world, world_T_start, world_T_end, 1.0 / parameters_.rate, stamp_seconds, rng);
+}
+
+LidarScan Lidar::cast(const World& world, const Eigen::Isometry3d& world_T_start,
+                      const Eigen::Isometry3d& world_T_end, double sweep_seconds,
+                      double stamp_seconds, std::mt19937_64& rng) const {
   if (!std::isfinite(stamp_seconds) || stamp_seconds < 0.0) {
     throw std::invalid_argument("Lidar::scan: stamp_seconds must be finite and >= 0");
   }
-  if (!world_T_sensor.matrix().allFinite()) {
-    throw std::invalid_argument("Lidar::scan: world_T_sensor must be finite");
+  if (!world_T_start.matrix().allFinite() || !world_T_end.matrix().allFinite()) {
+    throw std::invalid_argument("Lidar::scan: the sensor pose must be finite");
   }
   const LidarParameters& p = parameters_;
   LidarScan out;
@@ -170,16 +192,28 @@ LidarScan Lidar::scan(const World& world, const Eigen::Isometry3d& world_T_senso
   cloud.frame_id = p.frame_id;
   cloud.height = static_cast<std::uint32_t>(p.beams);
   cloud.width = static_cast<std::uint32_t>(p.columns);
-  cloud.fields = pointFields();
+  const bool with_time = sweep_seconds > 0.0;
+  cloud.fields = pointFields(with_time);
   cloud.is_bigendian = false;
-  cloud.point_step = LidarPointLayout::kPointStep;
+  cloud.point_step =
+      with_time ? LidarPointLayout::kPointStepWithTime : LidarPointLayout::kPointStep;
   cloud.row_step = cloud.point_step * cloud.width;
   cloud.is_dense = false;
   cloud.data.assign(static_cast<std::size_t>(cloud.row_step) * cloud.height, 0);
 
-  const Eigen::Matrix3d rotation = world_T_sensor.linear();
+  // Sensor pose and time offset of every column.
+  const Eigen::Quaterniond q_start(world_T_start.linear());
+  const Eigen::Quaterniond q_end(world_T_end.linear());
+  std::vector<Eigen::Matrix3d> rotations(static_cast<std::size_t>(p.columns));
+  std::vector<Eigen::Vector3d> origins(static_cast<std::size_t>(p.columns));
+  std::vector<std::uint32_t> column_ns(static_cast<std::size_t>(p.columns));
+  for (int j = 0; j < p.columns; ++j) {
+    const double s = static_cast<double>(j) / p.columns;
+    rotations[j] = q_start.slerp(s, q_end).toRotationMatrix();
+    origins[j] = (1.0 - s) * world_T_start.translation() + s * world_T_end.translation();
+    column_ns[j] = static_cast<std::uint32_t>(std::llround(s * sweep_seconds * 1e9));
+  }
   Ray ray;
-  ray.origin = world_T_sensor.translation();
   std::normal_distribution<double> noise(0.0, p.range_noise_stddev);
   const bool noisy = p.range_noise_stddev > 0.0;
   const float nan = std::numeric_limits<float>::quiet_NaN();
@@ -187,10 +221,14 @@ LidarScan Lidar::scan(const World& world, const Eigen::Isometry3d& world_T_senso
   for (int i = 0; i < p.beams; ++i) {
     for (int j = 0; j < p.columns; ++j) {
       const std::size_t k = out.index(i, j);
-      std::uint8_t* point = cloud.data.data() + k * LidarPointLayout::kPointStep;
+      std::uint8_t* point = cloud.data.data() + k * cloud.point_step;
       writeUint16(point + LidarPointLayout::kRing, static_cast<std::uint16_t>(i));
+      if (with_time) {
+        writeUint32(point + LidarPointLayout::kTime, column_ns[j]);
+      }
       const Eigen::Vector3d& dir_sensor = directions_[k];
-      ray.direction = rotation * dir_sensor;
+      ray.origin = origins[j];
+      ray.direction = rotations[j] * dir_sensor;
       const std::optional<WorldHit> hit = castBeam(world, ray, rng);
       if (!hit || hit->t < p.min_range) {
         writeFloat(point + LidarPointLayout::kX, nan);

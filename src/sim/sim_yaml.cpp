@@ -104,6 +104,7 @@ void visit(Io& io, LidarParameters& v) {
   io.field("mount_pitch", v.mount_pitch);
   io.field("mount_yaw", v.mount_yaw);
   io.field("frame_id", v.frame_id);
+  io.field("motion_distortion", v.motion_distortion);
 }
 
 template <class Io>

@@ -102,10 +102,24 @@ void Simulator::sampleLidar() {
   if (!parameters_.lidar_enabled) {
     return;
   }
+  const Eigen::Isometry3d pose = trueSensorPose();
+  std::optional<LidarScan> scan;
+  if (parameters_.lidar.motion_distortion) {
+    // The sweep that ends now began at the previous due time.
+    if (sweep_start_) {
+      scan = lidar_.scanSweep(world_, sweep_start_->pose, pose, sweep_start_->time, lidar_rng_);
+    }
+    sweep_start_ = SweepStart{pose, time_};
+  } else {
+    scan = lidar_.scan(world_, pose, time_, lidar_rng_);
+  }
+  if (!scan) {
+    return;
+  }
   if (pending_scan_) {
     ++dropped_scans_;
   }
-  pending_scan_ = lidar_.scan(world_, trueSensorPose(), time_, lidar_rng_);
+  pending_scan_ = std::move(scan);
 }
 
 void Simulator::trackSafety() {

@@ -28,6 +28,12 @@ float floatAt(const PointCloudData& c, int ring, int column, std::uint32_t offse
   return v;
 }
 
+std::uint32_t uint32At(const PointCloudData& c, int ring, int column, std::uint32_t offset) {
+  const std::uint8_t* p = c.data.data() + ring * c.row_step + column * c.point_step + offset;
+  return static_cast<std::uint32_t>(p[0]) | (static_cast<std::uint32_t>(p[1]) << 8) |
+         (static_cast<std::uint32_t>(p[2]) << 16) | (static_cast<std::uint32_t>(p[3]) << 24);
+}
+
 std::uint16_t ringAt(const PointCloudData& c, int ring, int column) {
   const std::uint8_t* p =
       c.data.data() + ring * c.row_step + column * c.point_step + LidarPointLayout::kRing;
@@ -100,6 +106,39 @@ TEST(Lidar, MountingPoseAndSensorPoseShiftTheRanges) {
   EXPECT_TRUE(std::isnan(turned.range(1, 512)));
 }
 
+TEST(Lidar, SweepMeasuresEachColumnFromItsOwnPose) {
+  // The sensor moves 0.1 m along +x during the sweep (1 m/s at 10 Hz). Column j is measured
+  // at s = j/1024 of it, from x = 0.1·s: column 512 (straight ahead, s = 0.5) sees the wall at
+  // 9.5 − 0.05 = 9.45 m, at t = 0.5 · 100 ms = 50 ms after the stamp.
+  const Lidar lidar(noiseless(3, 1024));
+  Eigen::Isometry3d end = Eigen::Isometry3d::Identity();
+  end.translation().x() = 0.1;
+  std::mt19937_64 rng(1);
+  const LidarScan sweep =
+      lidar.scanSweep(wallAhead(), Eigen::Isometry3d::Identity(), end, 2.0, rng);
+  EXPECT_NEAR(sweep.range(1, 512), 9.45, 1e-5);
+  // A sweep appends t (uint32 at 20) to the snapshot layout: point_step 24.
+  ASSERT_EQ(sweep.cloud.fields.size(), 6u);
+  EXPECT_EQ(sweep.cloud.fields[5].name, "t");
+  EXPECT_EQ(sweep.cloud.fields[5].offset, 20u);
+  EXPECT_EQ(sweep.cloud.fields[5].datatype, PointFieldData::kUint32);
+  EXPECT_EQ(sweep.cloud.point_step, 24u);
+  EXPECT_EQ(sweep.cloud.fields[4].name, "ring");
+  EXPECT_EQ(ringAt(sweep.cloud, 2, 700), 2);
+  EXPECT_EQ(uint32At(sweep.cloud, 1, 512, LidarPointLayout::kTime), 50000000u);
+  EXPECT_EQ(uint32At(sweep.cloud, 1, 0, LidarPointLayout::kTime), 0u);
+  // Column 768 (s = 0.75) looks right (−y), parallel to the wall: it sees nothing, but it
+  // still carries its time, 75 ms.
+  EXPECT_EQ(uint32At(sweep.cloud, 0, 768, LidarPointLayout::kTime), 75000000u);
+  // A turn of 0.2 rad over the sweep: column 512 is measured after 0.1 rad of it, so the beam
+  // looks 0.1 rad to the left and meets x = 9.5 at 9.5 / cos 0.1.
+  Eigen::Isometry3d turned = Eigen::Isometry3d::Identity();
+  turned.rotate(Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitZ()));
+  const LidarScan turning =
+      lidar.scanSweep(wallAhead(), Eigen::Isometry3d::Identity(), turned, 2.0, rng);
+  EXPECT_NEAR(turning.range(1, 512), 9.5 / std::cos(0.1), 1e-5);
+}
+
 TEST(Lidar, CloudLayoutIsOusterLike) {
   const Lidar lidar(noiseless(64, 2048));
   std::mt19937_64 rng(1);
@@ -118,15 +157,16 @@ TEST(Lidar, CloudLayoutIsOusterLike) {
   ASSERT_EQ(c.fields.size(), 5u);
   const char* names[] = {"x", "y", "z", "intensity", "ring"};
   const std::uint32_t offsets[] = {0, 4, 8, 12, 16};
-  for (int k = 0; k < 4; ++k) {
+  const std::uint8_t types[] = {PointFieldData::kFloat32, PointFieldData::kFloat32,
+                                PointFieldData::kFloat32, PointFieldData::kFloat32,
+                                PointFieldData::kUint16};
+  for (int k = 0; k < 5; ++k) {
     EXPECT_EQ(c.fields[k].name, names[k]);
     EXPECT_EQ(c.fields[k].offset, offsets[k]);
-    EXPECT_EQ(c.fields[k].datatype, PointFieldData::kFloat32);
+    EXPECT_EQ(c.fields[k].datatype, types[k]);
     EXPECT_EQ(c.fields[k].count, 1u);
   }
-  EXPECT_EQ(c.fields[4].name, "ring");
-  EXPECT_EQ(c.fields[4].offset, 16u);
-  EXPECT_EQ(c.fields[4].datatype, PointFieldData::kUint16);
+  EXPECT_LE(c.fields[4].offset + 2u, c.point_step);  // every field fits in the point
   // Row i holds ring i in every column, and ring 0 is the top beam.
   for (const int ring : {0, 1, 37, 63}) {
     for (const int column : {0, 1024, 2047}) {

@@ -88,6 +88,20 @@ TEST(Simulator, ScansAndMeasurementsComeAtTheirRates) {
   EXPECT_EQ(sim.droppedScans(), 2u);
 }
 
+TEST(Simulator, MotionDistortedScansAreStampedAtTheSweepStart) {
+  SimulatorParameters p = smallLidar();
+  p.lidar.motion_distortion = true;
+  Simulator sim(orchard(), p, 1);
+  EXPECT_FALSE(sim.scan());  // the first sweep has only begun
+  const Trace t = drive(&sim, 1.0);
+  // Sweeps [0, 0.1], …, [0.9, 1.0]: ten scans stamped 0.0 … 0.9.
+  ASSERT_EQ(t.scans.size(), 10u);
+  for (std::size_t i = 0; i < t.scans.size(); ++i) {
+    const double stamp = t.scans[i].cloud.stamp_sec + 1e-9 * t.scans[i].cloud.stamp_nanosec;
+    EXPECT_NEAR(stamp, 0.1 * i, 1e-6);
+  }
+}
+
 TEST(Simulator, LocalisationNoiseHasTheConfiguredSpread) {
   SimulatorParameters p;
   p.lidar_enabled = false;

@@ -5,8 +5,10 @@
 //   column j:                     azimuth    a_j = π − 2π·j/columns
 // so column 0 looks backwards (−x), column columns/2 straight ahead (+x), and azimuth
 // decreases with j (the sensor spins clockwise seen from above). Beam direction in the sensor
-// frame: (cos e·cos a, cos e·sin a, sin e). The scan is a snapshot at one pose (no motion
-// distortion over the 100 ms sweep) and the vehicle's own body is not modelled.
+// frame: (cos e·cos a, cos e·sin a, sin e). Columns are acquired in index order over one turn:
+// scanSweep() measures column j from the pose at fraction j/columns of the sweep (the motion
+// distortion of a real spinning sensor, with each point's time offset in field t), scan()
+// from a single pose. The vehicle's own body is not modelled.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -44,6 +46,10 @@ struct LidarParameters {
   double mount_pitch = 0.0;            ///< [rad], positive tilts the sensor nose down
   double mount_yaw = 0.0;              ///< [rad]
   std::string frame_id = "os_sensor";  ///< frame_id of the cloud, non-empty
+  /// Simulator only. true: each scan is a sweep over one period, column j measured from the
+  /// pose at its own time, stamped at the sweep start and available at its end (as the Ouster
+  /// driver publishes); false: a snapshot at the due time, stamped and available then.
+  bool motion_distortion = false;
 
   /// Throws std::invalid_argument naming the first invalid field.
   void validate() const;
@@ -55,8 +61,10 @@ struct LidarParameters {
 /// One turn of the sensor.
 struct LidarScan {
   /// Organised cloud, height = beams, width = columns, sensor frame, fields x, y, z,
-  /// intensity (float32) and ring (uint16), little-endian, is_dense = false; beams without a
-  /// return have x = y = z = NaN and intensity 0 (they keep their ring).
+  /// intensity (float32) and ring (uint16), plus t (uint32, ns after the stamp at which the
+  /// column was measured, as the Ouster driver's field t) for a sweep; little-endian,
+  /// is_dense = false; beams without a return have x = y = z = NaN and intensity 0 (they keep
+  /// their ring and t).
   PointCloudData cloud;
   /// Measured range of beam (ring, column) at ranges[ring·columns + column] [m], NaN for no
   /// return.
@@ -84,8 +92,8 @@ struct LidarScan {
   }
 };
 
-/// Byte layout of a cloud point (point_step 20: x@0, y@4, z@8, intensity@12, ring@16, 2 bytes
-/// padding).
+/// Byte layout of a cloud point. scan(): point_step 20, x@0, y@4, z@8, intensity@12, ring@16,
+/// 2 bytes padding. scanSweep() appends t@20 (point_step 24).
 struct LidarPointLayout {
   static constexpr std::uint32_t kX = 0;
   static constexpr std::uint32_t kY = 4;
@@ -93,6 +101,8 @@ struct LidarPointLayout {
   static constexpr std::uint32_t kIntensity = 12;
   static constexpr std::uint32_t kRing = 16;
   static constexpr std::uint32_t kPointStep = 20;
+  static constexpr std::uint32_t kTime = 20;
+  static constexpr std::uint32_t kPointStepWithTime = 24;
 };
 
 class Lidar {
@@ -119,16 +129,27 @@ class Lidar {
   LidarScan scan(const World& world, const Eigen::Isometry3d& world_T_sensor, double stamp_seconds,
                  std::mt19937_64& rng) const;
 
+  /// As scan(), but column j is cast from the pose at fraction s = j/columns of one sweep from
+  /// world_T_start to world_T_end (translation interpolated linearly, rotation by slerp) and
+  /// its points carry the extra field t = s/rate; stamp_seconds is the sweep start.
+  LidarScan scanSweep(const World& world, const Eigen::Isometry3d& world_T_start,
+                      const Eigen::Isometry3d& world_T_end, double stamp_seconds,
+                      std::mt19937_64& rng) const;
+
   /// The true (noise-free) first return of one beam: the first surface hit within max_range,
   /// with foliage penetration when canopy_penetration_mean > 0 (draws from rng).
   std::optional<WorldHit> castBeam(const World& world, const Ray& ray, std::mt19937_64& rng) const;
 
   const LidarParameters& parameters() const { return parameters_; }
 
-  /// The PointField list of the cloud (names, offsets, datatypes).
-  static std::vector<PointFieldData> pointFields();
+  /// The PointField list of the cloud (names, offsets, datatypes); with_time adds t (sweeps).
+  static std::vector<PointFieldData> pointFields(bool with_time = false);
 
  private:
+  LidarScan cast(const World& world, const Eigen::Isometry3d& world_T_start,
+                 const Eigen::Isometry3d& world_T_end, double sweep_seconds, double stamp_seconds,
+                 std::mt19937_64& rng) const;
+
   LidarParameters parameters_;
   std::vector<Eigen::Vector3d> directions_;
 };

@@ -4,9 +4,11 @@
 //
 // Time starts at 0. Localisation samples are taken at multiples of 1/localisation_rate and
 // scans at multiples of 1/lidar.rate (both at t = 0 too), each at the first physics step that
-// reaches the due time. base_link sits on the ground under the vehicle centre; with
-// follow_terrain its z is the ground height and its z axis the ground normal (roll and pitch
-// from the height field), which tilts the LiDAR as on real uneven ground.
+// reaches the due time. With lidar.motion_distortion a scan is the sweep between two due
+// times instead: stamped at the first, available at the second (none at t = 0). base_link sits on
+// the ground under the vehicle centre; with follow_terrain its z is the ground height and its z
+// axis the ground normal (roll and pitch from the height field), which tilts the LiDAR as on real
+// uneven ground.
 //
 // Frames: the world frame is `odom` (GNSS-RTK gives a pose in a fixed frame), so truePose()
 // and measuredPose() are odom → base_link; scans are in the LiDAR frame (lidar.frame_id).
@@ -114,6 +116,11 @@ class Simulator {
   std::uint64_t lidar_samples_ = 0;
   LocalisationMeasurement measurement_;
   bool measurement_taken_ = false;
+  struct SweepStart {
+    Eigen::Isometry3d pose;
+    double time = 0.0;
+  };
+  std::optional<SweepStart> sweep_start_;  // with lidar.motion_distortion
   std::optional<LidarScan> pending_scan_;
   std::uint64_t dropped_scans_ = 0;
   std::optional<CollisionEvent> first_collision_;

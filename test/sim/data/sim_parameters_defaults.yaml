@@ -39,6 +39,7 @@ lidar:
   mount_pitch: 0.0
   mount_yaw: 0.0
   frame_id: os_sensor
+  motion_distortion: false    # true: columns measured over the sweep, stamped at its start
 localisation:
   position_stddev: 0.01       # m
   position_bias_stddev: 0.0   # m
