@@ -28,7 +28,7 @@ class LapTimer {
 }  // namespace
 
 struct ObstaclePipeline::Impl {
-  Impl(const Parameters& p)
+  explicit Impl(const Parameters& p)
       : mounting(detail::mountingTransform(p.mounting)),
         ground(p.ground, p.crop),
         pcl(p.voxel_size, p.outlier_radius, p.outlier_min_neighbors) {}

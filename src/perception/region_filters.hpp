@@ -27,9 +27,9 @@ void transformPoints(const std::vector<Point3f>& in, const Eigen::Isometry3d& tr
 /// `min_spacing` from the last point kept. Decoded clouds are in scan order (ring by ring,
 /// column by column), so this thins each ring where it is denser than min_spacing: the near
 /// field, where 2048 columns put returns millimetres apart. One distance per point and no
-/// random memory access, so it costs less than any spatial structure; the voxel grid after
-/// it still merges what neighbouring rings put into one voxel. On an unordered cloud it
-/// only drops exact-neighbour runs, which is harmless. In place, order kept.
+/// random memory access, so it costs less than any spatial structure. Whatever the order,
+/// every dropped point lies within min_spacing (<= voxel_size) of a kept one, so no surface
+/// is lost; the order only decides how much is thinned. In place, order kept.
 /// @pre min_spacing >= 0 (0 keeps everything)
 void thinScanLines(std::vector<Point3f>& points, double min_spacing);
 
