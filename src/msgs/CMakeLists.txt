@@ -26,6 +26,7 @@ target_link_libraries(orchard_nav_msggen PRIVATE orchard_nav_msgdefs orchard_nav
 # 2. IDL in rosidl's layout, then fastddsgen -typeros2 per package folder (one JVM start each).
 set(idl_out ${CMAKE_CURRENT_BINARY_DIR}/idl)
 set(gen_out ${CMAKE_CURRENT_BINARY_DIR}/gen)
+set(tmp_out ${CMAKE_CURRENT_BINARY_DIR}/fastddsgen_tmp)
 set(all_idl "")
 set(package_dirs "")
 foreach(file IN LISTS definition_files)
@@ -50,19 +51,28 @@ foreach(file IN LISTS definition_files)
 endforeach()
 list(REMOVE_DUPLICATES package_dirs)
 
+# One rule, in its own target, writes every IDL file and a stamp: the fastddsgen rules depend
+# on the stamp, so parallel builds never run the generator twice or read a half-written file.
+set(idl_stamp ${idl_out}/.stamp)
 add_custom_command(
-  OUTPUT ${all_idl}
+  OUTPUT ${idl_stamp}
+  BYPRODUCTS ${all_idl}
   COMMAND orchard_nav_msggen ${idl_out}
+  COMMAND ${CMAKE_COMMAND} -E touch ${idl_stamp}
   DEPENDS orchard_nav_msggen ${definition_files}
   COMMENT "Generating IDL from idl/*.msg")
+add_custom_target(orchard_nav_idl DEPENDS ${idl_stamp})
 
 set(generated_sources "")
 foreach(dir IN LISTS package_dirs)
   add_custom_command(
     OUTPUT ${gen_${dir}}
-    COMMAND ${CMAKE_COMMAND} -E make_directory ${gen_out}/${dir}
-    COMMAND ${FASTDDSGEN} -typeros2 -replace -cs -I ${idl_out} -d ${gen_out}/${dir} ${idl_${dir}}
-    DEPENDS ${idl_${dir}}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${gen_out}/${dir} ${tmp_out}/${dir}
+    # A temporary folder of its own: fastddsgen's default is shared by every run on the machine,
+    # and concurrent runs (parallel builds, other build trees) read each other's files.
+    COMMAND ${FASTDDSGEN} -typeros2 -replace -cs -t ${tmp_out}/${dir} -I ${idl_out}
+            -d ${gen_out}/${dir} ${idl_${dir}}
+    DEPENDS ${idl_stamp}
     WORKING_DIRECTORY ${idl_out}
     COMMENT "fastddsgen ${dir}")
   list(APPEND generated_sources ${gen_${dir}})
@@ -70,6 +80,7 @@ endforeach()
 
 # 3. All generated message code, compiled once, in one library.
 add_library(orchard_nav_msgs STATIC ${generated_sources})
+add_dependencies(orchard_nav_msgs orchard_nav_idl)
 target_include_directories(orchard_nav_msgs PUBLIC ${gen_out})
 target_link_libraries(orchard_nav_msgs PUBLIC fastcdr fastrtps)
 # Generated code is not ours to fix; keep its warnings out of the build log.

@@ -26,7 +26,10 @@ int main(int argc, char** argv) {
       std::ifstream existing(file);
       const std::string old((std::istreambuf_iterator<char>(existing)), {});
       if (old == idl) continue;  // keep timestamps so fastddsgen reruns only on change
-      std::ofstream(file) << idl;
+      // Write and rename, so that no reader ever sees a half-written file.
+      const std::filesystem::path tmp = file.string() + ".tmp";
+      std::ofstream(tmp) << idl;
+      std::filesystem::rename(tmp, file);
     }
   } catch (const std::exception& e) {
     std::cerr << "orchard_nav_msggen: " << e.what() << "\n";
