@@ -1,0 +1,117 @@
+// The planner node (DESIGN.md sections 2 and 4): a thin shell around planner::LocalPlanner. It
+// converts and validates messages, runs one planning cycle at rate_hz on the node clock and
+// after each new obstacle cloud, and publishes the result. It holds no algorithm.
+//
+// Topics (relative names, so `-r __ns:=/robot1` moves them; at the root they are these):
+//   /odom             nav_msgs/Odometry            sub, best effort keep last 5 (any publisher)
+//   /obstacle_points  sensor_msgs/PointCloud2      sub, best effort keep last 1; xyz float32, odom
+//   /plan             nav_msgs/Path                sub, reliable transient local depth 1
+//   /waypoints        geometry_msgs/PoseArray      sub, reliable transient local depth 1
+//   /waypoint_speeds  std_msgs/Float32MultiArray   sub, reliable transient local depth 1
+//   /local_plan       nav_msgs/Path                pub, reliable keep last 1; stamps = planned
+//   times /guide_path       nav_msgs/Path                pub, reliable keep last 1 (A* guiding path
+//   tau)
+//
+// Task path: the input that arrived last, /plan or a /waypoints + /waypoint_speeds pair of equal
+// length (the newest of each; a pair is used once). The planner takes the horizon ahead of the
+// robot from it. A one-pose task path is planned from the robot's position to that pose.
+//
+// Safety: ages are taken at reception on the node clock (sim time with use_sim_time), so clock
+// offsets between hosts do not matter.
+//   - odometry missing or older than odom_timeout: nothing is published (the track controller
+//     stops on its own plan_timeout); throttled warning.
+//   - obstacle cloud missing or older than cloud_timeout: a stopping plan (braking along the
+//     heading at max_acceleration) is published, with the reason logged - a stale cloud stops.
+//   - every other fallback of the planner (blocked, start in collision, unresolved collision,
+//     invalid input) is published as the planner's stopping trajectory and logged with its
+//     reason, throttled per reason.
+// Every wire input is validated; a bad one is counted, warned about (throttled) and ignored.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "orchard_nav/planner/local_planner.hpp"
+#include "orchard_nav/ros/node.hpp"
+
+namespace orchard_nav::components {
+
+/// The node's own settings (the planner's are planner::Parameters, declared 1:1).
+struct PlannerNodeSettings {
+  double rate_hz = 10.0;       ///< [Hz] planning and publishing rate, range (0, 100]
+  double odom_timeout = 0.5;   ///< [s] older odometry → no plan is published, range (0, 60]
+  double cloud_timeout = 1.0;  ///< [s] older obstacle cloud → stopping plan, range (0, 60]
+  std::size_t max_cloud_points = 200000;  ///< larger clouds are rejected before decoding
+  std::size_t max_path_poses = 10000;     ///< longer /plan or /waypoints are rejected
+};
+
+class PlannerComponent {
+ public:
+  /// Declares every parameter, validates them (planner::Parameters::validate), then creates the
+  /// endpoints and the planning timer.
+  /// @throws ros::ParameterError naming the parameter for a bad value or unknown key.
+  PlannerComponent(ros::Context& context, ros::NodeOptions options);
+  ~PlannerComponent();
+
+  /// Nothing to do: the track controller stops on a missing plan by itself.
+  void onShutdown();
+
+  ros::Node& node() { return node_; }
+
+  /// Inputs rejected so far, per topic (for tests and the status line).
+  std::uint64_t rejectedCount(const std::string& topic) const;
+
+ private:
+  struct Endpoints;  // publishers, subscriptions, timer
+
+  void declareParameters();
+  void createEndpoints();
+
+  void onOdometry(const nav_msgs::msg::Odometry& msg);
+  void onCloud(const sensor_msgs::msg::PointCloud2& msg);
+  void onPlan(const nav_msgs::msg::Path& msg);
+  void tryFormWaypointPath();
+  void setTaskPath(std::vector<Eigen::Vector2d> points, std::vector<double> speeds,
+                   const std::string& source);
+
+  /// One cycle: checks the inputs' ages, plans or falls back to a stop, publishes.
+  void planCycle();
+  void publishStop(double now, const std::string& key, const std::string& reason);
+  void publish(const std::vector<planner::TrajectorySample>& samples,
+               const std::vector<Eigen::Vector2d>& guide, double now);
+
+  /// Counts a rejected input of `topic` and warns, at most once a second per topic.
+  void reject(const std::string& topic, const std::string& reason);
+  void warnThrottled(const std::string& key, const std::string& message);
+  double now() const;
+
+  ros::Node node_;
+  planner::Parameters params_;
+  PlannerNodeSettings settings_;
+  std::optional<planner::LocalPlanner> planner_;
+  std::unique_ptr<Endpoints> endpoints_;
+
+  /// The request of the next cycle: the task path and the cloud are kept in it so that a cycle
+  /// copies neither; pose, speed and time are set each cycle.
+  planner::PlanningRequest request_;
+  std::vector<Eigen::Vector2d> task_points_;  ///< the task path as received
+  std::vector<double> task_speeds_;
+  bool has_task_ = false;
+  std::optional<double> odom_received_;   ///< node-clock time of the latest valid odometry [s]
+  std::optional<double> cloud_received_;  ///< node-clock time of the latest valid cloud [s]
+  std::optional<double> last_cycle_;      ///< node-clock time of the latest planning cycle [s]
+  double robot_speed_ = 0.0;
+  Pose2D robot_pose_;
+  std::shared_ptr<const geometry_msgs::msg::PoseArray> pending_poses_;
+  std::shared_ptr<const std_msgs::msg::Float32MultiArray> pending_speeds_;
+  std::map<std::string, std::uint64_t> rejected_;  ///< rejected inputs per topic
+  std::map<std::string, std::uint64_t> stops_;     ///< stopping plans published per cause
+  std::uint64_t cycles_ = 0;
+  std::optional<planner::PlanStatus> last_status_;
+};
+
+}  // namespace orchard_nav::components

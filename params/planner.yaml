@@ -1,0 +1,52 @@
+# Parameters of the planner node (orchard_nav_planner), with their defaults. The planner values
+# are planner::Parameters 1:1 (include/orchard_nav/planner/parameters.hpp has the full meaning,
+# unit and valid range of each); [paper] marks the Smooth-Planner paper's values.
+planner:
+  ros__parameters:
+    # --- Robot footprint: d_safe = sqrt((L/2)^2 + (W/2)^2) + delta = 0.725 m with these ---
+    robot_length: 1.0              # L, robot length [m], > 0
+    robot_width: 0.75              # W, robot width [m], > 0
+    safety_buffer: 0.10            # delta, added to the circumscribed radius [m], >= 0
+    # --- Trajectory representation ---
+    spline_degree: 3               # P_b, degree of the uniform B-spline [paper: cubic], [2, 5]
+    knot_interval: 0.5             # Delta t, uniform knot interval [s], (0, 5]
+    horizon: 8.0                   # length of task path planned over [m], (0, 100]
+    nominal_speed: 0.6             # speed where the task path gives none [m/s] [paper], (0, max_speed]
+    # --- Cost weights J = lambda_s Js + lambda_c Jc + lambda_k Jk (paper eq. 5 and 8) ---
+    lambda_smoothness: 1.0         # lambda_s, weight of J_s = sum ||A_i||^2, > 0
+    lambda_collision: 100.0        # lambda_c, weight of J_c = sum d_i^3, > 0
+    lambda_feasibility: 1.0        # lambda_k, weight of the feasibility term J_k, >= 0
+    lambda_velocity: 10.0          # lambda_v, weight of the velocity penalties inside J_k, >= 0
+    lambda_acceleration: 10.0      # lambda_a, weight of the acceleration penalties inside J_k, >= 0
+    lambda_curvature: 0.0          # extension: control-polygon curvature penalty weight, 0 off, >= 0
+    lambda_path: 0.5               # extension: pull of free control points to the task path, 0 = paper's cost, >= 0
+    curvature_max: 10.0            # kappa_max of the curvature extension (controller's 1/R_min) [1/m], > 0
+    # --- Kinematic limits (soft, through J_k) ---
+    max_speed: 1.0                 # v_max [m/s] [paper: < 1 m/s], > 0
+    max_acceleration: 1.0          # a_max; also the braking of stopping plans [m/s^2], > 0
+    # --- Front-end ---
+    astar_resolution: 0.10         # cell size of the OctoMap occupancy and the A* grid [m], [0.02, 1]
+    window_margin: 3.0             # margin around the initial trajectory for obstacles and A* [m], [0.5, 50]
+    # --- Optimiser (L-BFGS) ---
+    max_iterations: 200            # iteration cap per L-BFGS solve, [1, 100000]
+    max_solve_time: 0.02           # wall-time cap of one cycle's optimisation, retries included [s], (0, 10]
+    gradient_tolerance: 1.0e-5     # stop when ||grad J|| <= this * max(1, ||x||), (0, 1)
+    relative_cost_tolerance: 1.0e-6  # stop when the cost fell by less than this over 3 iterations, [0, 1)
+    # --- Post-check and retries ---
+    max_retries: 2                 # extra optimisations when the dense post-check finds a collision, [0, 10]
+    retry_collision_gain: 4.0      # factor on lambda_c at each retry, [1, 100]
+    check_min_step: 0.01           # smallest step of the dense post-check along the curve [m], (0, 0.5]
+    # --- Hot start ---
+    hot_start: true                # start from the previous cycle's solution shifted to now
+    hot_start_max_deviation: 0.3   # reuse it only if it passes this close to the robot [m], > 0
+    # --- Output ---
+    output_spacing: 0.10           # arc-length spacing of the /local_plan poses [m], [0.01, 2]
+    # --- Planner input limits ---
+    max_obstacle_points: 500000    # most obstacle points the planner accepts per cycle, >= 1
+    max_path_points: 100000        # most task-path points the planner accepts per cycle, >= 2
+    # --- Node ---
+    rate_hz: 10.0                  # planning and publishing rate; a new cloud also triggers a cycle (at most 2x this) [Hz], (0, 100]
+    odom_timeout: 0.5              # odometry older than this: no plan is published [s], [0.001, 60]
+    cloud_timeout: 1.0             # obstacle cloud older than this (or none yet): a stopping plan is published [s], [0.001, 60]
+    max_cloud_points: 200000       # larger /obstacle_points clouds (width x height) are rejected before decoding, >= 1
+    max_path_poses: 10000          # longer /plan or /waypoints are rejected, >= 1

@@ -1,0 +1,223 @@
+// The planner component over DDS in one process: the component on its own Context, spun on a
+// background thread, and a tester node on a second Context (two participants on a per-run test
+// domain, so every message crosses the wire as between two processes). The tester plays
+// localisation (/odom), perception (/obstacle_points) and the mission source (/plan).
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <thread>
+#include <vector>
+
+#include "child_process.hpp"
+#include "orchard_nav/components/planner_component.hpp"
+#include "planner_test_messages.hpp"
+
+namespace orchard_nav {
+namespace {
+
+using std::chrono::milliseconds;
+
+/// d_safe of the default footprint: sqrt(0.5^2 + 0.375^2) + 0.10 = 0.625 + 0.10 [m].
+constexpr double kSafeDistance = 0.725;
+/// Odometry speed of the tester's robot [m/s]; with a_max = 1 m/s^2 a stop takes
+/// v0 / a = 0.5 s over v0^2 / (2 a) = 0.125 m.
+constexpr double kRobotSpeed = 0.5;
+
+/// Points on the surface of a box x in [3.0, 3.4], y in [-0.2, 0.2], z in {0.2, 0.6}, every
+/// 0.05 m: an obstacle on the straight task path.
+std::vector<std::vector<float>> boxPoints() {
+  std::vector<std::vector<float>> out;
+  for (int i = 0; i <= 8; ++i) {
+    for (int j = 0; j <= 8; ++j) {
+      for (float z : {0.2f, 0.6f}) out.push_back({3.0f + 0.05f * i, -0.2f + 0.05f * j, z});
+    }
+  }
+  return out;
+}
+
+double stampSeconds(const geometry_msgs::msg::PoseStamped& p) {
+  return p.header().stamp().sec() + 1e-9 * p.header().stamp().nanosec();
+}
+
+double pathLength(const nav_msgs::msg::Path& path) {
+  double length = 0.0;
+  for (std::size_t i = 1; i < path.poses().size(); ++i) {
+    const auto& a = path.poses()[i - 1].pose().position();
+    const auto& b = path.poses()[i].pose().position();
+    length += std::hypot(b.x() - a.x(), b.y() - a.y());
+  }
+  return length;
+}
+
+class Tester {
+ public:
+  explicit Tester(int domain)
+      : context_(ros::ContextOptions{domain, false, 1u << 20}),
+        node_(context_, ros::NodeOptions{"planner_tester", "/", {}}) {
+    node_.finishParameters();
+    odom_pub_ = node_.createPublisher<nav_msgs::msg::Odometry>("/odom", ros::Qos::defaults());
+    cloud_pub_ = node_.createPublisher<sensor_msgs::msg::PointCloud2>("/obstacle_points",
+                                                                      ros::Qos::defaults(1));
+    plan_pub_ = node_.createPublisher<nav_msgs::msg::Path>("/plan", ros::Qos::latched());
+    local_plan_sub_ = node_.createSubscription<nav_msgs::msg::Path>(
+        "/local_plan", ros::Qos::defaults(1),
+        [this](const std::shared_ptr<const nav_msgs::msg::Path>& m) { local_plans.push_back(*m); });
+    guide_sub_ = node_.createSubscription<nav_msgs::msg::Path>(
+        "/guide_path", ros::Qos::defaults(1),
+        [this](const std::shared_ptr<const nav_msgs::msg::Path>& m) { guide_paths.push_back(*m); });
+    cloud = test::makeXyzCloud(boxPoints());
+    odom_timer_ = node_.createTimer(milliseconds(50), [this] {
+      odom_pub_->publish(test::odometry(0.0, 0.0, 0.0, kRobotSpeed));
+    });
+    cloud_timer_ = node_.createTimer(milliseconds(100), [this] {
+      if (publish_cloud) cloud_pub_->publish(cloud);
+    });
+  }
+
+  bool waitFor(const std::function<bool()>& done, milliseconds timeout) {
+    return context_.executor().spinUntil(done, timeout);
+  }
+  bool waitForPlanner(milliseconds timeout) {
+    return waitFor(
+        [this] {
+          return odom_pub_->matchedSubscriptions() > 0 && cloud_pub_->matchedSubscriptions() > 0 &&
+                 plan_pub_->matchedSubscriptions() > 0 &&
+                 local_plan_sub_->matchedPublishers() > 0 && guide_sub_->matchedPublishers() > 0;
+        },
+        timeout);
+  }
+  void sendTaskPath() { plan_pub_->publish(test::straightPath(0.0, 20.0, 0.5)); }
+
+  bool publish_cloud = false;
+  sensor_msgs::msg::PointCloud2 cloud;
+  std::vector<nav_msgs::msg::Path> local_plans;
+  std::vector<nav_msgs::msg::Path> guide_paths;
+
+ private:
+  ros::Context context_;
+  ros::Node node_;
+  std::shared_ptr<ros::Publisher<nav_msgs::msg::Odometry>> odom_pub_;
+  std::shared_ptr<ros::Publisher<sensor_msgs::msg::PointCloud2>> cloud_pub_;
+  std::shared_ptr<ros::Publisher<nav_msgs::msg::Path>> plan_pub_;
+  std::shared_ptr<ros::Subscription<nav_msgs::msg::Path>> local_plan_sub_, guide_sub_;
+  std::unique_ptr<ros::Timer> odom_timer_, cloud_timer_;
+};
+
+class PlannerNodeTest : public ::testing::Test {
+ protected:
+  void start(int offset) {
+    const int domain = test::testDomainId(offset);
+    planner_context_ = std::make_unique<ros::Context>(ros::ContextOptions{domain, false, 1u << 20});
+    component_ = std::make_unique<components::PlannerComponent>(
+        *planner_context_, ros::NodeOptions{"planner", "/", ros::parseRosArgs({"--ros-args"})});
+    spinner_ = std::thread([this] { planner_context_->executor().spin(); });
+    tester_ = std::make_unique<Tester>(domain);
+    ASSERT_TRUE(tester_->waitForPlanner(std::chrono::seconds(10)))
+        << "the planner's endpoints did not match the tester's";
+  }
+  /// Stops the planner's executor, so that the component may be inspected from this thread.
+  void stopPlanner() {
+    if (planner_context_) planner_context_->executor().shutdown();
+    if (spinner_.joinable()) spinner_.join();
+  }
+  void TearDown() override {
+    stopPlanner();
+    tester_.reset();
+    component_.reset();
+    planner_context_.reset();
+  }
+
+  std::unique_ptr<ros::Context> planner_context_;
+  std::unique_ptr<components::PlannerComponent> component_;
+  std::thread spinner_;
+  std::unique_ptr<Tester> tester_;
+};
+
+TEST_F(PlannerNodeTest, AvoidsABoxOnThePathAndStopsWhenTheCloudGoesStale) {
+  start(41);
+  tester_->publish_cloud = true;
+  tester_->sendTaskPath();
+
+  // A plan past the box (x > 3.4 + d_safe) is a planned avoidance, not a stop.
+  const auto passes_box = [](const nav_msgs::msg::Path& p) {
+    return !p.poses().empty() && p.poses().back().pose().position().x() > 3.4 + kSafeDistance;
+  };
+  ASSERT_TRUE(tester_->waitFor(
+      [&] { return !tester_->local_plans.empty() && passes_box(tester_->local_plans.back()); },
+      std::chrono::seconds(8)))
+      << "no avoiding plan arrived";
+  tester_->local_plans.clear();
+  ASSERT_TRUE(
+      tester_->waitFor([&] { return tester_->local_plans.size() >= 5; }, std::chrono::seconds(3)));
+  const auto box = boxPoints();
+  for (const auto& plan : tester_->local_plans) {
+    ASSERT_TRUE(passes_box(plan));
+    EXPECT_EQ(plan.header().frame_id(), "odom");
+    ASSERT_GE(plan.poses().size(), 2u);
+    for (std::size_t i = 1; i < plan.poses().size(); ++i) {
+      EXPECT_GT(stampSeconds(plan.poses()[i]), stampSeconds(plan.poses()[i - 1])) << i;
+    }
+    for (const auto& pose : plan.poses()) {
+      const double x = pose.pose().position().x();
+      const double y = pose.pose().position().y();
+      double nearest = 1e9;
+      for (const auto& q : box) nearest = std::min(nearest, std::hypot(x - q[0], y - q[1]));
+      // The planner checks the continuous curve in steps of check_min_step = 0.01 m.
+      EXPECT_GE(nearest, kSafeDistance - 0.01) << "pose (" << x << ", " << y << ")";
+    }
+  }
+  ASSERT_FALSE(tester_->guide_paths.empty());
+  EXPECT_GE(tester_->guide_paths.back().poses().size(), 2u);
+
+  // No more clouds: once the last one is older than cloud_timeout (1 s), a stopping plan.
+  tester_->publish_cloud = false;
+  const auto stale_since = std::chrono::steady_clock::now();
+  tester_->local_plans.clear();
+  const auto is_stop = [](const nav_msgs::msg::Path& p) { return pathLength(p) < 0.5; };
+  ASSERT_TRUE(tester_->waitFor(
+      [&] { return !tester_->local_plans.empty() && is_stop(tester_->local_plans.back()); },
+      std::chrono::seconds(4)))
+      << "a stale cloud did not stop the robot";
+  const double waited =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - stale_since).count();
+  // The last cloud reached the planner after stale_since - 0.1 s at the earliest.
+  EXPECT_GE(waited, 1.0 - 0.1);
+  const nav_msgs::msg::Path stop = tester_->local_plans.back();
+  // Braking from 0.5 m/s at 1 m/s^2 along +x: 0.125 m in 0.5 s, at rest at the end.
+  EXPECT_NEAR(pathLength(stop), kRobotSpeed * kRobotSpeed / 2.0, 1e-6);
+  ASSERT_GE(stop.poses().size(), 2u);
+  EXPECT_NEAR(stampSeconds(stop.poses().back()) - stampSeconds(stop.poses().front()),
+              kRobotSpeed / 1.0, 1e-6);
+  double previous_speed = 1e9;
+  for (std::size_t i = 1; i < stop.poses().size(); ++i) {
+    EXPECT_NEAR(stop.poses()[i].pose().position().y(), 0.0, 1e-9);
+    const double ds =
+        stop.poses()[i].pose().position().x() - stop.poses()[i - 1].pose().position().x();
+    const double dt = stampSeconds(stop.poses()[i]) - stampSeconds(stop.poses()[i - 1]);
+    ASSERT_GT(dt, 0.0);
+    EXPECT_LT(ds / dt, previous_speed) << "segment speeds must fall to the stop";
+    previous_speed = ds / dt;
+  }
+}
+
+TEST_F(PlannerNodeTest, MalformedCloudsAreRejectedAndNeverCountAsFresh) {
+  start(42);
+  auto bad = test::makeXyzCloud(boxPoints());
+  bad.row_step(bad.row_step() - 1);  // would make the decoder read past a row
+  tester_->cloud = bad;
+  tester_->publish_cloud = true;
+  tester_->sendTaskPath();
+  // Only malformed clouds: every plan is the stopping plan (0.125 m), never a planned one.
+  ASSERT_TRUE(
+      tester_->waitFor([&] { return tester_->local_plans.size() >= 10; }, std::chrono::seconds(8)));
+  for (const auto& plan : tester_->local_plans) EXPECT_LT(pathLength(plan), 0.5);
+  stopPlanner();
+  EXPECT_GE(component_->rejectedCount("obstacle_points"), 5u);
+  EXPECT_EQ(component_->rejectedCount("plan"), 0u);
+}
+
+}  // namespace
+}  // namespace orchard_nav
