@@ -20,9 +20,11 @@ using SteadyClock = std::chrono::steady_clock;
 
 constexpr const char* kOdomFrame = "odom";
 constexpr const char* kBaseFrame = "base_link";
-// A tick steps until it has spent this much wall time, then lets the executor serve
-// cmd_vel and other callbacks before the next tick.
+// A tick steps until it has spent this much wall time or advanced this much sim time, then
+// lets the executor serve cmd_vel and other callbacks before the next tick (so commands are
+// applied within 50 ms of sim time even far faster than real time).
 constexpr auto kTickBudget = std::chrono::milliseconds(20);
+constexpr double kTickMaxSimSeconds = 0.05;
 // Behind schedule by more than this much sim time: stop trying to catch up (re-anchor the
 // pacing), i.e. run slower than real_time_factor rather than in bursts.
 constexpr double kMaxLagSeconds = 0.1;
@@ -207,7 +209,8 @@ void SimComponent::State::tick() {
   const double target = sim_anchor + settings.real_time_factor *
                                          std::chrono::duration<double>(now - wall_anchor).count();
   const auto deadline = now + kTickBudget;
-  while (simulator->time() + 0.5 * settings.physics_dt <= target) {
+  const double sim_deadline = simulator->time() + kTickMaxSimSeconds;
+  while (simulator->time() + 0.5 * settings.physics_dt <= std::min(target, sim_deadline)) {
     stepOnce();
     if (SteadyClock::now() > deadline) break;
   }

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <tuple>
 
-#include "orchard_nav/sim/lidar.hpp"
 #include "sim_conversions.hpp"
 
 namespace orchard_nav::components::sim_conversions {
@@ -140,8 +140,17 @@ TEST(SimConversions, PointCloudIsCopiedFieldByField) {
   cloud.frame_id = "os_sensor";
   cloud.height = 2;
   cloud.width = 3;
-  cloud.fields = sim::Lidar::pointFields();
-  cloud.point_step = sim::LidarPointLayout::kPointStep;
+  // The layout of an Ouster-like point: x@0, y@4, z@8, intensity@12 float32 (7), ring@16 uint16
+  // (4), 20 bytes a point.
+  for (const auto& [name, offset, type] :
+       {std::tuple<const char*, std::uint32_t, std::uint8_t>{"x", 0, 7},
+        {"y", 4, 7},
+        {"z", 8, 7},
+        {"intensity", 12, 7},
+        {"ring", 16, 4}}) {
+    cloud.fields.push_back(PointFieldData{name, offset, type, 1});
+  }
+  cloud.point_step = 20;
   cloud.row_step = 3 * cloud.point_step;
   cloud.data.resize(2 * 3 * cloud.point_step);
   for (std::size_t i = 0; i < cloud.data.size(); ++i)
@@ -159,7 +168,6 @@ TEST(SimConversions, PointCloudIsCopiedFieldByField) {
   EXPECT_EQ(msg.row_step(), 60u);
   EXPECT_FALSE(msg.is_dense());
   EXPECT_EQ(msg.data(), cloud.data);
-  // The layout of lidar.hpp: x@0, y@4, z@8, intensity@12 float32 (7); ring@16 uint16 (4).
   const struct {
     const char* name;
     std::uint32_t offset;

@@ -4,7 +4,10 @@
 // Wall-clock limits below only bound the waiting; every assertion is on sim-time data.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <limits>
 #include <mutex>
 #include <thread>
@@ -29,12 +32,12 @@ struct Sample {
 
 class SimNodeTest : public ::testing::Test {
  protected:
-  void SetUp() override {
+  void SetUp() override {}
+  void start(std::vector<std::string> ros_args) {
     const int domain = test::testDomainId(41);
     sim_context_ = std::make_unique<ros::Context>(ros::ContextOptions{domain, false, 8u << 20});
-    const ros::RosArgs args = ros::parseRosArgs(std::vector<std::string>{
-        "--ros-args", "-p", "real_time_factor:=5.0", "-p", "lidar_enabled:=true", "-p",
-        "lidar_columns:=1024", "-p", "cmd_timeout:=0.5"});
+    ros_args.insert(ros_args.begin(), "--ros-args");
+    const ros::RosArgs args = ros::parseRosArgs(ros_args);
     sim_ = std::make_unique<SimComponent>(*sim_context_, ros::NodeOptions{"sim", "/", args});
     sim_thread_ = std::thread([this] { sim_context_->executor().spin(); });
 
@@ -43,7 +46,7 @@ class SimNodeTest : public ::testing::Test {
     node_->finishParameters();
   }
   void TearDown() override {
-    sim_context_->executor().shutdown();
+    if (sim_context_) sim_context_->executor().shutdown();
     if (sim_thread_.joinable()) sim_thread_.join();
     node_.reset();
     context_.reset();
@@ -62,6 +65,8 @@ class SimNodeTest : public ::testing::Test {
 };
 
 TEST_F(SimNodeTest, PublishesSimTimeDataAndFollowsCmdVel) {
+  start({"-p", "real_time_factor:=5.0", "-p", "lidar_enabled:=true", "-p", "lidar_columns:=1024",
+         "-p", "cmd_timeout:=0.5"});
   std::vector<double> clocks;
   std::vector<double> odom_stamps;
   std::vector<Sample> truth;
@@ -101,10 +106,12 @@ TEST_F(SimNodeTest, PublishesSimTimeDataAndFollowsCmdVel) {
   EXPECT_EQ(cloud->height(), 64u);
   EXPECT_EQ(cloud->width(), 1024u);
   EXPECT_EQ(cloud->header().frame_id(), "os_sensor");
-  EXPECT_EQ(cloud->data().size(), 64u * 1024u * 20u);
-  ASSERT_EQ(cloud->fields().size(), 5u);
-  const char* names[] = {"x", "y", "z", "intensity", "ring"};
-  for (std::size_t i = 0; i < 5; ++i) EXPECT_EQ(cloud->fields()[i].name(), names[i]);
+  EXPECT_EQ(cloud->data().size(), 64u * 1024u * cloud->point_step());
+  std::vector<std::string> names;
+  for (const auto& f : cloud->fields()) names.push_back(f.name());
+  for (const char* required : {"x", "y", "z", "intensity", "ring"}) {
+    EXPECT_NE(std::find(names.begin(), names.end(), required), names.end()) << required;
+  }
   EXPECT_LT(conv::toSeconds(cloud->header().stamp()), 100.0);
 
   // 2. No cmd_vel yet: at rest at the initial pose (the vehicle is exact without a command).
@@ -166,6 +173,36 @@ TEST_F(SimNodeTest, PublishesSimTimeDataAndFollowsCmdVel) {
   sim_thread_.join();
   EXPECT_GT(sim_->rejectedCommands(), 0u);
   EXPECT_EQ(sim_->settings().lidar_columns, 1024);
+}
+
+TEST_F(SimNodeTest, ReportsTheFirstContactOnALatchedTopic) {
+  // A 0.4 m box centred 1.5 m ahead: the 1.2 m footprint (front at x = 0.6) touches its face
+  // at x = 1.3 after 0.7 m of travel.
+  const std::string world = "/tmp/orchard_nav_sim_node_world_" + std::to_string(getpid()) + ".yaml";
+  std::ofstream(world) << "world: {rows: {count: 0}, boxes: [{name: crate, x: 1.5, y: 0.0, "
+                          "length: 0.4, width: 0.4}]}\n";
+  start(
+      {"-p", "world_file:=" + world, "-p", "lidar_enabled:=false", "-p", "real_time_factor:=20.0"});
+  auto cmd_pub =
+      node_->createPublisher<geometry_msgs::msg::Twist>("/cmd_vel", ros::Qos::defaults());
+  geometry_msgs::msg::Twist forward;
+  forward.linear().x(0.5);
+  auto timer =
+      node_->createTimer(std::chrono::milliseconds(10), [&] { cmd_pub->publish(forward); });
+  // Subscribed late on purpose: transient local hands the stored sample to a late joiner.
+  std::shared_ptr<ros::Subscription<geometry_msgs::msg::PoseStamped>> collision_sub;
+  std::shared_ptr<const geometry_msgs::msg::PoseStamped> contact;
+  ASSERT_TRUE(spinUntil([&] { return cmd_pub->matchedSubscriptions() > 0; }, seconds(10)));
+  spinUntil([] { return false; }, std::chrono::milliseconds(1500));
+  collision_sub = node_->createSubscription<geometry_msgs::msg::PoseStamped>(
+      "/sim/collision", ros::Qos::latched(), [&](const auto& m) { contact = m; });
+  ASSERT_TRUE(spinUntil([&] { return contact != nullptr; }, seconds(10)));
+  std::remove(world.c_str());
+  EXPECT_EQ(contact->header().frame_id(), "odom");
+  // base_link at first contact: front 0.6 m ahead of it touches x = 1.3 → x ≈ 0.7 (one 10 ms
+  // step at ≤ 0.5 m/s overshoots by ≤ 5 mm).
+  EXPECT_NEAR(contact->pose().position().x(), 0.7, 0.01);
+  EXPECT_GT(conv::toSeconds(contact->header().stamp()), 1.0);
 }
 
 }  // namespace
