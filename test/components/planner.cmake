@@ -14,6 +14,8 @@ if(TARGET orchard_nav_planner AND TARGET orchard_nav_components)
     ${PROJECT_SOURCE_DIR}/test/ros)
   target_link_libraries(test_components_planner_node PRIVATE
     orchard_nav_components orchard_nav_warnings GTest::gtest_main)
+  target_compile_definitions(test_components_planner_node PRIVATE
+    PLANNER_PARAMS_FILE="${PROJECT_SOURCE_DIR}/params/planner.yaml")
   gtest_discover_tests(test_components_planner_node DISCOVERY_TIMEOUT 120
     PROPERTIES TIMEOUT 60 LABELS dds)
 endif()

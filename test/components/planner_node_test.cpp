@@ -8,8 +8,11 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <string>
 #include <thread>
 #include <vector>
+
+#include <yaml-cpp/yaml.h>
 
 #include "child_process.hpp"
 #include "orchard_nav/components/planner_component.hpp"
@@ -62,6 +65,10 @@ class Tester {
     cloud_pub_ = node_.createPublisher<sensor_msgs::msg::PointCloud2>("/obstacle_points",
                                                                       ros::Qos::defaults(1));
     plan_pub_ = node_.createPublisher<nav_msgs::msg::Path>("/plan", ros::Qos::latched());
+    waypoints_pub_ =
+        node_.createPublisher<geometry_msgs::msg::PoseArray>("/waypoints", ros::Qos::latched());
+    speeds_pub_ = node_.createPublisher<std_msgs::msg::Float32MultiArray>("/waypoint_speeds",
+                                                                          ros::Qos::latched());
     local_plan_sub_ = node_.createSubscription<nav_msgs::msg::Path>(
         "/local_plan", ros::Qos::defaults(1),
         [this](const std::shared_ptr<const nav_msgs::msg::Path>& m) { local_plans.push_back(*m); });
@@ -90,6 +97,16 @@ class Tester {
         timeout);
   }
   void sendTaskPath() { plan_pub_->publish(test::straightPath(0.0, 20.0, 0.5)); }
+  /// Waypoints along +y (x = 0, y = 1 ... 10) at 0.5 m/s.
+  void sendWaypointsAlongY() {
+    geometry_msgs::msg::PoseArray poses;
+    poses.header().frame_id("odom");
+    for (int i = 1; i <= 10; ++i) poses.poses().push_back(test::planarPose(0.0, i, M_PI / 2));
+    std_msgs::msg::Float32MultiArray speeds;
+    speeds.data(std::vector<float>(10, 0.5f));
+    waypoints_pub_->publish(poses);
+    speeds_pub_->publish(speeds);
+  }
 
   bool publish_cloud = false;
   sensor_msgs::msg::PointCloud2 cloud;
@@ -102,17 +119,25 @@ class Tester {
   std::shared_ptr<ros::Publisher<nav_msgs::msg::Odometry>> odom_pub_;
   std::shared_ptr<ros::Publisher<sensor_msgs::msg::PointCloud2>> cloud_pub_;
   std::shared_ptr<ros::Publisher<nav_msgs::msg::Path>> plan_pub_;
+  std::shared_ptr<ros::Publisher<geometry_msgs::msg::PoseArray>> waypoints_pub_;
+  std::shared_ptr<ros::Publisher<std_msgs::msg::Float32MultiArray>> speeds_pub_;
   std::shared_ptr<ros::Subscription<nav_msgs::msg::Path>> local_plan_sub_, guide_sub_;
   std::unique_ptr<ros::Timer> odom_timer_, cloud_timer_;
 };
 
+ros::RosArgs rosArgs(const std::vector<std::string>& extra) {
+  std::vector<std::string> args{"--ros-args"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return ros::parseRosArgs(args);
+}
+
 class PlannerNodeTest : public ::testing::Test {
  protected:
-  void start(int offset) {
+  void start(int offset, const std::vector<std::string>& ros_args = {}) {
     const int domain = test::testDomainId(offset);
     planner_context_ = std::make_unique<ros::Context>(ros::ContextOptions{domain, false, 1u << 20});
     component_ = std::make_unique<components::PlannerComponent>(
-        *planner_context_, ros::NodeOptions{"planner", "/", ros::parseRosArgs({"--ros-args"})});
+        *planner_context_, ros::NodeOptions{"planner", "/", rosArgs(ros_args)});
     spinner_ = std::thread([this] { planner_context_->executor().spin(); });
     tester_ = std::make_unique<Tester>(domain);
     ASSERT_TRUE(tester_->waitForPlanner(std::chrono::seconds(10)))
@@ -217,6 +242,46 @@ TEST_F(PlannerNodeTest, MalformedCloudsAreRejectedAndNeverCountAsFresh) {
   stopPlanner();
   EXPECT_GE(component_->rejectedCount("obstacle_points"), 5u);
   EXPECT_EQ(component_->rejectedCount("plan"), 0u);
+}
+
+TEST_F(PlannerNodeTest, WaypointsAfterThePlanBecomeTheTaskPath) {
+  start(43);
+  tester_->cloud = test::makeXyzCloud({});  // a valid empty cloud: nothing in view
+  tester_->publish_cloud = true;
+  tester_->sendTaskPath();
+  const auto ends_beyond = [this](double x, double y) {
+    if (tester_->local_plans.empty() || tester_->local_plans.back().poses().empty()) return false;
+    const auto& end = tester_->local_plans.back().poses().back().pose().position();
+    return end.x() > x && end.y() > y;
+  };
+  ASSERT_TRUE(tester_->waitFor([&] { return ends_beyond(3.0, -0.1); }, std::chrono::seconds(8)))
+      << "no plan along /plan (+x) in an empty scene";
+  tester_->sendWaypointsAlongY();
+  ASSERT_TRUE(tester_->waitFor([&] { return ends_beyond(-0.5, 3.0); }, std::chrono::seconds(5)))
+      << "the /waypoints that arrived after /plan were not planned along (+y)";
+}
+
+TEST(PlannerParameterFile, HoldsEveryParameterWithItsDefault) {
+  // Every key of params/planner.yaml is declared (else the constructor throws), and every
+  // declared value read from the file equals the value declared without it: the file holds the
+  // defaults. use_sim_time is the layer's own and not in the file.
+  ros::Context context(ros::ContextOptions{test::testDomainId(44), false, 1u << 20});
+  components::PlannerComponent with_file(
+      context, ros::NodeOptions{"planner", "/", rosArgs({"--params-file", PLANNER_PARAMS_FILE})});
+  components::PlannerComponent without_file(context,
+                                            ros::NodeOptions{"planner_defaults", "/", rosArgs({})});
+  const auto& a = with_file.node().parameters().declared();
+  const auto& b = without_file.node().parameters().declared();
+  ASSERT_EQ(a.size(), b.size());
+  const YAML::Node file = YAML::LoadFile(PLANNER_PARAMS_FILE)["planner"]["ros__parameters"];
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const std::string& name = a[i].first.name;
+    EXPECT_EQ(ros::toYaml(a[i].second), ros::toYaml(b[i].second)) << name;
+    if (name != "use_sim_time") {
+      EXPECT_TRUE(file[name].IsDefined()) << name << " missing";
+    }
+  }
+  EXPECT_EQ(file.size() + 1, a.size());
 }
 
 }  // namespace
