@@ -1,0 +1,106 @@
+// The track_controller node (DESIGN.md sections 2 and 5): a thin shell around
+// controller::TrackController. It converts and validates messages, decides which trajectory
+// to follow, runs the controller on a timer of the node clock and publishes /cmd_vel. It holds
+// no algorithm.
+//
+// Topics (relative names, so `-r __ns:=/robot1` moves them; at the root they are these):
+//   /odom             nav_msgs/Odometry            sub, best effort keep last 1 (any publisher)
+//   /local_plan       nav_msgs/Path                sub, reliable keep last 1; stamps = planned
+//   times /waypoints        geometry_msgs/PoseArray      sub, reliable transient local depth 1
+//   /waypoint_speeds  std_msgs/Float32MultiArray   sub, reliable transient local depth 1
+//   /cmd_vel          geometry_msgs/Twist (TwistStamped if publish_stamped) pub, reliable 10
+// Services: ~/start, ~/stop, ~/reset (std_srvs/Trigger), i.e. /track_controller/start, ….
+//
+// Input rule: the trajectory that arrived last is followed. A /waypoints mission is formed when
+// a PoseArray and a speeds array of the same length have both arrived (the newest of each; a
+// pair is used once, so a new mission needs both messages again). A /local_plan replaces a
+// followed /local_plan from the first waypoint ahead (TrackController::replaceMission); any
+// other switch starts the new trajectory from its first waypoint.
+//
+// Safety: no command moves the robot unless the odometry is younger than odom_timeout and,
+// while a /local_plan is followed, the plan is younger than plan_timeout (ages are taken at
+// reception on the node clock, so clock offsets between hosts do not matter). Every wire input
+// is validated; a bad one is counted, warned about (throttled) and ignored. onShutdown()
+// publishes a zero Twist.
+#pragma once
+
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "orchard_nav/controller/track_controller.hpp"
+#include "orchard_nav/ros/node.hpp"
+
+namespace orchard_nav::components {
+
+/// The node's own settings (the controller's are controller::Parameters).
+struct TrackControllerSettings {
+  double odom_timeout = 0.5;  ///< [s] odometry older than this → zero Twist, range (0, 60]
+  double plan_timeout = 1.0;  ///< [s] followed /local_plan older than this → zero Twist, (0, 60]
+  bool publish_stamped = false;  ///< publish TwistStamped instead of Twist on /cmd_vel
+  std::string robot_base_frame = "base_link";  ///< TwistStamped header.frame_id
+  std::size_t max_waypoints = 10000;  ///< larger PoseArray / Path / speed arrays are rejected
+  double status_period = 5.0;         ///< [s] period of the status log line, 0 disables, [0, 3600]
+};
+
+class TrackControllerComponent {
+ public:
+  /// Declares every parameter, validates them (controller::Parameters::validate), then creates
+  /// the endpoints and the control timer.
+  /// @throws ros::ParameterError naming the parameter for a bad value or unknown key.
+  TrackControllerComponent(ros::Context& context, ros::NodeOptions options);
+  ~TrackControllerComponent();
+
+  /// Publishes a zero Twist and waits (bounded) until the subscribers acknowledged it.
+  void onShutdown();
+
+  ros::Node& node() { return node_; }
+
+ private:
+  enum class Source { kNone, kWaypoints, kLocalPlan };
+  struct Endpoints;  // publishers, subscriptions, services, timer
+
+  void declareParameters();
+  void createEndpoints();
+
+  void onOdometry(const nav_msgs::msg::Odometry& msg);
+  void onLocalPlan(const nav_msgs::msg::Path& msg);
+  void onWaypoints(const geometry_msgs::msg::PoseArray& msg);
+  void onWaypointSpeeds(const std_msgs::msg::Float32MultiArray& msg);
+  void tryFormWaypointMission();
+  void followMission(const controller::Mission& mission, Source source);
+  void applyPendingMission();
+  void onTimer();
+  controller::ServiceResult onService(const std::string& name);
+
+  /// Counts a rejected input of `topic` and warns, at most once a second per topic.
+  void reject(const std::string& topic, const std::string& reason);
+  /// Throttled warning, one key per cause.
+  void warnThrottled(const std::string& key, const std::string& message);
+  void publishCommand(double v, double omega);
+  double now() const;
+
+  ros::Node node_;
+  controller::Parameters params_;
+  TrackControllerSettings settings_;
+  std::optional<controller::TrackController> controller_;
+  std::unique_ptr<Endpoints> endpoints_;
+
+  std::optional<Pose2D> pose_;  ///< latest valid odometry
+  double odom_received_ = 0.0;  ///< node-clock time of its reception [s]
+  double plan_received_ = 0.0;  ///< node-clock time of the latest valid /local_plan [s]
+  Source source_ = Source::kNone;
+  /// A trajectory that arrived before the first odometry (needs a pose to be set).
+  std::optional<std::pair<controller::Mission, Source>> pending_mission_;
+  std::shared_ptr<const geometry_msgs::msg::PoseArray> pending_poses_;
+  std::shared_ptr<const std_msgs::msg::Float32MultiArray> pending_speeds_;
+  std::optional<controller::State> last_state_;
+  std::map<std::string, std::uint64_t> rejected_;  ///< rejected inputs per topic
+  std::chrono::steady_clock::time_point last_status_{};
+};
+
+}  // namespace orchard_nav::components

@@ -1,0 +1,27 @@
+# Parameters of the track_controller node (orchard_nav_track_controller), with their defaults.
+# Controller values are the paper's Table 1 where it gives one (Krecht & Ballagi 2026); see
+# include/orchard_nav/controller/parameters.hpp for the full meaning and valid range of each.
+track_controller:
+  ros__parameters:
+    rate_hz: 10.0                  # control loop and /cmd_vel rate [Hz], (0, 1000]
+    v_nom: 0.6                     # nominal speed, for pause waypoints without a moving predecessor [m/s], (0, max_speed]
+    v_align: 0.25                  # forward speed while aligning (never turns in place) [m/s], (0, max_speed]
+    v_min: 0.15                    # speed reached when slowing before a stop [m/s], (0, v_nom]
+    max_speed: 1.0                 # cap on every commanded speed; faster waypoints are reported [m/s], [v_nom, 10]
+    reach_radius: 0.15             # a waypoint closer than this is reached [m], (0, 10]
+    heading_tolerance: 0.4         # Goto <-> Align switch on |heading error| [rad], (0, pi)
+    distance_regularizer: 0.25     # eps in kappa = dtheta / max(d, eps) [m], (0, 10]
+    min_turning_radius: 0.10       # R_min; kappa_max = 1 / R_min [m], (0, 1000]
+    tangent_blending_radius: 0.8   # aim point slides along the path tangent inside this radius, 0 off [m], [0, 100]
+    goal_slowdown_distance: 1.0    # slow linearly to v_min over this path length before a stop, 0 off [m], [0, 100]
+    pause_duration: 2.0            # time at rest at a zero-speed waypoint [s], [0, 3600]
+    lookahead_distance: 1.0        # Pure Pursuit lookahead L, pure_pursuit mode only [m], (0, 100]
+    mode: clipped_p2p              # steering law: clipped_p2p | unclipped_p2p | pure_pursuit
+    resample_spacing: 0.0          # densify every mission to this waypoint spacing, 0 off [m], 0 or [0.01, 100]
+    autostart: true                # drive a new trajectory at once; false: wait for ~/start
+    odom_timeout: 0.5              # /odom older than this (at reception) -> zero Twist [s], (0, 60]
+    plan_timeout: 1.0              # a followed /local_plan older than this -> zero Twist [s], (0, 60]
+    publish_stamped: false         # publish geometry_msgs/TwistStamped instead of Twist on /cmd_vel
+    robot_base_frame: base_link    # header.frame_id of a TwistStamped command
+    max_waypoints: 10000           # longer PoseArray / Path / speed arrays are rejected, [1, 100000]
+    status_period: 5.0             # period of the status log line, 0 off [s], [0, 3600]

@@ -1,0 +1,417 @@
+#include "orchard_nav/components/track_controller_component.hpp"
+
+#include <fastdds/dds/publisher/Publisher.hpp>
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "track_controller_conversions.hpp"
+
+namespace orchard_nav::components {
+namespace {
+
+using controller::State;
+using std::chrono::milliseconds;
+
+constexpr milliseconds kWarnPeriod{1000};
+/// Issues of one mission listed in the log; the rest are counted.
+constexpr std::size_t kMaxListedIssues = 20;
+
+std::string sourceName(bool local_plan) { return local_plan ? "/local_plan" : "/waypoints"; }
+
+std::string fixed(double value, int digits = 2) {
+  std::ostringstream out;
+  out.precision(digits);
+  out << std::fixed << value;
+  return out.str();
+}
+
+}  // namespace
+
+struct TrackControllerComponent::Endpoints {
+  std::shared_ptr<ros::Publisher<geometry_msgs::msg::Twist>> twist;
+  std::shared_ptr<ros::Publisher<geometry_msgs::msg::TwistStamped>> twist_stamped;
+  std::shared_ptr<ros::Subscription<nav_msgs::msg::Odometry>> odom;
+  std::shared_ptr<ros::Subscription<nav_msgs::msg::Path>> local_plan;
+  std::shared_ptr<ros::Subscription<geometry_msgs::msg::PoseArray>> waypoints;
+  std::shared_ptr<ros::Subscription<std_msgs::msg::Float32MultiArray>> waypoint_speeds;
+  std::shared_ptr<ros::ServiceServer<ros::TriggerService>> start, stop, reset;
+  std::unique_ptr<ros::Timer> timer;
+};
+
+TrackControllerComponent::TrackControllerComponent(ros::Context& context, ros::NodeOptions options)
+    : node_(context, std::move(options)) {
+  declareParameters();
+  node_.finishParameters();
+  controller_.emplace(params_);
+  createEndpoints();
+  node_.logger().info(
+      "following " + node_.resolve("local_plan") + " or " + node_.resolve("waypoints") + " + " +
+      node_.resolve("waypoint_speeds") + ", publishing " + node_.resolve("cmd_vel") + " at " +
+      fixed(params_.control_rate_hz, 1) + " Hz, mode " + controller::toString(params_.mode) +
+      (params_.autostart ? ", autostart" : ", waiting for start"));
+}
+
+TrackControllerComponent::~TrackControllerComponent() = default;
+
+void TrackControllerComponent::declareParameters() {
+  auto& p = node_.parameters();
+  const controller::Parameters d;  // the core's defaults, the paper's Table 1
+  params_.control_rate_hz = p.declare<double>("rate_hz", d.control_rate_hz,
+                                              "control and /cmd_vel rate [Hz]", 0.0, 1000.0);
+  params_.v_nom = p.declare<double>(
+      "v_nom", d.v_nom, "nominal speed, for pauses without a moving predecessor [m/s]", 0.0, 10.0);
+  params_.v_align =
+      p.declare<double>("v_align", d.v_align, "forward speed while aligning [m/s]", 0.0, 10.0);
+  params_.v_min =
+      p.declare<double>("v_min", d.v_min, "speed reached at a stop after slowing [m/s]", 0.0, 10.0);
+  params_.max_speed =
+      p.declare<double>("max_speed", d.max_speed, "cap on every commanded speed [m/s]", 0.0, 10.0);
+  params_.reach_radius = p.declare<double>("reach_radius", d.reach_radius,
+                                           "a waypoint closer than this is reached [m]", 0.0, 10.0);
+  params_.heading_tolerance =
+      p.declare<double>("heading_tolerance", d.heading_tolerance,
+                        "Goto/Align switch on |heading error| [rad]", 0.0, M_PI);
+  params_.distance_regularizer =
+      p.declare<double>("distance_regularizer", d.distance_regularizer,
+                        "eps in kappa = dtheta / max(d, eps) [m]", 0.0, 10.0);
+  params_.min_turning_radius = p.declare<double>("min_turning_radius", d.min_turning_radius,
+                                                 "R_min, kappa_max = 1 / R_min [m]", 0.0, 1000.0);
+  params_.tangent_blending_radius = p.declare<double>(
+      "tangent_blending_radius", d.tangent_blending_radius,
+      "aim point slides along the path tangent inside this radius, 0 off [m]", 0.0, 100.0);
+  params_.goal_slowdown_distance = p.declare<double>(
+      "goal_slowdown_distance", d.goal_slowdown_distance,
+      "slow linearly to v_min over this distance before a stop, 0 off [m]", 0.0, 100.0);
+  params_.pause_duration = p.declare<double>(
+      "pause_duration", d.pause_duration, "time at rest at a zero-speed waypoint [s]", 0.0, 3600.0);
+  params_.lookahead_distance =
+      p.declare<double>("lookahead_distance", d.lookahead_distance,
+                        "Pure Pursuit lookahead L (pure_pursuit mode only) [m]", 0.0, 100.0);
+  params_.mode = controller::modeFromString(
+      p.declareChoice("mode", controller::toString(d.mode),
+                      {"clipped_p2p", "unclipped_p2p", "pure_pursuit"}, "steering law"));
+  params_.resample_spacing =
+      p.declare<double>("resample_spacing", d.resample_spacing,
+                        "densify missions to this waypoint spacing, 0 off [m]", 0.0, 100.0);
+  params_.autostart = p.declare<bool>("autostart", d.autostart,
+                                      "drive a new trajectory at once (else wait for ~/start)");
+  settings_.odom_timeout =
+      p.declare<double>("odom_timeout", settings_.odom_timeout,
+                        "odometry older than this stops the robot [s]", 0.001, 60.0);
+  settings_.plan_timeout =
+      p.declare<double>("plan_timeout", settings_.plan_timeout,
+                        "a followed /local_plan older than this stops the robot [s]", 0.001, 60.0);
+  settings_.publish_stamped =
+      p.declare<bool>("publish_stamped", settings_.publish_stamped,
+                      "publish geometry_msgs/TwistStamped instead of Twist on /cmd_vel");
+  settings_.robot_base_frame = p.declare<std::string>(
+      "robot_base_frame", settings_.robot_base_frame, "header.frame_id of a TwistStamped command");
+  settings_.max_waypoints = static_cast<std::size_t>(
+      p.declare<std::int64_t>("max_waypoints", static_cast<std::int64_t>(settings_.max_waypoints),
+                              "longer PoseArray / Path / speed arrays are rejected", 1.0,
+                              static_cast<double>(controller::kMaxWaypoints)));
+  settings_.status_period =
+      p.declare<double>("status_period", settings_.status_period,
+                        "period of the status log line, 0 off [s]", 0.0, 3600.0);
+  try {
+    params_.validate();
+  } catch (const std::invalid_argument& e) {
+    // The core names its field; the node calls control_rate_hz rate_hz.
+    std::string message = e.what();
+    const std::string core_name = "control_rate_hz";
+    if (const auto at = message.find(core_name); at != std::string::npos) {
+      message.replace(at, core_name.size(), "rate_hz");
+    }
+    throw ros::ParameterError(node_.fullyQualifiedName() + ": " + message);
+  }
+}
+
+void TrackControllerComponent::createEndpoints() {
+  endpoints_ = std::make_unique<Endpoints>();
+  auto& e = *endpoints_;
+  if (settings_.publish_stamped) {
+    e.twist_stamped =
+        node_.createPublisher<geometry_msgs::msg::TwistStamped>("cmd_vel", ros::Qos::defaults(10));
+  } else {
+    e.twist = node_.createPublisher<geometry_msgs::msg::Twist>("cmd_vel", ros::Qos::defaults(10));
+  }
+  e.odom = node_.createSubscription<nav_msgs::msg::Odometry>(
+      "odom", ros::Qos::bestEffortLatest(),
+      [this](const std::shared_ptr<const nav_msgs::msg::Odometry>& m) { onOdometry(*m); });
+  e.local_plan = node_.createSubscription<nav_msgs::msg::Path>(
+      "local_plan", ros::Qos::defaults(1),
+      [this](const std::shared_ptr<const nav_msgs::msg::Path>& m) { onLocalPlan(*m); });
+  e.waypoints = node_.createSubscription<geometry_msgs::msg::PoseArray>(
+      "waypoints", ros::Qos::latched(),
+      [this](const std::shared_ptr<const geometry_msgs::msg::PoseArray>& m) {
+        pending_poses_ = m;
+        onWaypoints(*m);
+      });
+  e.waypoint_speeds = node_.createSubscription<std_msgs::msg::Float32MultiArray>(
+      "waypoint_speeds", ros::Qos::latched(),
+      [this](const std::shared_ptr<const std_msgs::msg::Float32MultiArray>& m) {
+        pending_speeds_ = m;
+        onWaypointSpeeds(*m);
+      });
+  const auto trigger = [this](const std::string& name) {
+    return [this, name](const std_srvs::srv::Trigger_Request&,
+                        std_srvs::srv::Trigger_Response& response) {
+      const auto result = onService(name);
+      response.success(result.success);
+      response.message(result.message);
+    };
+  };
+  e.start = node_.createService<ros::TriggerService>("~/start", trigger("start"));
+  e.stop = node_.createService<ros::TriggerService>("~/stop", trigger("stop"));
+  e.reset = node_.createService<ros::TriggerService>("~/reset", trigger("reset"));
+  const auto period = std::chrono::nanoseconds(
+      static_cast<std::int64_t>(std::llround(1e9 / params_.control_rate_hz)));
+  e.timer = node_.createTimer(period, [this] { onTimer(); });
+}
+
+double TrackControllerComponent::now() const { return node_.clock().nowSeconds(); }
+
+void TrackControllerComponent::warnThrottled(const std::string& key, const std::string& message) {
+  node_.logger().logThrottled(ros::LogLevel::kWarn, key, kWarnPeriod, message);
+}
+
+void TrackControllerComponent::reject(const std::string& topic, const std::string& reason) {
+  const auto count = ++rejected_[topic];
+  warnThrottled("reject " + topic, "ignoring " + node_.resolve(topic) + ": " + reason + " (" +
+                                       std::to_string(count) + " rejected so far)");
+}
+
+void TrackControllerComponent::onOdometry(const nav_msgs::msg::Odometry& msg) {
+  try {
+    pose_ = poseFromOdometry(msg);
+  } catch (const std::invalid_argument& e) {
+    reject("odom", e.what());
+    return;
+  }
+  odom_received_ = now();
+  applyPendingMission();
+}
+
+void TrackControllerComponent::onLocalPlan(const nav_msgs::msg::Path& msg) {
+  try {
+    auto mission = missionFromPath(msg, settings_.max_waypoints);
+    plan_received_ = now();
+    followMission(mission, Source::kLocalPlan);
+  } catch (const std::invalid_argument& e) {
+    reject("local_plan", e.what());
+  }
+}
+
+void TrackControllerComponent::onWaypoints(const geometry_msgs::msg::PoseArray& msg) {
+  try {
+    posesFromPoseArray(msg, settings_.max_waypoints);
+  } catch (const std::invalid_argument& e) {
+    pending_poses_.reset();
+    reject("waypoints", e.what());
+    return;
+  }
+  tryFormWaypointMission();
+}
+
+void TrackControllerComponent::onWaypointSpeeds(const std_msgs::msg::Float32MultiArray& msg) {
+  try {
+    speedsFromArray(msg, settings_.max_waypoints);
+  } catch (const std::invalid_argument& e) {
+    pending_speeds_.reset();
+    reject("waypoint_speeds", e.what());
+    return;
+  }
+  tryFormWaypointMission();
+}
+
+void TrackControllerComponent::tryFormWaypointMission() {
+  if (!pending_poses_ || !pending_speeds_) return;
+  const std::size_t n_poses = pending_poses_->poses().size();
+  const std::size_t n_speeds = pending_speeds_->data().size();
+  if (n_poses != n_speeds) {
+    const auto count = ++rejected_["waypoint_speeds"];
+    warnThrottled("pair waypoints", node_.resolve("waypoints") + " has " + std::to_string(n_poses) +
+                                        " poses but " + node_.resolve("waypoint_speeds") + " has " +
+                                        std::to_string(n_speeds) +
+                                        " speeds: waiting for a matching pair (" +
+                                        std::to_string(count) + " mismatches so far)");
+    return;
+  }
+  try {
+    auto mission = missionFromWaypoints(*pending_poses_, *pending_speeds_, settings_.max_waypoints);
+    pending_poses_.reset();
+    pending_speeds_.reset();
+    followMission(mission, Source::kWaypoints);
+  } catch (const std::invalid_argument& e) {
+    // Valid halves that do not make a mission together (e.g. duplicate consecutive poses).
+    pending_poses_.reset();
+    pending_speeds_.reset();
+    reject("waypoints", e.what());
+  }
+}
+
+void TrackControllerComponent::followMission(const controller::Mission& mission, Source source) {
+  if (!pose_) {
+    if (!pending_mission_) {
+      node_.logger().info("trajectory from " + sourceName(source == Source::kLocalPlan) +
+                          " held until the first " + node_.resolve("odom") + " arrives");
+    }
+    pending_mission_.emplace(mission, source);
+    return;
+  }
+  const bool local = source == Source::kLocalPlan;
+  const bool continue_plan = local && source_ == Source::kLocalPlan;
+  const auto report = continue_plan ? controller_->replaceMission(mission, *pose_, now())
+                                    : controller_->setMission(mission, *pose_, now());
+  source_ = source;
+  pending_mission_.reset();
+
+  // A local plan arrives every planner cycle: its summary is throttled, a waypoint mission's
+  // is logged each time.
+  std::string summary =
+      "mission from " + sourceName(local) + ": " + std::to_string(controller_->mission().size()) +
+      " waypoints, " + fixed(controller_->mission().length()) + " m, " +
+      (report.feasible() ? "feasible"
+                         : std::to_string(report.issues.size()) + " infeasible waypoint(s)");
+  auto& log = node_.logger();
+  const auto level = report.feasible() ? ros::LogLevel::kInfo : ros::LogLevel::kWarn;
+  if (local && continue_plan) {
+    log.logThrottled(level, "plan summary", std::chrono::milliseconds(5000), summary);
+  } else {
+    log.log(level, summary);
+  }
+  if (report.feasible() || (local && continue_plan)) return;
+  for (std::size_t i = 0; i < report.issues.size() && i < kMaxListedIssues; ++i) {
+    const auto& issue = report.issues[i];
+    log.warn("  waypoint " + std::to_string(issue.index) + ": " +
+             controller::toString(issue.reason) + ": " + issue.message);
+  }
+  if (report.issues.size() > kMaxListedIssues) {
+    log.warn("  ... and " + std::to_string(report.issues.size() - kMaxListedIssues) + " more");
+  }
+}
+
+void TrackControllerComponent::applyPendingMission() {
+  if (!pending_mission_) return;
+  auto pending = std::move(*pending_mission_);
+  pending_mission_.reset();
+  followMission(pending.first, pending.second);
+}
+
+controller::ServiceResult TrackControllerComponent::onService(const std::string& name) {
+  controller::ServiceResult result;
+  if (name == "start") {
+    result = controller_->start();
+  } else if (name == "stop") {
+    result = controller_->stop();
+  } else {
+    result = controller_->reset();
+    source_ = Source::kNone;
+    pending_mission_.reset();
+    pending_poses_.reset();
+    pending_speeds_.reset();
+  }
+  node_.logger().log(
+      result.success ? ros::LogLevel::kInfo : ros::LogLevel::kWarn,
+      "~/" + name + ": " + (result.success ? "ok" : "refused") + ": " + result.message);
+  return result;
+}
+
+void TrackControllerComponent::onTimer() {
+  if (!node_.clock().started()) return;  // sim time before the first /clock
+  const double t = now();
+  const auto driving = [this] {
+    const State s = controller_->state();
+    return s == State::kAlign || s == State::kGoto || s == State::kPause;
+  };
+  if (!pose_) {
+    if (driving() || pending_mission_)
+      warnThrottled("no odom", "no " + node_.resolve("odom") + " yet: holding still");
+    publishCommand(0.0, 0.0);
+    return;
+  }
+  if (t - odom_received_ > settings_.odom_timeout) {
+    if (driving()) {
+      warnThrottled("stale odom", node_.resolve("odom") + " is " + fixed(t - odom_received_) +
+                                      " s old (odom_timeout " + fixed(settings_.odom_timeout) +
+                                      " s): zero command");
+    }
+    publishCommand(0.0, 0.0);
+    return;
+  }
+  if (source_ == Source::kLocalPlan && t - plan_received_ > settings_.plan_timeout) {
+    if (driving()) {
+      warnThrottled("stale plan", node_.resolve("local_plan") + " is " + fixed(t - plan_received_) +
+                                      " s old (plan_timeout " + fixed(settings_.plan_timeout) +
+                                      " s): zero command");
+    }
+    publishCommand(0.0, 0.0);
+    return;
+  }
+  controller::Command command;
+  try {
+    command = controller_->update(*pose_, t);
+  } catch (const std::exception& e) {
+    node_.logger().error(std::string("controller update failed: ") + e.what());
+    publishCommand(0.0, 0.0);
+    return;
+  }
+  publishCommand(command.v, command.omega);
+
+  if (last_state_ != command.state) {
+    node_.logger().info("state " + (last_state_ ? controller::toString(*last_state_) : "none") +
+                        " -> " + controller::toString(command.state) +
+                        (controller_->hasMission()
+                             ? " (target " + std::to_string(command.target_index) + " of " +
+                                   std::to_string(controller_->mission().size()) + ")"
+                             : ""));
+    last_state_ = command.state;
+  }
+  const auto wall = std::chrono::steady_clock::now();
+  if (settings_.status_period > 0.0 &&
+      wall - last_status_ >= std::chrono::duration<double>(settings_.status_period)) {
+    last_status_ = wall;
+    std::string line = "status: " + controller::toString(command.state);
+    if (controller_->hasMission()) {
+      line += ", target " + std::to_string(command.target_index) + "/" +
+              std::to_string(controller_->mission().size()) + " at " +
+              fixed(command.distance_to_target) + " m, heading error " +
+              fixed(command.heading_error) + " rad, from " +
+              sourceName(source_ == Source::kLocalPlan);
+    }
+    line += ", v " + fixed(command.v) + " m/s, omega " + fixed(command.omega) + " rad/s" +
+            (controller_->isHeld() ? ", held (call ~/start)" : "");
+    node_.logger().info(line);
+  }
+}
+
+void TrackControllerComponent::publishCommand(double v, double omega) {
+  const auto twist = twistFromCommand(v, omega);
+  if (endpoints_->twist) {
+    endpoints_->twist->publish(twist);
+    return;
+  }
+  geometry_msgs::msg::TwistStamped stamped;
+  const std::int64_t ns = node_.clock().nowNs();
+  stamped.header().stamp().sec(static_cast<std::int32_t>(ns / 1000000000));
+  stamped.header().stamp().nanosec(static_cast<std::uint32_t>(ns % 1000000000));
+  stamped.header().frame_id(settings_.robot_base_frame);
+  stamped.twist(twist);
+  endpoints_->twist_stamped->publish(stamped);
+}
+
+void TrackControllerComponent::onShutdown() {
+  if (!endpoints_) return;
+  publishCommand(0.0, 0.0);
+  // The process may end right after: let reliable subscribers acknowledge the zero command.
+  const std::string& topic =
+      endpoints_->twist ? endpoints_->twist->topicName() : endpoints_->twist_stamped->topicName();
+  if (auto* writer = node_.context().publisher().lookup_datawriter(topic)) {
+    writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0.5));
+  }
+  node_.logger().info("shutdown: zero command published on " + node_.resolve("cmd_vel"));
+}
+
+}  // namespace orchard_nav::components
