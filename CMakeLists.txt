@@ -35,9 +35,13 @@ endif()
 
 # Core libraries (no DDS inside), then the middleware layer, components and apps.
 # Each part lives in src/<part>/ with its tests in test/<part>/.
-set(ORCHARD_NAV_PARTS geometry controller planner perception sim evaluation mcap
-                      msgs ros components runner apps
-    CACHE STRING "Parts to build (src/<part>, test/<part>, bench/<part>), in dependency order")
+# A subset can be chosen with -DORCHARD_NAV_PARTS="geometry;msgs;ros" (not cached otherwise, so a
+# new part is picked up by existing build trees).
+set(ORCHARD_NAV_ALL_PARTS geometry controller planner perception sim evaluation mcap
+                          msgs ros components runner apps)
+if(NOT ORCHARD_NAV_PARTS)
+  set(ORCHARD_NAV_PARTS ${ORCHARD_NAV_ALL_PARTS})
+endif()
 foreach(part IN LISTS ORCHARD_NAV_PARTS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${part}/CMakeLists.txt)
     add_subdirectory(src/${part})

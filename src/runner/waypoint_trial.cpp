@@ -39,8 +39,12 @@ WaypointTrialResult runWaypointTrial(const WaypointTrialConfig& config,
   const auto log = [&](const std::string& name) {
     return config.log_dir.empty() ? std::string("/dev/null") : config.log_dir + "/" + name + ".log";
   };
+  const std::string world =
+      config.world_file.empty() ? config.params_dir + "/worlds/open_field.yaml" : config.world_file;
+  // No LiDAR: the controller drives the waypoints directly, as in the paper (no planner).
   ChildProcess sim({config.bin_dir + "/orchard_nav_sim", "--ros-args", "--params-file",
-                    config.params_dir + "/sim.yaml", "-p",
+                    config.params_dir + "/sim.yaml", "-p", "world_file:=" + world, "-p",
+                    "lidar_enabled:=false", "-p",
                     "real_time_factor:=" + std::to_string(config.real_time_factor)},
                    env, log("sim"));
   ChildProcess controller({config.bin_dir + "/orchard_nav_track_controller", "--ros-args",

@@ -1,14 +1,15 @@
-// main() of a node executable: the same component class runs here alone, or with others in
-// orchard_nav_container, as rclcpp_components does. Handles --ros-args, SIGINT/SIGTERM and
-// parameter errors (exit code 2, before anything reaches the wire).
+// main() of node executables: the same component class runs alone (orchard_nav_<node>) or
+// with others in one process sharing one DomainParticipant (orchard_nav_container), as
+// rclcpp_components does. Handles --ros-args, SIGINT/SIGTERM and parameter errors (exit code 2,
+// before anything reaches the wire).
 #pragma once
 
-#include <iostream>
+#include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "orchard_nav/ros/node.hpp"
-#include "orchard_nav/ros/signal_watcher.hpp"
 
 namespace orchard_nav::components {
 
@@ -17,42 +18,57 @@ constexpr int kExitOk = 0;
 constexpr int kExitRuntimeError = 1;
 constexpr int kExitBadParameters = 2;
 
-/// Runs `Component(context, options)` until SIGINT/SIGTERM. `Component` must be constructible
-/// from (ros::Context&, ros::NodeOptions) and define `void onShutdown()`, called after the
-/// executor stops and before entities are deleted (e.g. to publish a zero Twist).
+/// A running component of any type.
+class AnyComponent {
+ public:
+  virtual ~AnyComponent() = default;
+  /// Called after the executor stops, before entities are deleted (e.g. a zero Twist).
+  virtual void onShutdown() = 0;
+};
+
+/// How to make one component: its default node name and a factory.
+struct ComponentSpec {
+  std::string default_name;
+  std::function<std::unique_ptr<AnyComponent>(ros::Context&, const ros::NodeOptions&)> make;
+};
+
+/// `Component` must be constructible from (ros::Context&, ros::NodeOptions) and define
+/// `void onShutdown()`.
+template <typename Component>
+ComponentSpec componentSpec(const std::string& default_name) {
+  struct Holder : AnyComponent {
+    Holder(ros::Context& c, const ros::NodeOptions& o) : component(c, o) {}
+    void onShutdown() override { component.onShutdown(); }
+    Component component;
+  };
+  return {default_name, [](ros::Context& c, const ros::NodeOptions& o) {
+            return std::unique_ptr<AnyComponent>(std::make_unique<Holder>(c, o));
+          }};
+}
+
+/// Constructs every component in one Context (in order), spins until SIGINT/SIGTERM, then calls
+/// each onShutdown() in reverse order. `args` are the process's --ros-args (a rule prefixed with
+/// a node name, `node:from:=to`, applies to that node only). Returns an exit code.
+int runComponents(const std::string& process_name, const std::vector<ComponentSpec>& specs,
+                  const ros::RosArgs& args);
+
+/// Prints a command-line error and returns kExitBadParameters.
+int reportBadArguments(const std::string& process_name, const std::string& message);
+
+/// main() of a single-node executable.
 template <typename Component>
 int runComponent(int argc, char** argv, const std::string& default_name) {
-  ros::Context* context_ptr = nullptr;
-  ros::SignalWatcher signals([&context_ptr](int) {
-    if (context_ptr != nullptr) context_ptr->executor().shutdown();
-  });
+  ros::RosArgs args;
   try {
-    ros::NodeOptions options{default_name, "/", ros::parseRosArgs(argc, argv)};
-    if (!options.args.unparsed.empty()) {
-      std::cerr << argv[0] << ": unexpected argument '" << options.args.unparsed.front()
-                << "' (node arguments go after --ros-args)\n";
-      return kExitBadParameters;
-    }
-    ros::Context context;
-    context_ptr = &context;
-    std::unique_ptr<Component> component;
-    try {
-      component = std::make_unique<Component>(context, options);
-    } catch (const ros::ParameterError& e) {
-      std::cerr << "[ERROR] [" << default_name << "]: bad parameters: " << e.what() << "\n";
-      return kExitBadParameters;
-    }
-    context.executor().spin();
-    component->onShutdown();
-    context_ptr = nullptr;
-    return kExitOk;
+    args = ros::parseRosArgs(argc, argv);
   } catch (const std::invalid_argument& e) {
-    std::cerr << "[ERROR] [" << default_name << "]: " << e.what() << "\n";
-    return kExitBadParameters;
-  } catch (const std::exception& e) {
-    std::cerr << "[FATAL] [" << default_name << "]: " << e.what() << "\n";
-    return kExitRuntimeError;
+    return reportBadArguments(default_name, e.what());
   }
+  if (!args.unparsed.empty()) {
+    return reportBadArguments(default_name, "unexpected argument '" + args.unparsed.front() +
+                                                "' (node arguments go after --ros-args)");
+  }
+  return runComponents(default_name, {componentSpec<Component>(default_name)}, args);
 }
 
 }  // namespace orchard_nav::components

@@ -17,14 +17,15 @@ namespace orchard_nav::runner {
 struct WaypointTrialConfig {
   std::string bin_dir;                 ///< where orchard_nav_sim and _track_controller are
   std::string params_dir = "params";   ///< sim.yaml and track_controller.yaml
+  std::string world_file;              ///< the sim's world; empty: params_dir/worlds/open_field.yaml
   std::string log_dir;                 ///< children's logs; empty: discard into /dev/null
   std::string mcap_path;               ///< recording of every topic; empty: none
   int domain_id = 0;
-  controller::Pattern pattern = controller::Pattern::kZigzag;
+  controller::Pattern pattern = controller::Pattern::kZigZag;
   double spacing = 1.0;                ///< waypoint spacing [m]
   double speed = 0.6;                  ///< nominal speed [m/s]
   std::string controller_mode = "clipped_p2p";
-  double real_time_factor = 2.0;       ///< sim speed-up through /clock
+  double real_time_factor = 4.0;       ///< sim speed-up through /clock
   double timeout = 120.0;              ///< sim seconds before the trial is abandoned
   /// Set from another thread (Ctrl-C) to end the trial early; may be null.
   const std::atomic<bool>* stop_requested = nullptr;
