@@ -406,10 +406,11 @@ void TrackControllerComponent::onShutdown() {
   if (!endpoints_) return;
   publishCommand(0.0, 0.0);
   // The process may end right after: let reliable subscribers acknowledge the zero command.
-  const std::string& topic =
-      endpoints_->twist ? endpoints_->twist->topicName() : endpoints_->twist_stamped->topicName();
-  if (auto* writer = node_.context().publisher().lookup_datawriter(topic)) {
-    writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0.5));
+  constexpr std::chrono::milliseconds kAckTimeout(500);
+  if (endpoints_->twist) {
+    endpoints_->twist->waitForAcknowledgments(kAckTimeout);
+  } else {
+    endpoints_->twist_stamped->waitForAcknowledgments(kAckTimeout);
   }
   node_.logger().info("shutdown: zero command published on " + node_.resolve("cmd_vel"));
 }

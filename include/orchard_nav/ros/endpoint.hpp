@@ -9,6 +9,7 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
 #include <atomic>
+#include <chrono>
 #include <functional>
 #include <memory>
 #include <string>
@@ -103,6 +104,12 @@ class Publisher {
     return handle_.writer().write(const_cast<Message*>(&message));
   }
   int matchedSubscriptions() const { return listener_.matched(); }
+  /// Blocks until every reliable subscriber acknowledged what was published, or `timeout`;
+  /// returns whether they all did (e.g. a zero Twist before the process exits).
+  bool waitForAcknowledgments(std::chrono::milliseconds timeout) {
+    return handle_.writer().wait_for_acknowledgments(eprosima::fastrtps::Duration_t(
+               static_cast<double>(timeout.count()) / 1000.0)) == ReturnCode_t::RETCODE_OK;
+  }
   Gid gid() const { return handle_.gid(); }
   const std::string& topicName() const { return handle_.topicName(); }
 
