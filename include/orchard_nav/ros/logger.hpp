@@ -22,7 +22,7 @@ class Logger {
   void error(const std::string& m) const { log(LogLevel::kError, m); }
 
   /// Logs at most once per `period` for each `key` (e.g. one key per kind of bad input);
-  /// returns whether it printed.
+  /// returns whether the message passed the throttle (a debug line may still be filtered).
   bool logThrottled(LogLevel level, const std::string& key, std::chrono::milliseconds period,
                     const std::string& message);
 
