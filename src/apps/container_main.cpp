@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "orchard_nav/components/component_main.hpp"
+#include "orchard_nav/components/perception_component.hpp"
 #include "orchard_nav/components/planner_component.hpp"
 #include "orchard_nav/components/sim_component.hpp"
 #include "orchard_nav/components/track_controller_component.hpp"
@@ -15,6 +16,7 @@ using components::componentSpec;
 
 int main(int argc, char** argv) {
   const std::map<std::string, components::ComponentSpec> known = {
+      {"perception", componentSpec<components::PerceptionComponent>("perception")},
       {"planner", componentSpec<components::PlannerComponent>("planner")},
       {"sim", componentSpec<components::SimComponent>("sim")},
       {"track_controller", componentSpec<components::TrackControllerComponent>("track_controller")},

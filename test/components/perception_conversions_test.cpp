@@ -1,0 +1,184 @@
+// Perception node conversions without DDS: odometry → stamped pose (with its validation),
+// PointCloud2 → PointCloudData, obstacle points → PointCloud2. Expected values by hand.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+#include <tuple>
+#include <vector>
+
+#include "perception_conversions.hpp"
+#include "sim_conversions.hpp"
+
+namespace orchard_nav {
+namespace {
+
+namespace conv = components::perception_conversions;
+
+/// Odometry at stamp 12 s + 345 ns, position (1, -2, 0.5), yaw 90 deg:
+/// q = (0, 0, sin 45 deg, cos 45 deg).
+nav_msgs::msg::Odometry odometry() {
+  nav_msgs::msg::Odometry m;
+  m.header().frame_id("odom");
+  m.child_frame_id("base_link");
+  m.header().stamp().sec(12);
+  m.header().stamp().nanosec(345);
+  m.pose().pose().position().x(1.0);
+  m.pose().pose().position().y(-2.0);
+  m.pose().pose().position().z(0.5);
+  m.pose().pose().orientation().z(std::sqrt(0.5));
+  m.pose().pose().orientation().w(std::sqrt(0.5));
+  return m;
+}
+
+TEST(PerceptionConversions, OdometryGivesThePoseAtItsExactStamp) {
+  const perception::StampedPose pose = conv::stampedPoseFromOdometry(odometry());
+  EXPECT_EQ(pose.stamp_ns, 12'000'000'345);
+  EXPECT_DOUBLE_EQ(pose.position.x(), 1.0);
+  EXPECT_DOUBLE_EQ(pose.position.y(), -2.0);
+  EXPECT_DOUBLE_EQ(pose.position.z(), 0.5);
+  // Yaw 90 deg maps base_link +x onto odom +y.
+  const Eigen::Vector3d x_axis = pose.orientation * Eigen::Vector3d::UnitX();
+  EXPECT_NEAR(x_axis.x(), 0.0, 1e-12);
+  EXPECT_NEAR(x_axis.y(), 1.0, 1e-12);
+}
+
+TEST(PerceptionConversions, OdometryQuaternionSlightlyOffUnitIsNormalised) {
+  auto m = odometry();
+  m.pose().pose().orientation().w(std::sqrt(0.5) * 1.0005);  // |q| ~ 1.00025
+  const auto pose = conv::stampedPoseFromOdometry(m);
+  EXPECT_NEAR(pose.orientation.norm(), 1.0, 1e-12);
+}
+
+TEST(PerceptionConversions, OdometryWithEmptyFrameIsTakenAsOdom) {
+  auto m = odometry();
+  m.header().frame_id("");
+  EXPECT_NO_THROW(conv::stampedPoseFromOdometry(m));
+}
+
+TEST(PerceptionConversions, BadOdometryIsRefusedWithItsReason) {
+  const auto refuses = [](const nav_msgs::msg::Odometry& m, const char* words) {
+    try {
+      conv::stampedPoseFromOdometry(m);
+      ADD_FAILURE() << "accepted; expected a refusal mentioning " << words;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+    }
+  };
+  auto m = odometry();
+  m.header().frame_id("map");
+  refuses(m, "frame_id");
+  m = odometry();
+  m.pose().pose().position().y(std::numeric_limits<double>::quiet_NaN());
+  refuses(m, "position.y");
+  m = odometry();
+  m.pose().pose().orientation().x(std::numeric_limits<double>::infinity());
+  refuses(m, "orientation.x");
+  m = odometry();
+  m.pose().pose().orientation().w(0.0);  // |q| = sqrt(0.5) = 0.707
+  refuses(m, "unit quaternion");
+  m = odometry();
+  m.pose().pose().orientation().w(std::sqrt(0.5) * 1.003);  // |q| ~ 1.0015 > 1 + 1e-3
+  refuses(m, "unit quaternion");
+  m = odometry();
+  m.header().stamp().nanosec(1'000'000'000u);
+  refuses(m, "nanosec");
+}
+
+TEST(PerceptionConversions, StampNanosecondsIsExactAndRefusesUnnormalisedTimes) {
+  builtin_interfaces::msg::Time t;
+  t.sec(1'700'000'000);
+  t.nanosec(999'999'999u);
+  EXPECT_EQ(conv::stampNanoseconds(t), 1'700'000'000'999'999'999);
+  t.nanosec(1'000'000'000u);
+  EXPECT_THROW(conv::stampNanoseconds(t), std::invalid_argument);
+}
+
+TEST(PerceptionConversions, PointCloud2ToPointCloudDataKeepsEveryFieldAndByte) {
+  sensor_msgs::msg::PointCloud2 m;
+  m.header().frame_id("os_sensor");
+  m.header().stamp().sec(7);
+  m.header().stamp().nanosec(8);
+  m.height(2);
+  m.width(3);
+  for (const auto& [name, offset, type] :
+       std::vector<std::tuple<const char*, std::uint32_t, std::uint8_t>>{
+           {"x", 0, 7}, {"y", 4, 7}, {"z", 8, 7}, {"ring", 12, 4}}) {
+    sensor_msgs::msg::PointField f;
+    f.name(name);
+    f.offset(offset);
+    f.datatype(type);
+    f.count(1);
+    m.fields().push_back(f);
+  }
+  m.is_bigendian(false);
+  m.point_step(16);
+  m.row_step(50);  // deliberately inconsistent: the conversion copies, the decoder judges
+  m.data(std::vector<std::uint8_t>{1, 2, 3, 250});
+  m.is_dense(true);
+
+  const PointCloudData c = conv::toPointCloudData(m);
+  EXPECT_EQ(c.frame_id, "os_sensor");
+  EXPECT_EQ(c.stamp_sec, 7);
+  EXPECT_EQ(c.stamp_nanosec, 8u);
+  EXPECT_EQ(c.height, 2u);
+  EXPECT_EQ(c.width, 3u);
+  ASSERT_EQ(c.fields.size(), 4u);
+  EXPECT_EQ(c.fields[3].name, "ring");
+  EXPECT_EQ(c.fields[3].offset, 12u);
+  EXPECT_EQ(c.fields[3].datatype, 4);
+  EXPECT_EQ(c.fields[3].count, 1u);
+  EXPECT_FALSE(c.is_bigendian);
+  EXPECT_EQ(c.point_step, 16u);
+  EXPECT_EQ(c.row_step, 50u);
+  EXPECT_EQ(c.data, (std::vector<std::uint8_t>{1, 2, 3, 250}));
+  EXPECT_TRUE(c.is_dense);
+
+  // And back through the simulator's conversion: the same message.
+  const auto back = components::sim_conversions::toPointCloud2(c);
+  EXPECT_EQ(back.header().frame_id(), "os_sensor");
+  EXPECT_EQ(back.row_step(), 50u);
+  EXPECT_EQ(back.data(), m.data());
+  ASSERT_EQ(back.fields().size(), 4u);
+  EXPECT_EQ(back.fields()[3].name(), "ring");
+}
+
+TEST(PerceptionConversions, ObstacleCloudIsXyzFloat32InOdomWithTheCloudStamp) {
+  const std::vector<perception::Point3f> points{{1.5F, -2.0F, 0.25F}, {3.0F, 4.0F, 5.0F}};
+  // 1,700,000,000.123456789 s
+  const auto m = conv::obstacleCloudMessage(points, 1'700'000'000'123'456'789);
+  EXPECT_EQ(m.header().frame_id(), "odom");
+  EXPECT_EQ(m.header().stamp().sec(), 1'700'000'000);
+  EXPECT_EQ(m.header().stamp().nanosec(), 123'456'789u);
+  EXPECT_EQ(m.height(), 1u);
+  EXPECT_EQ(m.width(), 2u);
+  EXPECT_EQ(m.point_step(), 12u);
+  EXPECT_EQ(m.row_step(), 24u);
+  EXPECT_FALSE(m.is_bigendian());
+  ASSERT_EQ(m.fields().size(), 3u);
+  const char* names[3] = {"x", "y", "z"};
+  for (std::uint32_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(m.fields()[i].name(), names[i]);
+    EXPECT_EQ(m.fields()[i].offset(), 4 * i);
+    EXPECT_EQ(m.fields()[i].datatype(), 7);  // FLOAT32
+    EXPECT_EQ(m.fields()[i].count(), 1u);
+  }
+  ASSERT_EQ(m.data().size(), 24u);
+  float values[6];
+  std::memcpy(values, m.data().data(), sizeof(values));
+  const float expected[6] = {1.5F, -2.0F, 0.25F, 3.0F, 4.0F, 5.0F};
+  for (int i = 0; i < 6; ++i) EXPECT_EQ(values[i], expected[i]) << i;
+}
+
+TEST(PerceptionConversions, NoObstaclesIsAnEmptyCloud) {
+  const auto m = conv::obstacleCloudMessage({}, 5);
+  EXPECT_EQ(m.width(), 0u);
+  EXPECT_EQ(m.row_step(), 0u);
+  EXPECT_TRUE(m.data().empty());
+  EXPECT_EQ(m.fields().size(), 3u);
+}
+
+}  // namespace
+}  // namespace orchard_nav
