@@ -4,8 +4,12 @@
 // runs one waypoint-following trial of the controller paper over Fast DDS: orchard_nav_sim and
 // orchard_nav_track_controller as separate processes, the mission published by this process,
 // progress while it runs, and the waypoint-error table at the end.
-#include <CLI/CLI.hpp>
+//   orchard_nav run SCENARIO.yaml [--trials N] [--out DIR]
+// runs a scenario (params/scenarios/, docs/scenarios.md): every trial with fresh node
+// processes, then DIR/report.md with the tables beside the papers' values and the plots; the
+// summary table is printed at the end. Exit status 0 only when every check of the report passed.
 #include <unistd.h>
+#include <CLI/CLI.hpp>
 
 #include <atomic>
 #include <cstdio>
@@ -14,6 +18,7 @@
 
 #include "orchard_nav/ros/context.hpp"
 #include "orchard_nav/ros/signal_watcher.hpp"
+#include "orchard_nav/runner/scenario_runner.hpp"
 #include "orchard_nav/runner/waypoint_trial.hpp"
 
 namespace fs = std::filesystem;
@@ -58,6 +63,41 @@ int runDemo(const runner::WaypointTrialConfig& config) {
   return result.reached_goal && !result.collided ? 0 : 1;
 }
 
+int runScenarioCommand(const std::string& file, int trials, const std::string& out,
+                       const std::string& command_line, const std::atomic<bool>& stop) {
+  const runner::Scenario scenario = runner::loadScenario(file);
+  runner::RunOptions options;
+  fs::create_directories(out);
+  options.out_dir = fs::canonical(out).string();
+  options.bin_dir = binDir();
+  options.params_dir = fs::canonical(defaultParamsDir()).string();
+  options.command_line = command_line;
+  options.domain_id = ros::resolveDomainId(-1);
+  options.trials_override = trials;
+  options.stop_requested = &stop;
+  const bool tty = isatty(STDOUT_FILENO) != 0;
+  options.progress = [tty](int k, int n, const std::string& label, const std::string& status) {
+    if (tty) {
+      std::printf("\r\033[K[%d/%d] %s  %s", k, n, label.c_str(), status.c_str());
+    } else {
+      std::printf("[%d/%d] %s  %s\n", k, n, label.c_str(), status.c_str());
+    }
+    std::fflush(stdout);
+  };
+  options.note = [tty](const std::string& line) {
+    std::printf("%s%s\n", tty ? "\r\033[K" : "", line.c_str());
+    std::fflush(stdout);
+  };
+  std::printf("orchard_nav run: %s (%s), ROS_DOMAIN_ID=%d, output in %s\n", scenario.name.c_str(),
+              runner::toString(scenario.kind).c_str(), options.domain_id, options.out_dir.c_str());
+  const runner::RunOutcome outcome = runner::runScenario(scenario, options);
+  std::printf("\n%s\n", outcome.summary_markdown.c_str());
+  for (const auto& line : outcome.check_lines) std::printf("%s\n", line.c_str());
+  std::printf("\nreport: %s%s\n", outcome.report_path.c_str(),
+              outcome.interrupted ? " (interrupted: partial)" : "");
+  return outcome.all_checks_passed ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -72,12 +112,35 @@ int main(int argc, char** argv) {
   CLI::App* demo = app.add_subcommand("demo", "one waypoint-following trial over DDS");
   demo->add_option("--pattern", pattern, "straight, curved or zigzag")
       ->check(CLI::IsMember({"straight", "curved", "zigzag"}));
-  demo->add_option("--spacing", config.spacing, "waypoint spacing [m]")->check(CLI::Range(0.1, 10.0));
+  demo->add_option("--spacing", config.spacing, "waypoint spacing [m]")
+      ->check(CLI::Range(0.1, 10.0));
   demo->add_option("--controller", config.controller_mode, "track controller mode")
       ->check(CLI::IsMember({"clipped_p2p", "unclipped_p2p", "pure_pursuit"}));
-  demo->add_option("--rtf", config.real_time_factor, "simulation speed-up")->check(CLI::Range(0.1, 20.0));
+  demo->add_option("--rtf", config.real_time_factor, "simulation speed-up")
+      ->check(CLI::Range(0.1, 20.0));
   demo->add_option("--out", out, "folder for the nodes' logs");
+  std::string scenario_file;
+  std::string run_out = "out/run";
+  int trials = 0;
+  CLI::App* run = app.add_subcommand("run", "run a scenario's trials and write its report");
+  run->add_option("scenario", scenario_file, "scenario YAML (params/scenarios/*.yaml)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  run->add_option("--trials", trials, "number of trials (replaces the scenario's)")
+      ->check(CLI::Range(1, 1000));
+  run->add_option("--out", run_out, "report folder");
   CLI11_PARSE(app, argc, argv);
+
+  if (run->parsed()) {
+    std::string command_line;
+    for (int i = 0; i < argc; ++i) command_line += (i ? " " : "") + std::string(argv[i]);
+    try {
+      return runScenarioCommand(scenario_file, trials, run_out, command_line, stop);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "orchard_nav: %s\n", e.what());
+      return 1;
+    }
+  }
 
   try {
     config.pattern = controller::patternFromString(pattern);

@@ -1,0 +1,90 @@
+// A scenario file (params/scenarios/*.yaml; docs/scenarios.md documents every key): which
+// experiment, how many trials with which seeds, the world, the mission, the nodes' parameter
+// overrides, and the thresholds the report checks. Loading is strict: an unknown key, a wrong
+// type or an out-of-range value throws std::invalid_argument whose message starts with the
+// file name and names the key path, e.g. "s.yaml: task.speed: expected a number, got 'fast'".
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "orchard_nav/sim/world_description.hpp"
+
+namespace orchard_nav::runner {
+
+enum class ScenarioKind { kOrchardAvoidance, kWaypointPatterns };
+
+/// Where the planner's /obstacle_points come from.
+enum class ObstacleSource {
+  kPerception,  ///< the orchard_nav_perception node (LiDAR → obstacle cloud), as on the robot
+  kOracle,      ///< the runner publishes points on the world's trunks and obstacles (no LiDAR)
+  kAuto,        ///< kPerception when its executable exists next to orchard_nav, else kOracle
+};
+
+/// Straight task path of orchard_avoidance: from `start` along +x over `length`.
+struct TaskPath {
+  double start_x = 0.0;  ///< [m]
+  double start_y = 0.0;  ///< [m]; the alley centre line of the default world is y = 0
+  double length = 20.0;  ///< [m], > 0
+  double speed = 0.6;    ///< nominal speed [m/s] (paper 000), > 0
+  double spacing = 0.5;  ///< pose spacing of /plan [m], > 0
+};
+
+/// The controller experiment: every pattern × spacing × controller, `trials` runs each.
+struct PatternMatrix {
+  std::vector<std::string> patterns{"straight", "curved", "zigzag"};
+  std::vector<double> spacings{2.0, 1.0, 0.5};
+  std::vector<std::string> controllers{"clipped_p2p", "unclipped_p2p", "pure_pursuit"};
+  double speed = 0.6;  ///< waypoint speed [m/s], > 0
+};
+
+/// Thresholds of the done-criteria, checked in the report.
+struct ScenarioChecks {
+  double min_safety_margin = 0.9;  ///< paper margin 2.25 − max|e| must be >= this [m]
+  double return_tolerance = 0.1;   ///< max|e| after the manoeuvre must be <= this [m]
+  double kappa_max = 10.0;         ///< clipped_p2p must not exceed this κ [rad/m]
+};
+
+struct Scenario {
+  std::string file;  ///< the path it was loaded from (messages, report)
+  std::string name;  ///< `name:`, default the file's stem
+  ScenarioKind kind = ScenarioKind::kOrchardAvoidance;
+  int trials = 1;                   ///< per pattern combination for waypoint_patterns, >= 1
+  std::vector<std::int64_t> seeds;  ///< noise seed of trial k is seeds[k]; size >= trials
+  std::int64_t world_seed = 1;      ///< same orchard in every trial ("identical conditions")
+  double real_time_factor = 2.0;    ///< sim speed-up, (0, 100]
+  double timeout = 120.0;           ///< sim seconds per trial, > 0
+  double startup_timeout = 30.0;    ///< wall seconds until the sim's first sample, > 0
+  double goal_tolerance = 0.3;      ///< [m], > 0
+  double robot_length = 1.0;        ///< footprint L [m] → sim vehicle, planner, evaluation
+  double robot_width = 0.75;        ///< footprint W [m]
+  ObstacleSource obstacle_source = ObstacleSource::kAuto;
+  TaskPath task;         ///< orchard_avoidance only
+  PatternMatrix matrix;  ///< waypoint_patterns only
+  ScenarioChecks checks;
+  /// Half the row spacing unless given (evaluation.row_half_width) [m].
+  double row_half_width = 2.25;
+  double deviation_threshold = 0.05;  ///< avoidance start/end threshold [m]
+  double merge_gap = 1.0;             ///< [s], see evaluation::AvoidanceParameters
+  /// The inline `world:` and `sim:` sections, validated, written to each trial's world file.
+  YAML::Node world_yaml;
+  YAML::Node sim_yaml;
+  sim::WorldDescription world;
+  /// `nodes.<name>.<parameter>: value` overrides, in file order, as ROS argument strings.
+  std::map<std::string, std::vector<std::pair<std::string, std::string>>> node_parameters;
+};
+
+/// "orchard_avoidance" / "waypoint_patterns".
+std::string toString(ScenarioKind kind);
+
+/// Parses and validates a scenario. @throws std::invalid_argument as described above.
+Scenario loadScenario(const std::string& path);
+/// The same from YAML text; `file` is used in messages.
+Scenario parseScenario(const std::string& yaml_text, const std::string& file);
+
+}  // namespace orchard_nav::runner

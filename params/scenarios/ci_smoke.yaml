@@ -1,0 +1,19 @@
+# CI smoke test of the whole runner: one orchard_avoidance trial on a short row (the obstacle
+# 5 m ahead, a 12 m path), quick enough for ctest (test/runner). Keys: docs/scenarios.md.
+kind: orchard_avoidance
+name: ci_smoke
+trials: 1
+seeds: 1
+world_seed: 1
+real_time_factor: 3.0
+timeout: 60.0
+startup_timeout: 20.0
+goal_tolerance: 0.3
+obstacle_source: auto
+robot: {length: 1.0, width: 0.75}
+task: {start: [0.0, 0.0], length: 12.0, speed: 0.6, spacing: 0.5}
+world:
+  rows: {count: 2, spacing: 4.5, plant_spacing: 1.5, length: 20.0, start_x: -4.0, first_row_y: -2.25}
+  boxes:
+    - {name: obstacle, x: 5.0, y: 0.0, yaw: 0.0, length: 0.6, width: 1.0, height: 1.0}
+evaluation: {min_safety_margin: 0.9, return_tolerance: 0.1}

@@ -1,0 +1,49 @@
+# Smooth-Planner field experiment (paper 000, "Results"): a straight task path down the alley
+# of a 4.5 m orchard row at 0.6 m/s with one obstacle on the path, N = 10 trials with different
+# noise seeds in the same orchard -> the paper's Table 1 (mean ± std), Figs. 6-8.
+# Run: orchard_nav run params/scenarios/orchard_avoidance.yaml [--trials N] [--out DIR]
+# Every key is documented in docs/scenarios.md; unknown keys and wrong types are errors.
+kind: orchard_avoidance        # orchard_avoidance | waypoint_patterns
+name: orchard_avoidance        # report title; default: the file name
+trials: 10                     # paper Table 1: N = 10
+seeds: 1                       # noise seed of trial k is 1 + k (or a list: [11, 12, ...])
+world_seed: 1                  # the same orchard in every trial ("identical conditions")
+real_time_factor: 2.0          # sim seconds per wall second (the LiDAR ray casting limits it)
+timeout: 90.0                  # sim seconds per trial (the 20 m path takes ~35 s at 0.6 m/s)
+startup_timeout: 30.0          # wall seconds until the sim's first ground-truth sample
+goal_tolerance: 0.3            # goal reached within this distance of the path end, at rest [m]
+obstacle_source: auto          # perception | oracle | auto (perception when it is built)
+robot:                         # footprint L x W: to the sim's vehicle, the planner and the metrics
+  length: 1.0                  # [m]
+  width: 0.75                  # [m]
+task:                          # straight task path along +x, published latched on /plan
+  start: [0.0, 0.0]            # [m]; the robot starts here heading +x (alley centre line y = 0)
+  length: 20.0                 # [m]
+  speed: 0.6                   # [m/s] (paper: constant 0.6 m/s)
+  spacing: 0.5                 # pose spacing of /plan [m]
+# The obstacle (paper 000 gives no size): avoidance runs from x = 4.35 to 8.32 m with the peak
+# lateral deviation of 1.32 m in between, so the obstacle sits at x ~ 8 m on the path (the
+# 8 m planning horizon sees it from x ~ 0); 1.0 m across (y) and 0.6 m deep, a box of
+# the size of a bin or a person. With the planner's d_safe = 0.725 m the centre must pass at
+# >= 0.5 + 0.725 = 1.23 m, close to the paper's 1.32 m.
+world:                         # the sim's world (sim/sim_yaml.hpp; test/sim/data/world_defaults.yaml)
+  rows:
+    count: 2                   # the two rows bounding the alley, at y = -2.25 and +2.25
+    spacing: 4.5               # [m] (paper)
+    plant_spacing: 1.5         # [m] (paper)
+    length: 32.0               # [m]
+    start_x: -6.0              # [m]
+    first_row_y: -2.25         # [m]
+  boxes:
+    - {name: obstacle, x: 8.0, y: 0.0, yaw: 0.0, length: 0.6, width: 1.0, height: 1.0}
+sim: {}                        # the sim's vehicle / lidar / localisation models (defaults)
+evaluation:
+  deviation_threshold: 0.05    # |e| above which the robot is avoiding [m]
+  merge_gap: 1.0               # excursions closer than this in time are one manoeuvre [s]
+  min_safety_margin: 0.9       # check: 2.25 m - max|e| >= this in every trial [m]
+  return_tolerance: 0.1        # check: max|e| after the manoeuvre <= this [m]
+nodes:                         # parameter overrides per node (over params/<node>.yaml)
+  sim: {}
+  perception: {}
+  planner: {}
+  track_controller: {}

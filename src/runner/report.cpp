@@ -1,0 +1,270 @@
+#include "report.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <sstream>
+
+#include "orchard_nav/evaluation/gnuplot_plots.hpp"
+#include "orchard_nav/evaluation/paper_values.hpp"
+#include "orchard_nav/evaluation/path_errors.hpp"
+#include "orchard_nav/evaluation/report_tables.hpp"
+#include "orchard_nav/geometry/pose2d.hpp"
+#include "scene.hpp"
+
+namespace orchard_nav::runner {
+namespace {
+
+std::string fixed(double v, int decimals = 3) {
+  char text[48];
+  std::snprintf(text, sizeof(text), "%.*f", decimals, v);
+  return text;
+}
+
+evaluation::Polyline waypointPolyline(const std::vector<evaluation::Point2>& points) {
+  return evaluation::Polyline(points);
+}
+
+// Lateral and heading deviation over time of a trajectory against a polyline.
+void deviationSeries(const evaluation::Trajectory& trajectory, const evaluation::Polyline& path,
+                     const std::string& label, evaluation::TimeSeries& lateral,
+                     evaluation::TimeSeries& heading) {
+  lateral.label = heading.label = label;
+  for (const auto& s : trajectory) {
+    const auto p = path.project(s.x, s.y);
+    lateral.t.push_back(s.t - trajectory.front().t);
+    lateral.y.push_back(p.lateral);
+    heading.t.push_back(s.t - trajectory.front().t);
+    heading.y.push_back(wrapAngle(s.theta - p.heading));
+  }
+}
+
+evaluation::TimeSeries curvatureSeries(const evaluation::Trajectory& trajectory,
+                                       const std::string& label) {
+  evaluation::TimeSeries series;
+  series.label = label;
+  for (const auto& s : trajectory) {
+    series.t.push_back(s.t - trajectory.front().t);
+    series.y.push_back(std::abs(s.v) < 0.05 ? std::nan("") : s.omega / s.v);
+  }
+  return series;
+}
+
+void plotted(const evaluation::PlotOutcome& plot, const std::string& file, std::ostringstream& md,
+             const std::string& caption) {
+  if (plot.ok) {
+    md << "![" << caption << "](" << file << ")\n\n";
+  } else {
+    md << "*" << caption << ": not drawn (" << plot.message << ")*\n\n";
+  }
+}
+
+std::string outcomesTable(const std::vector<TrialRecord>& trials) {
+  std::ostringstream t;
+  t << "| trial | seed | end | sim time [s] | samples | messages in trial.mcap | folder |\n"
+       "|---|---|---|---|---|---|---|\n";
+  for (const auto& r : trials) {
+    t << "| " << r.label << " | " << r.seed << " | " << r.result.end_reason << " | "
+      << fixed(r.result.duration, 1) << " | " << r.result.trajectory.size() << " | "
+      << r.result.recorded_messages << " | [" << r.folder << "](" << r.folder << ") |\n";
+  }
+  return t.str();
+}
+
+void check(RunOutcome& outcome, bool ok, const std::string& text) {
+  outcome.check_lines.push_back(std::string(ok ? "PASS " : "FAIL ") + text);
+  if (!ok) outcome.all_checks_passed = false;
+}
+
+void avoidanceReport(const Scenario& s, const SceneGeometry& scene, const RunOptions& o,
+                     RunOutcome& outcome, std::ostringstream& md) {
+  std::vector<evaluation::AvoidanceMetrics> logged, full;
+  std::vector<evaluation::LabelledTrajectory> paths;
+  std::vector<evaluation::TimeSeries> lateral, heading;
+  for (const auto& r : outcome.trials) {
+    if (!r.evaluated) continue;
+    logged.push_back(r.avoidance.logged);
+    full.push_back(r.avoidance.full_rate);
+    const auto sampled = evaluation::resampleUniform(r.result.trajectory);
+    paths.push_back({r.label, sampled});
+    lateral.emplace_back();
+    heading.emplace_back();
+    deviationSeries(sampled, *scene.task_path, r.label, lateral.back(), heading.back());
+  }
+  const std::string summary = "Summary over " + std::to_string(logged.size()) +
+                              " trials (0.2 s samples, as the paper logs):\n\n" +
+                              evaluation::avoidanceSummaryTable(logged);
+  outcome.summary_markdown = summary;
+  md << "## Table 1 (Smooth-Planner): mean ± std beside the paper\n\n" << summary << "\n";
+  md << "The same at the full ground-truth rate:\n\n"
+     << evaluation::avoidanceSummaryTable(full) << "\n## Per trial (0.2 s samples)\n\n"
+     << evaluation::avoidanceTrialsTable(logged) << "\n## Per trial (full rate)\n\n"
+     << evaluation::avoidanceTrialsTable(full) << "\n";
+
+  for (const auto& r : outcome.trials) {
+    const std::string who = r.label + ": ";
+    check(outcome, r.result.reached_goal, who + "reached the goal (" + r.result.end_reason + ")");
+    check(outcome, !r.result.collided && r.evaluated && !r.avoidance.full_rate.collision,
+          who + "no collision (sim contact report and footprint clearance " +
+              (r.evaluated ? fixed(r.avoidance.full_rate.min_footprint_clearance) : "n/a") +
+              " m at full rate)");
+    if (!r.evaluated) continue;
+    check(outcome, r.avoidance.logged.paper_safety_margin >= s.checks.min_safety_margin,
+          who + "min safety margin " + fixed(r.avoidance.logged.paper_safety_margin) +
+              " m >= " + fixed(s.checks.min_safety_margin, 2) + " m");
+    check(outcome,
+          r.avoidance.logged.avoidance_detected &&
+              r.avoidance.logged.post_avoidance_max_abs_lateral_deviation <=
+                  s.checks.return_tolerance,
+          who + "back on the task path after the obstacle: max |e| after the manoeuvre " +
+              fixed(r.avoidance.logged.post_avoidance_max_abs_lateral_deviation) +
+              " m <= " + fixed(s.checks.return_tolerance, 2) + " m" +
+              (r.avoidance.logged.avoidance_detected ? "" : " (no manoeuvre detected)"));
+  }
+
+  md << "## Plots\n\n";
+  const std::vector<evaluation::Point2> task = scene.task_path->vertices();
+  plotted(evaluation::plotTopDown(o.out_dir + "/trajectories.png",
+                                  s.name + ": trajectories over the rows", paths, task,
+                                  scene.obstacles),
+          "trajectories.png", md, "Trajectories over the rows and the obstacle");
+  plotted(evaluation::plotTimeSeries(o.out_dir + "/heading_deviation.png",
+                                     s.name + ": heading deviation", "heading - path heading [rad]",
+                                     heading, {0.0}),
+          "heading_deviation.png", md, "Heading deviation over time");
+  plotted(evaluation::plotTimeSeries(o.out_dir + "/lateral_deviation.png",
+                                     s.name + ": lateral deviation", "lateral deviation [m]",
+                                     lateral, {0.0, s.row_half_width, -s.row_half_width}),
+          "lateral_deviation.png", md,
+          "Lateral deviation over time (dashed: path and row boundary)");
+}
+
+void patternsReport(const Scenario& s, const RunOptions& o, RunOutcome& outcome,
+                    std::ostringstream& md) {
+  std::vector<evaluation::WaypointRun> logged, full;
+  for (const auto& r : outcome.trials) {
+    if (!r.evaluated) continue;
+    logged.push_back({r.pattern, r.spacing, r.controller, r.waypoints.logged});
+    full.push_back({r.pattern, r.spacing, r.controller, r.waypoints.full_rate});
+  }
+  outcome.summary_markdown =
+      "Waypoint errors and kappa max (0.2 s samples, as the paper's rosbags), ours beside the "
+      "paper's Table 2:\n\n" +
+      evaluation::waypointTable(logged);
+  md << "## Table 2 (curvature-constrained controller)\n\n"
+     << outcome.summary_markdown << "\nThe same at the full ground-truth rate:\n\n"
+     << evaluation::waypointTable(full) << "\n";
+  md << "kappa max of the twist (omega/v over samples with |v| >= 0.05 m/s), full rate:\n\n"
+        "| run | kappa max twist [rad/m] | kappa max geometric, 0.2 s [rad/m] |\n|---|---|---|\n";
+  for (const auto& r : outcome.trials) {
+    if (!r.evaluated) continue;
+    md << "| " << r.label << " | " << fixed(r.waypoints.full_rate.kappa_max_twist, 2) << " | "
+       << fixed(r.waypoints.logged.kappa_max_geometric, 2) << " |\n";
+  }
+  md << "\n";
+  for (const auto& r : outcome.trials) {
+    check(outcome, r.result.reached_goal,
+          r.label + ": reached the last waypoint (" + r.result.end_reason + ")");
+    if (r.controller != "clipped_p2p" || !r.evaluated) continue;
+    const double k = r.waypoints.logged.kappa_max_geometric;
+    check(outcome, !(k > s.checks.kappa_max),
+          r.label + ": kappa max " + fixed(k, 2) + " rad/m <= " + fixed(s.checks.kappa_max, 1) +
+              " rad/m (geometric, 0.2 s samples)");
+  }
+
+  md << "## Plots\n\n";
+  std::map<std::string, std::vector<const TrialRecord*>> groups;
+  std::vector<std::string> order;
+  for (const auto& r : outcome.trials) {
+    char key[64];
+    std::snprintf(key, sizeof(key), "%s_%.1fm", r.pattern.c_str(), r.spacing);
+    if (groups.count(key) == 0) order.push_back(key);
+    groups[key].push_back(&r);
+  }
+  for (const auto& key : order) {
+    std::vector<evaluation::LabelledTrajectory> paths;
+    std::vector<evaluation::TimeSeries> curvature;
+    for (const TrialRecord* r : groups[key]) {
+      if (!r->evaluated) continue;
+      paths.push_back({r->controller, evaluation::resampleUniform(r->result.trajectory)});
+      curvature.push_back(curvatureSeries(r->result.trajectory, r->controller));
+    }
+    if (paths.empty()) continue;
+    const auto& waypoints = groups[key].front()->waypoint_positions;
+    plotted(evaluation::plotTopDown(o.out_dir + "/trajectories_" + key + ".png",
+                                    key + ": trajectories per controller", paths, waypoints, {},
+                                    waypoints),
+            "trajectories_" + key + ".png", md, key + " trajectories");
+    plotted(evaluation::plotTimeSeries(o.out_dir + "/curvature_" + key + ".png",
+                                       key + ": curvature omega/v", "kappa [rad/m]", curvature,
+                                       {s.checks.kappa_max, -s.checks.kappa_max}),
+            "curvature_" + key + ".png", md, key + " curvature over time (dashed: ±kappa max)");
+  }
+}
+
+}  // namespace
+
+SceneGeometry sceneGeometry(const Scenario& scenario, const sim::World& world) {
+  SceneGeometry scene;
+  scene.obstacles = obstaclesOf(world);
+  scene.footprint.length = scenario.robot_length;
+  scene.footprint.width = scenario.robot_width;
+  if (scenario.kind == ScenarioKind::kOrchardAvoidance) {
+    scene.task_path = evaluation::Polyline(
+        {{scenario.task.start_x, scenario.task.start_y},
+         {scenario.task.start_x + scenario.task.length, scenario.task.start_y}});
+  }
+  return scene;
+}
+
+void evaluateTrial(const Scenario& s, const SceneGeometry& scene, const std::string& out_dir,
+                   TrialRecord& r) {
+  const auto& trajectory = r.result.trajectory;
+  if (trajectory.size() < 3) return;
+  const std::string folder = out_dir + "/" + r.folder;
+  if (s.kind == ScenarioKind::kOrchardAvoidance) {
+    evaluation::AvoidanceParameters parameters;
+    parameters.row_half_width = s.row_half_width;
+    parameters.deviation_threshold = s.deviation_threshold;
+    parameters.merge_gap = s.merge_gap;
+    r.avoidance = evaluation::evaluateAvoidanceTrial(
+        trajectory, {*scene.task_path, scene.obstacles, scene.footprint}, parameters);
+    evaluation::writeTrajectoryCsv(folder + "/trajectory.csv", trajectory, *scene.task_path);
+    evaluation::writeTrajectoryCsv(folder + "/trajectory_0.2s.csv",
+                                   evaluation::resampleUniform(trajectory), *scene.task_path);
+  } else {
+    r.waypoints = evaluation::evaluateWaypointTrial(trajectory, r.waypoint_positions);
+    const auto path = waypointPolyline(r.waypoint_positions);
+    evaluation::writeTrajectoryCsv(folder + "/trajectory.csv", trajectory, path);
+    evaluation::writeTrajectoryCsv(folder + "/trajectory_0.2s.csv",
+                                   evaluation::resampleUniform(trajectory), path);
+  }
+  r.evaluated = true;
+}
+
+void writeReport(const Scenario& s, const SceneGeometry& scene, const RunOptions& o,
+                 RunOutcome& outcome) {
+  outcome.all_checks_passed = !outcome.trials.empty() && !outcome.interrupted;
+  std::ostringstream md;
+  md << "# " << s.name << " (" << toString(s.kind) << ")\n\n"
+     << "Command: `" << o.command_line << "`  \nScenario file: `" << s.file << "`  \n"
+     << "Trials run: " << outcome.trials.size() << (outcome.interrupted ? " (interrupted)" : "")
+     << "; each folder holds the node logs, `world.yaml` (the sim's world file), `trial.mcap` "
+        "(every topic, ROS 2 MCAP profile) and `trajectory.csv` / `trajectory_0.2s.csv` (ground "
+        "truth at full rate / resampled at 0.2 s).\n\n"
+     << outcomesTable(outcome.trials) << "\n";
+  std::ostringstream body;
+  if (s.kind == ScenarioKind::kOrchardAvoidance) {
+    avoidanceReport(s, scene, o, outcome, body);
+  } else {
+    patternsReport(s, o, outcome, body);
+  }
+  md << "## Checks (the issue's done-criteria)\n\n";
+  for (const auto& line : outcome.check_lines) md << "- " << line << "\n";
+  md << "\n" << body.str();
+  md << "\nMetric definitions: docs/metrics.md. Scenario keys: docs/scenarios.md.\n";
+  outcome.report_path = o.out_dir + "/report.md";
+  evaluation::writeTextFile(outcome.report_path, md.str());
+}
+
+}  // namespace orchard_nav::runner
