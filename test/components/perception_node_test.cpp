@@ -148,16 +148,16 @@ class PerceptionNodeTest : public ::testing::Test {
     ASSERT_TRUE(tester_->waitForNode(std::chrono::seconds(10)))
         << "the perception node's endpoints did not match the tester's";
   }
-  /// Odometry, then the cloud, every 200 ms with a new stamp until an /obstacle_points arrives
-  /// (a best-effort cloud can overtake the reliable odometry, and then it is dropped).
-  bool sendUntilPublished(std::set<std::int64_t>* stamps) {
-    std::int64_t stamp = 100'000'000'000;  // 100 s
+  /// Odometry, then the cloud, every 200 ms with a new stamp after `*stamp` until an
+  /// /obstacle_points arrives (a best-effort cloud can overtake the reliable odometry, and then
+  /// it is dropped). Leaves in `*stamp` the stamp of the last cloud sent.
+  bool sendUntilPublished(std::set<std::int64_t>* stamps, std::int64_t* stamp) {
     for (int attempt = 0; attempt < 20 && tester_->obstacles.empty(); ++attempt) {
-      stamp += 200'000'000;
-      tester_->sendOdometryUpTo(stamp);
+      *stamp += 200'000'000;
+      tester_->sendOdometryUpTo(*stamp);
       tester_->spinFor(milliseconds(50));
-      tester_->sendCloud(boxScan(stamp));
-      stamps->insert(stamp);
+      tester_->sendCloud(boxScan(*stamp));
+      stamps->insert(*stamp);
       tester_->waitFor([this] { return !tester_->obstacles.empty(); }, milliseconds(150));
     }
     return !tester_->obstacles.empty();
@@ -183,7 +183,8 @@ class PerceptionNodeTest : public ::testing::Test {
 TEST_F(PerceptionNodeTest, PublishesTheBoxInOdomAndNothingOfTheGround) {
   start(61);
   std::set<std::int64_t> stamps;
-  ASSERT_TRUE(sendUntilPublished(&stamps)) << "no /obstacle_points arrived";
+  std::int64_t stamp = 100'000'000'000;  // 100 s
+  ASSERT_TRUE(sendUntilPublished(&stamps, &stamp)) << "no /obstacle_points arrived";
   const auto& out = tester_->obstacles.front();
   EXPECT_EQ(out.header().frame_id(), "odom");
   EXPECT_EQ(stamps.count(stampOf(out)), 1u) << "not stamped with a cloud's stamp";
@@ -236,9 +237,14 @@ TEST_F(PerceptionNodeTest, ACloudWithoutOdometryIsDroppedAndCounted) {
 
 TEST_F(PerceptionNodeTest, AMalformedCloudIsRejectedAndTheNextGoodOneIsPublished) {
   start(63);
-  tester_->sendOdometryUpTo(100'000'000'000);
-  tester_->spinFor(milliseconds(100));
-  auto bad = boxScan(100'000'000'000);
+  // A first good cloud, so that the node holds a pose at `stamp` for sure: the bad clouds,
+  // stamped alike, then reach the decoder (the pose lookup comes first) and nothing else.
+  std::set<std::int64_t> stamps;
+  std::int64_t stamp = 100'000'000'000;  // 100 s
+  ASSERT_TRUE(sendUntilPublished(&stamps, &stamp)) << "no /obstacle_points arrived";
+  tester_->spinFor(milliseconds(300));  // the answer to a retry still on its way, if any
+  tester_->obstacles.clear();
+  auto bad = boxScan(stamp);
   bad.row_step(bad.row_step() + 4);  // != width * point_step
   for (int i = 0; i < 3; ++i) {
     tester_->sendCloud(bad);
@@ -246,8 +252,8 @@ TEST_F(PerceptionNodeTest, AMalformedCloudIsRejectedAndTheNextGoodOneIsPublished
   }
   tester_->spinFor(milliseconds(200));
   EXPECT_TRUE(tester_->obstacles.empty()) << "a malformed cloud was published";
-  std::set<std::int64_t> stamps;
-  ASSERT_TRUE(sendUntilPublished(&stamps)) << "the node published nothing after the bad cloud";
+  ASSERT_TRUE(sendUntilPublished(&stamps, &stamp))
+      << "the node published nothing after the bad cloud";
   EXPECT_FALSE(xyzOf(tester_->obstacles.front()).empty());
 
   stopNode();
@@ -255,7 +261,7 @@ TEST_F(PerceptionNodeTest, AMalformedCloudIsRejectedAndTheNextGoodOneIsPublished
   ASSERT_EQ(counts.clouds_rejected.size(), 1u);
   EXPECT_EQ(counts.clouds_rejected.begin()->first, "row_step_mismatch");
   EXPECT_GE(counts.clouds_rejected.begin()->second, 1u);
-  EXPECT_GE(counts.clouds_published, 1u);
+  EXPECT_GE(counts.clouds_published, 2u);
 }
 
 TEST(PerceptionParameterFile, HoldsEveryParameterAndTheSimulatorMount) {
