@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <stdexcept>
 
 #include "orchard_nav/ros/context.hpp"
 #include "orchard_nav/ros/signal_watcher.hpp"
@@ -70,7 +71,19 @@ int runScenarioCommand(const std::string& file, int trials, const std::string& o
   fs::create_directories(out);
   options.out_dir = fs::canonical(out).string();
   options.bin_dir = binDir();
-  options.params_dir = fs::canonical(defaultParamsDir()).string();
+  // params/ holding the scenario (params/scenarios/x.yaml), else the default search.
+  std::string params_dir = defaultParamsDir();
+  for (fs::path p = fs::absolute(file).parent_path(); !p.empty() && p != p.root_path();
+       p = p.parent_path()) {
+    if (fs::exists(p / "sim.yaml")) {
+      params_dir = p.string();
+      break;
+    }
+  }
+  if (!fs::exists(fs::path(params_dir) / "sim.yaml")) {
+    throw std::runtime_error("cannot find params/sim.yaml (run from the source tree)");
+  }
+  options.params_dir = fs::canonical(params_dir).string();
   options.command_line = command_line;
   options.domain_id = ros::resolveDomainId(-1);
   options.trials_override = trials;

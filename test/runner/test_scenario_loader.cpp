@@ -1,0 +1,109 @@
+// The scenario loader: the shipped files load, and an unknown key, a wrong type or an
+// out-of-range value is an error naming the file and the key.
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <string>
+
+#include "orchard_nav/runner/scenario.hpp"
+
+using orchard_nav::runner::loadScenario;
+using orchard_nav::runner::ObstacleSource;
+using orchard_nav::runner::parseScenario;
+using orchard_nav::runner::ScenarioKind;
+
+namespace {
+
+// The message of the std::invalid_argument thrown by parsing `text` as file "s.yaml".
+std::string errorOf(const std::string& text) {
+  try {
+    parseScenario(text, "s.yaml");
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+}  // namespace
+
+TEST(ScenarioLoader, ShippedAvoidanceFileMatchesThePaperSetup) {
+  const auto s = loadScenario(std::string(ORCHARD_NAV_SCENARIO_DIR) + "/orchard_avoidance.yaml");
+  EXPECT_EQ(s.kind, ScenarioKind::kOrchardAvoidance);
+  EXPECT_EQ(s.trials, 10);  // paper 000 Table 1: N = 10
+  ASSERT_EQ(s.seeds.size(), 10u);
+  EXPECT_EQ(s.seeds.front(), 1);  // seeds: 1 -> 1, 2, ..., 10
+  EXPECT_EQ(s.seeds.back(), 10);
+  EXPECT_DOUBLE_EQ(s.task.speed, 0.6);
+  EXPECT_DOUBLE_EQ(s.world.rows.spacing, 4.5);
+  EXPECT_DOUBLE_EQ(s.row_half_width, 2.25);  // half the row spacing
+  ASSERT_EQ(s.world.boxes.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.world.boxes[0].y, 0.0);  // on the path
+}
+
+TEST(ScenarioLoader, ShippedPatternsAndSmokeFilesLoad) {
+  const auto p = loadScenario(std::string(ORCHARD_NAV_SCENARIO_DIR) + "/waypoint_patterns.yaml");
+  EXPECT_EQ(p.kind, ScenarioKind::kWaypointPatterns);
+  EXPECT_EQ(p.matrix.patterns.size() * p.matrix.spacings.size() * p.matrix.controllers.size(), 27u);
+  const auto c = loadScenario(std::string(ORCHARD_NAV_SCENARIO_DIR) + "/ci_smoke.yaml");
+  EXPECT_EQ(c.trials, 1);
+}
+
+TEST(ScenarioLoader, GoodInlineFileKeepsEveryValue) {
+  const auto s = parseScenario(R"(
+kind: orchard_avoidance
+trials: 2
+seeds: [7, 9]
+real_time_factor: 1.5
+obstacle_source: oracle
+robot: {length: 1.2, width: 0.8}
+task: {start: [1.0, -0.5], length: 8.0}
+world: {rows: {count: 2, spacing: 5.0}}
+nodes: {planner: {horizon: 6.0, lambda_path: [1, 2]}}
+)",
+                               "s.yaml");
+  EXPECT_EQ(s.seeds, (std::vector<std::int64_t>{7, 9}));
+  EXPECT_DOUBLE_EQ(s.real_time_factor, 1.5);
+  EXPECT_EQ(s.obstacle_source, ObstacleSource::kOracle);
+  EXPECT_DOUBLE_EQ(s.robot_length, 1.2);
+  EXPECT_DOUBLE_EQ(s.task.start_x, 1.0);
+  EXPECT_DOUBLE_EQ(s.task.start_y, -0.5);
+  EXPECT_DOUBLE_EQ(s.task.speed, 0.6);      // default kept
+  EXPECT_DOUBLE_EQ(s.row_half_width, 2.5);  // 5.0 / 2
+  ASSERT_EQ(s.node_parameters.at("planner").size(), 2u);
+  EXPECT_EQ(s.node_parameters.at("planner")[0].first, "horizon");
+  EXPECT_EQ(s.node_parameters.at("planner")[0].second, "6.0");
+  EXPECT_EQ(s.node_parameters.at("planner")[1].second, "[1, 2]");
+}
+
+TEST(ScenarioLoader, UnknownKeysAreNamedWithTheFile) {
+  EXPECT_NE(errorOf("kind: orchard_avoidance\ntrails: 3\n").find("s.yaml: trails: unknown key"),
+            std::string::npos);
+  EXPECT_NE(errorOf("kind: orchard_avoidance\ntask: {lenght: 3}\n").find("s.yaml: task.lenght"),
+            std::string::npos);
+  EXPECT_NE(errorOf("kind: orchard_avoidance\nworld: {rows: {cnt: 3}}\n").find("s.yaml: world"),
+            std::string::npos);
+  EXPECT_NE(errorOf("kind: orchard_avoidance\nnodes: {localizer: {}}\n").find("nodes.localizer"),
+            std::string::npos);
+}
+
+TEST(ScenarioLoader, WrongTypesAndRangesAreNamed) {
+  EXPECT_NE(errorOf("kind: orchard_avoidance\ntask: {speed: fast}\n")
+                .find("s.yaml: task.speed: expected a number, got 'fast'"),
+            std::string::npos);
+  EXPECT_NE(errorOf("kind: orchard_avoidance\ntrials: 1.5\n").find("trials: expected an integer"),
+            std::string::npos);
+  EXPECT_NE(
+      errorOf("kind: orchard_avoidance\ntrials: 0\n").find("trials: expected an integer in [1"),
+      std::string::npos);
+  EXPECT_NE(errorOf("kind: orchard_avoidance\nrobot: 3\n").find("robot: expected a map"),
+            std::string::npos);
+  EXPECT_NE(errorOf("kind: circles\n").find("kind: expected one of"), std::string::npos);
+  EXPECT_NE(errorOf("trials: 1\n").find("kind: missing"), std::string::npos);
+  EXPECT_NE(errorOf("kind: orchard_avoidance\ntrials: 3\nseeds: [1, 2]\n").find("seeds: lists 2"),
+            std::string::npos);
+  EXPECT_NE(errorOf("kind: waypoint_patterns\npatterns: {controllers: [mpc]}\n")
+                .find("patterns.controllers[0]"),
+            std::string::npos);
+  EXPECT_NE(errorOf("kind: orchard_avoidance\nnodes: {sim: {seed: 3}}\n").find("nodes.sim.seed"),
+            std::string::npos);
+}
