@@ -214,24 +214,27 @@ std::vector<Context::NodeEntities> Context::graph() const {
   return nodes_;
 }
 
-void Context::publishGraph() {
-  dds::DomainParticipant& p = participant();
-  using Info = rmw_dds_common::msg::ParticipantEntitiesInfo;
+void Context::createDiscoveryWriter() {
+  // Same name, type and QoS as rmw_dds_common's graph publisher (no `rt/` prefix).
+  dds::Topic& t = topic("ros_discovery_info",
+                        dds::TypeSupport(new rmw_dds_common::msg::ParticipantEntitiesInfoPubSubType()));
   std::lock_guard<std::mutex> lock(mutex_);
+  if (discovery_writer_ != nullptr) return;
+  dds::DataWriterQos qos = publisher_->get_default_datawriter_qos();
+  applyQos(Qos::latched(),
+           msgs::builtinTypes().typeHash("rmw_dds_common/msg/ParticipantEntitiesInfo"),
+           options_.shared_memory, qos);
+  discovery_writer_ = publisher_->create_datawriter(&t, qos);
   if (discovery_writer_ == nullptr) {
-    // Same name, type and QoS as rmw_dds_common's graph publisher (no `rt/` prefix).
-    mutex_.unlock();
-    dds::Topic& t = topic("ros_discovery_info",
-                          dds::TypeSupport(new rmw_dds_common::msg::ParticipantEntitiesInfoPubSubType()));
-    mutex_.lock();
-    dds::DataWriterQos qos = publisher_->get_default_datawriter_qos();
-    applyQos(Qos::latched(), msgs::builtinTypes().typeHash("rmw_dds_common/msg/ParticipantEntitiesInfo"),
-             options_.shared_memory, qos);
-    discovery_writer_ = publisher_->create_datawriter(&t, qos);
-    if (discovery_writer_ == nullptr) {
-      throw std::runtime_error("Fast DDS could not create the ros_discovery_info writer");
-    }
+    throw std::runtime_error("Fast DDS could not create the ros_discovery_info writer");
   }
+}
+
+void Context::publishGraph() {
+  using Info = rmw_dds_common::msg::ParticipantEntitiesInfo;
+  dds::DomainParticipant& p = participant();
+  createDiscoveryWriter();
+  std::lock_guard<std::mutex> lock(mutex_);
   Info info;
   const Gid participant_gid = toGid(p.guid());
   std::copy(participant_gid.begin(), participant_gid.end(), info.gid().data().begin());

@@ -78,6 +78,7 @@ class Context {
  private:
   void publishGraph();
   void createParticipant();
+  void createDiscoveryWriter();
 
   ContextOptions options_;
   int domain_id_;
