@@ -32,8 +32,8 @@ int main(int argc, char** argv) {
     if (args.unparsed[i] == "--nodes" && i + 1 < args.unparsed.size()) {
       names = args.unparsed[++i];
     } else {
-      return components::reportBadArguments("container", "unexpected argument '" +
-                                                              args.unparsed[i] + "'");
+      return components::reportBadArguments("container",
+                                            "unexpected argument '" + args.unparsed[i] + "'");
     }
   }
   std::vector<components::ComponentSpec> specs;

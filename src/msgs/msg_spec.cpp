@@ -11,8 +11,8 @@ namespace {
 
 const std::set<std::string>& primitives() {
   static const std::set<std::string> kPrimitives = {
-      "bool",  "byte",   "char",  "float32", "float64", "int8",   "uint8",  "int16",
-      "uint16", "int32", "uint32", "int64",  "uint64",  "string", "wstring"};
+      "bool",   "byte",  "char",   "float32", "float64", "int8",   "uint8",  "int16",
+      "uint16", "int32", "uint32", "int64",   "uint64",  "string", "wstring"};
   return kPrimitives;
 }
 
@@ -34,8 +34,9 @@ std::uint32_t parseBound(const std::string& digits, const std::string& where) {
 
 bool isIdentifier(const std::string& s) {
   if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])))) return false;
-  return std::all_of(s.begin(), s.end(),
-                     [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+  return std::all_of(s.begin(), s.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+  });
 }
 
 // Resolves `Name`, `pkg/Name` or `pkg/msg/Name` to `pkg/msg/Name`.
@@ -57,7 +58,8 @@ void parseTypeToken(const std::string& token, const std::string& own_package,
   std::string base = token;
   const auto bracket = token.find('[');
   if (bracket != std::string::npos) {
-    if (token.back() != ']') throw std::invalid_argument(where + ": unterminated array in '" + token + "'");
+    if (token.back() != ']')
+      throw std::invalid_argument(where + ": unterminated array in '" + token + "'");
     const std::string inside = token.substr(bracket + 1, token.size() - bracket - 2);
     base = token.substr(0, bracket);
     if (inside.empty()) {
@@ -109,7 +111,8 @@ MsgSpec parseMsg(const std::string& type_name, const std::string& text) {
     rest = trim(rest);
     const auto equals = rest.find('=');
     if (equals != std::string::npos) {
-      ConstantSpec constant{type_token, trim(rest.substr(0, equals)), trim(rest.substr(equals + 1))};
+      ConstantSpec constant{type_token, trim(rest.substr(0, equals)),
+                            trim(rest.substr(equals + 1))};
       if (!isPrimitive(type_token) || !isIdentifier(constant.name) || constant.value.empty()) {
         throw std::invalid_argument(where + ": malformed constant '" + line + "'");
       }

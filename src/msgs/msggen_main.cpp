@@ -1,10 +1,10 @@
-// orchard_nav_msggen [--dds-names] OUT_DIR: writes OUT_DIR/<pkg>/<msg|srv>/<Name>.idl for every embedded
-// interface definition that has DDS code, the first step of the message build
+// orchard_nav_msggen [--dds-names] OUT_DIR: writes OUT_DIR/<pkg>/<msg|srv>/<Name>.idl for every
+// embedded interface definition that has DDS code, the first step of the message build
 // (.msg → IDL → fastddsgen), as rosidl_adapter does for ROS 2 packages.
 #include <filesystem>
 #include <fstream>
-#include <string>
 #include <iostream>
+#include <string>
 
 #include "orchard_nav/msgs/type_registry.hpp"
 

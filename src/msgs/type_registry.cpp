@@ -15,9 +15,9 @@ namespace {
 // 144 (unbounded sequence) to the element's id; `char` is uint8 after rosidl's msg → idl step.
 int elementTypeId(const FieldSpec& field) {
   static const std::map<std::string, int> kIds = {
-      {"int8", 2},     {"uint8", 3},    {"char", 3},    {"int16", 4},   {"uint16", 5},
-      {"int32", 6},    {"uint32", 7},   {"int64", 8},   {"uint64", 9},  {"float32", 10},
-      {"float64", 11}, {"bool", 15},    {"byte", 16},   {"string", 17}, {"wstring", 18}};
+      {"int8", 2},     {"uint8", 3},  {"char", 3},  {"int16", 4},   {"uint16", 5},
+      {"int32", 6},    {"uint32", 7}, {"int64", 8}, {"uint64", 9},  {"float32", 10},
+      {"float64", 11}, {"bool", 15},  {"byte", 16}, {"string", 17}, {"wstring", 18}};
   if (field.isNested()) return 1;
   if (field.string_bound > 0) return field.type == "string" ? 21 : 22;
   return kIds.at(field.type);
@@ -26,10 +26,14 @@ int elementTypeId(const FieldSpec& field) {
 int typeId(const FieldSpec& field) {
   const int element = elementTypeId(field);
   switch (field.array) {
-    case ArrayKind::kFixed: return element + 48;
-    case ArrayKind::kBounded: return element + 96;
-    case ArrayKind::kUnbounded: return element + 144;
-    case ArrayKind::kNone: break;
+    case ArrayKind::kFixed:
+      return element + 48;
+    case ArrayKind::kBounded:
+      return element + 96;
+    case ArrayKind::kUnbounded:
+      return element + 144;
+    case ArrayKind::kNone:
+      break;
   }
   return element;
 }
@@ -48,8 +52,8 @@ std::string individualDescriptionJson(const MsgSpec& spec) {
   out << "{\"type_name\": " << jsonString(spec.type_name) << ", \"fields\": [";
   for (std::size_t i = 0; i < spec.fields.size(); ++i) {
     const FieldSpec& f = spec.fields[i];
-    out << (i ? ", " : "") << "{\"name\": " << jsonString(f.name) << ", \"type\": {\"type_id\": "
-        << typeId(f) << ", \"capacity\": " << f.array_size
+    out << (i ? ", " : "") << "{\"name\": " << jsonString(f.name)
+        << ", \"type\": {\"type_id\": " << typeId(f) << ", \"capacity\": " << f.array_size
         << ", \"string_capacity\": " << f.string_bound
         << ", \"nested_type_name\": " << jsonString(f.isNested() ? f.type : "") << "}}";
   }
@@ -74,10 +78,10 @@ std::string sha256Hex(const std::string& data) {
 
 std::string idlElementType(const FieldSpec& f, bool dds_names) {
   static const std::map<std::string, std::string> kIdl = {
-      {"bool", "boolean"}, {"byte", "octet"},    {"char", "uint8"},   {"float32", "float"},
-      {"float64", "double"}, {"int8", "int8"},   {"uint8", "uint8"},  {"int16", "int16"},
-      {"uint16", "uint16"}, {"int32", "int32"},  {"uint32", "uint32"}, {"int64", "int64"},
-      {"uint64", "uint64"}, {"string", "string"}, {"wstring", "wstring"}};
+      {"bool", "boolean"},   {"byte", "octet"},    {"char", "uint8"},     {"float32", "float"},
+      {"float64", "double"}, {"int8", "int8"},     {"uint8", "uint8"},    {"int16", "int16"},
+      {"uint16", "uint16"},  {"int32", "int32"},   {"uint32", "uint32"},  {"int64", "int64"},
+      {"uint64", "uint64"},  {"string", "string"}, {"wstring", "wstring"}};
   if (f.isNested()) {
     std::string scoped = dds_names ? ddsTypeName(f.type) : f.type;
     for (std::size_t pos; (pos = scoped.find('/')) != std::string::npos;) {
@@ -188,8 +192,8 @@ std::string TypeRegistry::idl(const std::string& type_name, bool dds_names) cons
     if (f.isNested()) includes.insert(f.type);
   }
   for (const std::string& include : includes) out << "#include \"" << include << ".idl\"\n";
-  const std::string kind = type_name.substr(spec.package().size() + 1,
-                                            type_name.rfind('/') - spec.package().size() - 1);
+  const std::string kind =
+      type_name.substr(spec.package().size() + 1, type_name.rfind('/') - spec.package().size() - 1);
   out << "module " << spec.package() << " {\nmodule " << kind << " {\n"
       << (dds_names ? "module dds_ {\nstruct " + spec.shortName() + "_"
                     : "struct " + spec.shortName())
@@ -197,14 +201,18 @@ std::string TypeRegistry::idl(const std::string& type_name, bool dds_names) cons
   for (const FieldSpec& f : spec.fields) {
     const std::string element = idlElementType(f, dds_names);
     switch (f.array) {
-      case ArrayKind::kNone: out << "  " << element << " " << f.name << ";\n"; break;
+      case ArrayKind::kNone:
+        out << "  " << element << " " << f.name << ";\n";
+        break;
       case ArrayKind::kFixed:
         out << "  " << element << " " << f.name << "[" << f.array_size << "];\n";
         break;
       case ArrayKind::kBounded:
         out << "  sequence<" << element << ", " << f.array_size << "> " << f.name << ";\n";
         break;
-      case ArrayKind::kUnbounded: out << "  sequence<" << element << "> " << f.name << ";\n"; break;
+      case ArrayKind::kUnbounded:
+        out << "  sequence<" << element << "> " << f.name << ";\n";
+        break;
     }
   }
   out << "};\n};\n};\n" << (dds_names ? "};\n" : "") << "#endif\n";
@@ -215,7 +223,8 @@ std::string ddsTypeName(const std::string& type_name) {
   std::string scoped = type_name;
   const auto last = scoped.rfind('/');
   scoped.insert(last + 1, "dds_/");
-  for (std::size_t pos; (pos = scoped.find('/')) != std::string::npos;) scoped.replace(pos, 1, "::");
+  for (std::size_t pos; (pos = scoped.find('/')) != std::string::npos;)
+    scoped.replace(pos, 1, "::");
   return scoped + "_";
 }
 

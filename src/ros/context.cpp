@@ -1,11 +1,11 @@
 #include "orchard_nav/ros/context.hpp"
 
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
-#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
-#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -178,9 +178,10 @@ void Context::addNode(const std::string& ns, const std::string& name) {
 void Context::removeNode(const std::string& ns, const std::string& name) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    nodes_.erase(std::remove_if(nodes_.begin(), nodes_.end(),
-                                [&](const NodeEntities& n) { return n.ns == ns && n.name == name; }),
-                 nodes_.end());
+    nodes_.erase(
+        std::remove_if(nodes_.begin(), nodes_.end(),
+                       [&](const NodeEntities& n) { return n.ns == ns && n.name == name; }),
+        nodes_.end());
   }
   publishGraph();
 }
@@ -216,8 +217,9 @@ std::vector<Context::NodeEntities> Context::graph() const {
 
 void Context::createDiscoveryWriter() {
   // Same name, type and QoS as rmw_dds_common's graph publisher (no `rt/` prefix).
-  dds::Topic& t = topic("ros_discovery_info",
-                        dds::TypeSupport(new rmw_dds_common::msg::ParticipantEntitiesInfoPubSubType()));
+  dds::Topic& t =
+      topic("ros_discovery_info",
+            dds::TypeSupport(new rmw_dds_common::msg::ParticipantEntitiesInfoPubSubType()));
   std::lock_guard<std::mutex> lock(mutex_);
   if (discovery_writer_ != nullptr) return;
   dds::DataWriterQos qos = publisher_->get_default_datawriter_qos();

@@ -14,7 +14,8 @@ namespace {
 std::string hashFor(const std::string& ros_type) {
   for (const char* suffix : {"_Request", "_Response"}) {
     const std::string s = suffix;
-    if (ros_type.size() > s.size() && ros_type.compare(ros_type.size() - s.size(), s.size(), s) == 0 &&
+    if (ros_type.size() > s.size() &&
+        ros_type.compare(ros_type.size() - s.size(), s.size(), s) == 0 &&
         ros_type.find("/srv/") != std::string::npos) {
       return msgs::builtinTypes().typeHash(ros_type.substr(0, ros_type.size() - s.size()));
     }
@@ -34,7 +35,8 @@ WriterHandle::WriterHandle(Context& context, const std::string& node_ns,
   applyQos(qos, hashFor(ros_type), context.sharedMemory(), writer_qos);
   writer_ = context.publisher().create_datawriter(&topic, writer_qos, listener,
                                                   dds::StatusMask::publication_matched());
-  if (writer_ == nullptr) throw std::runtime_error("Fast DDS could not create a writer on " + dds_topic);
+  if (writer_ == nullptr)
+    throw std::runtime_error("Fast DDS could not create a writer on " + dds_topic);
   context_.addEndpoint(node_ns_, node_name_, gid(), true);
 }
 
@@ -52,10 +54,11 @@ ReaderHandle::ReaderHandle(Context& context, const std::string& node_ns,
   dds::Topic& topic = context.topic(dds_topic, type);
   dds::DataReaderQos reader_qos = context.subscriber().get_default_datareader_qos();
   applyQos(qos, hashFor(ros_type), context.sharedMemory(), reader_qos);
-  reader_ = context.subscriber().create_datareader(
-      &topic, reader_qos, listener,
-      dds::StatusMask::data_available() << dds::StatusMask::subscription_matched());
-  if (reader_ == nullptr) throw std::runtime_error("Fast DDS could not create a reader on " + dds_topic);
+  reader_ = context.subscriber().create_datareader(&topic, reader_qos, listener,
+                                                   dds::StatusMask::data_available()
+                                                       << dds::StatusMask::subscription_matched());
+  if (reader_ == nullptr)
+    throw std::runtime_error("Fast DDS could not create a reader on " + dds_topic);
   context_.addEndpoint(node_ns_, node_name_, gid(), false);
 }
 

@@ -28,8 +28,8 @@ Executor::TimerId Executor::addTimer(std::chrono::nanoseconds period, const Cloc
     std::lock_guard<std::mutex> lock(mutex_);
     id = next_timer_id_++;
     const std::int64_t now = clock.nowNs();
-    timers_[id] = Timer{period, &clock, clock.started() ? now + period.count() : 0,
-                        std::move(callback)};
+    timers_[id] =
+        Timer{period, &clock, clock.started() ? now + period.count() : 0, std::move(callback)};
   }
   wake_.set_trigger_value(true);
   return id;

@@ -12,7 +12,8 @@ void checkTokens(const std::string& name, const std::string& what) {
   std::size_t start = 0;
   while (start <= name.size()) {
     const auto slash = name.find('/', start);
-    const std::string token = name.substr(start, slash == std::string::npos ? slash : slash - start);
+    const std::string token =
+        name.substr(start, slash == std::string::npos ? slash : slash - start);
     if (start != 0 || !token.empty()) {
       if (token.empty() || std::isdigit(static_cast<unsigned char>(token[0]))) {
         throw std::invalid_argument("invalid " + what + " '" + name + "'");

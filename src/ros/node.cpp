@@ -42,8 +42,8 @@ Node::Node(Context& context, NodeOptions options)
       ns_(remappedNamespace(options_)),
       logger_(loggerName(ns_, name_)),
       parameters_(fqName(ns_, name_), options_.args) {
-  const bool use_sim_time = parameters_.declare<bool>(
-      "use_sim_time", false, "follow /clock instead of the system clock");
+  const bool use_sim_time =
+      parameters_.declare<bool>("use_sim_time", false, "follow /clock instead of the system clock");
   clock_ = std::make_unique<Clock>(use_sim_time);
 }
 
@@ -74,7 +74,8 @@ std::string Node::resolve(const std::string& name) const {
 
 std::unique_ptr<Timer> Node::createTimer(std::chrono::nanoseconds period,
                                          std::function<void()> callback) {
-  return std::make_unique<Timer>(executor(), executor().addTimer(period, *clock_, std::move(callback)));
+  return std::make_unique<Timer>(executor(),
+                                 executor().addTimer(period, *clock_, std::move(callback)));
 }
 
 void Node::requireFinished() const {

@@ -53,7 +53,9 @@ Parsed yamlValue(const YAML::Node& node, const std::string& where) {
     }
     return true;
   };
-  const auto is_int = [](const ParameterValue& v) { return std::holds_alternative<std::int64_t>(v); };
+  const auto is_int = [](const ParameterValue& v) {
+    return std::holds_alternative<std::int64_t>(v);
+  };
   const auto is_number = [](const ParameterValue& v) {
     return std::holds_alternative<std::int64_t>(v) || std::holds_alternative<double>(v);
   };
@@ -65,7 +67,8 @@ Parsed yamlValue(const YAML::Node& node, const std::string& where) {
   if (all(is_number)) {
     std::vector<double> out;
     for (const auto& v : items) {
-      out.push_back(is_int(v) ? static_cast<double>(std::get<std::int64_t>(v)) : std::get<double>(v));
+      out.push_back(is_int(v) ? static_cast<double>(std::get<std::int64_t>(v))
+                              : std::get<double>(v));
     }
     return {out};
   }

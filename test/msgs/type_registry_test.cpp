@@ -37,12 +37,15 @@ TEST(TypeHash, JsonHasPythonSeparatorsAndNoDefaults) {
 
 TEST(TypeRegistry, ReferencedTypesAreTransitiveAndSorted) {
   const auto refs = builtinTypes().referencedTypes("nav_msgs/msg/Odometry");
-  const std::vector<std::string> expected = {
-      "builtin_interfaces/msg/Time",        "geometry_msgs/msg/Point",
-      "geometry_msgs/msg/Pose",             "geometry_msgs/msg/PoseWithCovariance",
-      "geometry_msgs/msg/Quaternion",       "geometry_msgs/msg/Twist",
-      "geometry_msgs/msg/TwistWithCovariance", "geometry_msgs/msg/Vector3",
-      "std_msgs/msg/Header"};
+  const std::vector<std::string> expected = {"builtin_interfaces/msg/Time",
+                                             "geometry_msgs/msg/Point",
+                                             "geometry_msgs/msg/Pose",
+                                             "geometry_msgs/msg/PoseWithCovariance",
+                                             "geometry_msgs/msg/Quaternion",
+                                             "geometry_msgs/msg/Twist",
+                                             "geometry_msgs/msg/TwistWithCovariance",
+                                             "geometry_msgs/msg/Vector3",
+                                             "std_msgs/msg/Header"};
   EXPECT_EQ(refs, expected);
 }
 
@@ -54,7 +57,8 @@ TEST(TypeRegistry, ServiceDescriptionIncludesEventAndPlaceholder) {
   const auto refs = types.referencedTypes("std_srvs/srv/Trigger");
   const std::vector<std::string> expected = {
       "builtin_interfaces/msg/Time", "service_msgs/msg/ServiceEventInfo",
-      "std_srvs/srv/Trigger_Event", "std_srvs/srv/Trigger_Request", "std_srvs/srv/Trigger_Response"};
+      "std_srvs/srv/Trigger_Event", "std_srvs/srv/Trigger_Request",
+      "std_srvs/srv/Trigger_Response"};
   EXPECT_EQ(refs, expected);
   EXPECT_EQ(types.typeHash("std_srvs/srv/Trigger").size(), 7u + 64u);
   // The service and its event are described, but get no IDL of their own.

@@ -11,7 +11,8 @@ using runner::ChildProcess;
 
 /// A domain id for one test run, so concurrent test runs on a machine do not see each other.
 inline int testDomainId(int offset) {
-  return static_cast<int>((static_cast<unsigned>(getpid()) + static_cast<unsigned>(offset)) % 200u) +
+  return static_cast<int>((static_cast<unsigned>(getpid()) + static_cast<unsigned>(offset)) %
+                          200u) +
          10;
 }
 

@@ -22,8 +22,8 @@ TEST(DiscoveryInfo, ListsNodeNamesWithTheirEndpointGids) {
   ros::Node planner(ours, ros::NodeOptions{"planner", "/robot1", {}});
   planner.finishParameters();
   auto pub = planner.createPublisher<nav_msgs::msg::Path>("local_plan", ros::Qos::defaults());
-  auto sub = planner.createSubscription<nav_msgs::msg::Odometry>(
-      "/odom", ros::Qos::sensorData(), [](const auto&) {});
+  auto sub = planner.createSubscription<nav_msgs::msg::Odometry>("/odom", ros::Qos::sensorData(),
+                                                                 [](const auto&) {});
   ros::Node controller(ours, ros::NodeOptions{"track_controller", "/robot1", {}});
   controller.finishParameters();
   auto cmd = controller.createPublisher<geometry_msgs::msg::Twist>("cmd_vel", ros::Qos::defaults());

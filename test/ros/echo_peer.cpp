@@ -35,7 +35,8 @@ int main(int argc, char** argv) {
       0);
   int calls = 0;
   auto service = node.createService<ros::TriggerService>(
-      "/echo/trigger", [&](const std_srvs::srv::Trigger_Request&, std_srvs::srv::Trigger_Response& r) {
+      "/echo/trigger",
+      [&](const std_srvs::srv::Trigger_Request&, std_srvs::srv::Trigger_Response& r) {
         r.success(true);
         r.message("call " + std::to_string(++calls));
       });

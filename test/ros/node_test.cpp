@@ -23,8 +23,8 @@ TEST(Logger, ThrottlesPerKey) {
 
 TEST(Node, AppliesNodeAndNamespaceRemapsAndResolvesNames) {
   Context context(ContextOptions{150, false, 1u << 20});
-  const RosArgs args = parseRosArgs(
-      {"--ros-args", "-r", "__node:=left_planner", "-r", "__ns:=/robot1", "-r", "odom:=/state/odom"});
+  const RosArgs args = parseRosArgs({"--ros-args", "-r", "__node:=left_planner", "-r",
+                                     "__ns:=/robot1", "-r", "odom:=/state/odom"});
   Node node(context, NodeOptions{"planner", "/", args});
   EXPECT_EQ(node.name(), "left_planner");
   EXPECT_EQ(node.ns(), "/robot1");

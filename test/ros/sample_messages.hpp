@@ -164,7 +164,8 @@ inline std_msgs::msg::MultiArrayLayout sampleMultiArrayLayout(int k) {
 inline std_msgs::msg::Float32MultiArray sampleFloat32MultiArray(int k) {
   std_msgs::msg::Float32MultiArray a;
   a.layout(sampleMultiArrayLayout(k));
-  for (int i = 0; i < 6; ++i) a.data().push_back(0.25f * static_cast<float>(i) - static_cast<float>(k));
+  for (int i = 0; i < 6; ++i)
+    a.data().push_back(0.25f * static_cast<float>(i) - static_cast<float>(k));
   return a;
 }
 inline std_srvs::srv::Trigger_Request sampleTriggerRequest(int k) {

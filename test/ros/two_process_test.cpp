@@ -51,9 +51,8 @@ TEST_F(TwoProcessTest, EveryMessageTypeCrossesBothWaysUnchanged) {
               EXPECT_TRUE(*msg == sample) << name << " changed on the way";
               ok[name] = *msg == sample;
             });
-        matched.push_back([pub, sub] {
-          return pub->matchedSubscriptions() > 0 && sub->matchedPublishers() > 0;
-        });
+        matched.push_back(
+            [pub, sub] { return pub->matchedSubscriptions() > 0 && sub->matchedPublishers() > 0; });
         send.push_back([pub, sample] { pub->publish(sample); });
         keep.push_back(pub);
         keep.push_back(sub);
@@ -72,10 +71,12 @@ TEST_F(TwoProcessTest, EveryMessageTypeCrossesBothWaysUnchanged) {
   // reader yet), so resend what has not come back every 0.5 s.
   const auto resend = [&] {
     std::size_t i = 0;
-    test::forEachSampleType([&](const std::string& name, const auto&) {
-      if (!ok[name]) send[i]();
-      ++i;
-    }, 3);
+    test::forEachSampleType(
+        [&](const std::string& name, const auto&) {
+          if (!ok[name]) send[i]();
+          ++i;
+        },
+        3);
   };
   resend();
   auto timer = node_->createTimer(std::chrono::milliseconds(500), resend);

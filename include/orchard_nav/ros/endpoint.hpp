@@ -32,8 +32,9 @@ class MatchCounter : public eprosima::fastdds::dds::DataWriterListener,
     onMatched(s.last_subscription_handle, s.current_count_change > 0);
     executor_.wake();
   }
-  void on_subscription_matched(eprosima::fastdds::dds::DataReader*,
-                               const eprosima::fastdds::dds::SubscriptionMatchedStatus& s) override {
+  void on_subscription_matched(
+      eprosima::fastdds::dds::DataReader*,
+      const eprosima::fastdds::dds::SubscriptionMatchedStatus& s) override {
     matched_ = s.current_count;
     executor_.wake();
   }
@@ -95,9 +96,10 @@ class Publisher {
   Publisher(Context& context, const std::string& node_ns, const std::string& node_name,
             const std::string& dds_topic, const Qos& qos)
       : listener_(context.executor()),
-        handle_(context, node_ns, node_name, dds_topic,
-                eprosima::fastdds::dds::TypeSupport(new typename MessageTraits<Message>::PubSubType()),
-                MessageTraits<Message>::kName, qos, &listener_) {}
+        handle_(
+            context, node_ns, node_name, dds_topic,
+            eprosima::fastdds::dds::TypeSupport(new typename MessageTraits<Message>::PubSubType()),
+            MessageTraits<Message>::kName, qos, &listener_) {}
 
   /// Writes one sample; false if Fast DDS refused it (e.g. history full while reliable).
   bool publish(const Message& message) {
@@ -129,9 +131,10 @@ class Subscription {
                const std::string& dds_topic, const Qos& qos, Callback callback)
       : callback_(std::make_shared<Callback>(std::move(callback))),
         listener_(context.executor(), callback_),
-        handle_(context, node_ns, node_name, dds_topic,
-                eprosima::fastdds::dds::TypeSupport(new typename MessageTraits<Message>::PubSubType()),
-                MessageTraits<Message>::kName, qos, &listener_) {}
+        handle_(
+            context, node_ns, node_name, dds_topic,
+            eprosima::fastdds::dds::TypeSupport(new typename MessageTraits<Message>::PubSubType()),
+            MessageTraits<Message>::kName, qos, &listener_) {}
 
   ~Subscription() { callback_.reset(); }
 

@@ -3,33 +3,33 @@
 #pragma once
 
 #include "builtin_interfaces/msg/TimePubSubTypes.h"
-#include "std_msgs/msg/HeaderPubSubTypes.h"
-#include "std_msgs/msg/MultiArrayDimensionPubSubTypes.h"
-#include "std_msgs/msg/MultiArrayLayoutPubSubTypes.h"
-#include "std_msgs/msg/Float32MultiArrayPubSubTypes.h"
 #include "geometry_msgs/msg/PointPubSubTypes.h"
-#include "geometry_msgs/msg/QuaternionPubSubTypes.h"
-#include "geometry_msgs/msg/Vector3PubSubTypes.h"
+#include "geometry_msgs/msg/PoseArrayPubSubTypes.h"
 #include "geometry_msgs/msg/PosePubSubTypes.h"
 #include "geometry_msgs/msg/PoseStampedPubSubTypes.h"
-#include "geometry_msgs/msg/PoseArrayPubSubTypes.h"
 #include "geometry_msgs/msg/PoseWithCovariancePubSubTypes.h"
+#include "geometry_msgs/msg/QuaternionPubSubTypes.h"
+#include "geometry_msgs/msg/TransformPubSubTypes.h"
+#include "geometry_msgs/msg/TransformStampedPubSubTypes.h"
 #include "geometry_msgs/msg/TwistPubSubTypes.h"
 #include "geometry_msgs/msg/TwistStampedPubSubTypes.h"
 #include "geometry_msgs/msg/TwistWithCovariancePubSubTypes.h"
-#include "geometry_msgs/msg/TransformPubSubTypes.h"
-#include "geometry_msgs/msg/TransformStampedPubSubTypes.h"
+#include "geometry_msgs/msg/Vector3PubSubTypes.h"
 #include "nav_msgs/msg/OdometryPubSubTypes.h"
 #include "nav_msgs/msg/PathPubSubTypes.h"
-#include "sensor_msgs/msg/PointFieldPubSubTypes.h"
-#include "sensor_msgs/msg/PointCloud2PubSubTypes.h"
-#include "tf2_msgs/msg/TFMessagePubSubTypes.h"
-#include "rosgraph_msgs/msg/ClockPubSubTypes.h"
-#include "std_srvs/srv/Trigger_RequestPubSubTypes.h"
-#include "std_srvs/srv/Trigger_ResponsePubSubTypes.h"
 #include "rmw_dds_common/msg/GidPubSubTypes.h"
 #include "rmw_dds_common/msg/NodeEntitiesInfoPubSubTypes.h"
 #include "rmw_dds_common/msg/ParticipantEntitiesInfoPubSubTypes.h"
+#include "rosgraph_msgs/msg/ClockPubSubTypes.h"
+#include "sensor_msgs/msg/PointCloud2PubSubTypes.h"
+#include "sensor_msgs/msg/PointFieldPubSubTypes.h"
+#include "std_msgs/msg/Float32MultiArrayPubSubTypes.h"
+#include "std_msgs/msg/HeaderPubSubTypes.h"
+#include "std_msgs/msg/MultiArrayDimensionPubSubTypes.h"
+#include "std_msgs/msg/MultiArrayLayoutPubSubTypes.h"
+#include "std_srvs/srv/Trigger_RequestPubSubTypes.h"
+#include "std_srvs/srv/Trigger_ResponsePubSubTypes.h"
+#include "tf2_msgs/msg/TFMessagePubSubTypes.h"
 
 namespace orchard_nav::ros {
 
@@ -38,10 +38,10 @@ namespace orchard_nav::ros {
 template <typename Message>
 struct MessageTraits;
 
-#define ORCHARD_NAV_MESSAGE(pkg, kind, Name)                 \
-  template <>                                                \
-  struct MessageTraits<pkg::kind::Name> {                    \
-    using PubSubType = pkg::kind::Name##PubSubType;          \
+#define ORCHARD_NAV_MESSAGE(pkg, kind, Name)                       \
+  template <>                                                      \
+  struct MessageTraits<pkg::kind::Name> {                          \
+    using PubSubType = pkg::kind::Name##PubSubType;                \
     static constexpr const char* kName = #pkg "/" #kind "/" #Name; \
   };
 

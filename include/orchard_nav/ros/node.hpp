@@ -25,9 +25,9 @@
 namespace orchard_nav::ros {
 
 struct NodeOptions {
-  std::string name;         ///< default node name; `-r __node:=…` replaces it
-  std::string ns = "/";     ///< default namespace; `-r __ns:=…` replaces it
-  RosArgs args;             ///< remaps, parameter files and overrides
+  std::string name;      ///< default node name; `-r __node:=…` replaces it
+  std::string ns = "/";  ///< default namespace; `-r __ns:=…` replaces it
+  RosArgs args;          ///< remaps, parameter files and overrides
 };
 
 /// A repeating callback on the node's clock; stops when destroyed.
@@ -77,12 +77,10 @@ class Node {
 
   template <typename Message>
   std::shared_ptr<Subscription<Message>> createSubscription(
-      const std::string& topic, const Qos& qos,
-      typename Subscription<Message>::Callback callback) {
+      const std::string& topic, const Qos& qos, typename Subscription<Message>::Callback callback) {
     requireFinished();
-    return std::make_shared<Subscription<Message>>(context_, ns_, name_,
-                                                   topicToDds(resolve(topic)), qos,
-                                                   std::move(callback));
+    return std::make_shared<Subscription<Message>>(context_, ns_, name_, topicToDds(resolve(topic)),
+                                                   qos, std::move(callback));
   }
 
   template <typename Service>

@@ -35,9 +35,9 @@ struct ParameterDescriptor {
   std::string name;
   ParameterValue default_value;
   std::string description;
-  std::optional<double> min;          ///< numbers (and each element of numeric arrays)
+  std::optional<double> min;  ///< numbers (and each element of numeric arrays)
   std::optional<double> max;
-  std::vector<std::string> choices;   ///< strings: allowed values, empty = any
+  std::vector<std::string> choices;  ///< strings: allowed values, empty = any
 };
 
 /// The parameters of one node: the values given for it, and its declarations.
@@ -55,8 +55,8 @@ class ParameterStore {
   template <typename T>
   T declare(const std::string& name, T default_value, const std::string& description,
             std::optional<double> min = std::nullopt, std::optional<double> max = std::nullopt) {
-    return std::get<T>(declare(ParameterDescriptor{name, ParameterValue(std::move(default_value)),
-                                                   description, min, max, {}}));
+    return std::get<T>(declare(ParameterDescriptor{
+        name, ParameterValue(std::move(default_value)), description, min, max, {}}));
   }
   std::string declareChoice(const std::string& name, const std::string& default_value,
                             const std::vector<std::string>& choices,
@@ -73,7 +73,7 @@ class ParameterStore {
  private:
   struct Given {
     ParameterValue value;
-    std::string origin;  ///< file path or "command line"
+    std::string origin;        ///< file path or "command line"
     bool empty_array = false;  ///< `[]`, which fits every array type
   };
   std::string node_;

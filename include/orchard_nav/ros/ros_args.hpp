@@ -22,10 +22,10 @@ struct ParameterOverride {
 };
 
 struct RosArgs {
-  std::vector<RemapRule> remaps;         ///< includes `__node` and `__ns` rules
+  std::vector<RemapRule> remaps;  ///< includes `__node` and `__ns` rules
   std::vector<ParameterOverride> params;
   std::vector<std::string> params_files;
-  std::vector<std::string> unparsed;     ///< arguments outside `--ros-args` (the app's own)
+  std::vector<std::string> unparsed;  ///< arguments outside `--ros-args` (the app's own)
 };
 
 /// Parses argv (without argv[0]). Supports `-r`/`--remap`, `-p`/`--param`, `--params-file`,

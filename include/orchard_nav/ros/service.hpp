@@ -35,12 +35,14 @@ class ServiceServer {
       : state_(std::make_shared<State>(context.executor(), std::move(handler))),
         reply_listener_(state_),
         request_listener_(state_),
-        reply_(context, node_ns, node_name, serviceReplyToDds(resolved_name),
-               eprosima::fastdds::dds::TypeSupport(new typename MessageTraits<Response>::PubSubType()),
-               MessageTraits<Response>::kName, Qos::services(), &reply_listener_),
-        request_(context, node_ns, node_name, serviceRequestToDds(resolved_name),
-                 eprosima::fastdds::dds::TypeSupport(new typename MessageTraits<Request>::PubSubType()),
-                 MessageTraits<Request>::kName, Qos::services(), &request_listener_) {
+        reply_(
+            context, node_ns, node_name, serviceReplyToDds(resolved_name),
+            eprosima::fastdds::dds::TypeSupport(new typename MessageTraits<Response>::PubSubType()),
+            MessageTraits<Response>::kName, Qos::services(), &reply_listener_),
+        request_(
+            context, node_ns, node_name, serviceRequestToDds(resolved_name),
+            eprosima::fastdds::dds::TypeSupport(new typename MessageTraits<Request>::PubSubType()),
+            MessageTraits<Request>::kName, Qos::services(), &request_listener_) {
     state_->writer = &reply_.writer();
   }
   ~ServiceServer() {
@@ -88,7 +90,8 @@ class ServiceServer {
 
   class ReplyListener : public MatchCounter {
    public:
-    explicit ReplyListener(std::shared_ptr<State> s) : MatchCounter(s->executor), state_(std::move(s)) {}
+    explicit ReplyListener(std::shared_ptr<State> s)
+        : MatchCounter(s->executor), state_(std::move(s)) {}
 
    protected:
     void onMatched(const eprosima::fastrtps::rtps::InstanceHandle_t& handle, bool added) override {
@@ -101,7 +104,8 @@ class ServiceServer {
           state_->matched_readers.erase(guid);
         }
       }
-      if (added) state_->executor.post([weak = std::weak_ptr<State>(state_)] {
+      if (added)
+        state_->executor.post([weak = std::weak_ptr<State>(state_)] {
           if (auto s = weak.lock()) s->flush();
         });
     }
@@ -162,12 +166,14 @@ class ServiceClient {
         state_(std::make_shared<State>()),
         request_listener_(context.executor()),
         reply_listener_(context.executor(), state_),
-        request_(context, node_ns, node_name, serviceRequestToDds(resolved_name),
-                 eprosima::fastdds::dds::TypeSupport(new typename MessageTraits<Request>::PubSubType()),
-                 MessageTraits<Request>::kName, Qos::services(), &request_listener_),
-        reply_(context, node_ns, node_name, serviceReplyToDds(resolved_name),
-               eprosima::fastdds::dds::TypeSupport(new typename MessageTraits<Response>::PubSubType()),
-               MessageTraits<Response>::kName, Qos::services(), &reply_listener_) {
+        request_(
+            context, node_ns, node_name, serviceRequestToDds(resolved_name),
+            eprosima::fastdds::dds::TypeSupport(new typename MessageTraits<Request>::PubSubType()),
+            MessageTraits<Request>::kName, Qos::services(), &request_listener_),
+        reply_(
+            context, node_ns, node_name, serviceReplyToDds(resolved_name),
+            eprosima::fastdds::dds::TypeSupport(new typename MessageTraits<Response>::PubSubType()),
+            MessageTraits<Response>::kName, Qos::services(), &reply_listener_) {
     state_->reader_guid = reply_.reader().guid();
     state_->writer_guid = request_.writer().guid();
   }
