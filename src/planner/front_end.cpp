@@ -60,7 +60,13 @@ FrontEndResult FrontEnd::run(const Eigen::Matrix2Xd& q, int fixed_front, int fix
   FrontEndResult out;
   const int n = static_cast<int>(q.cols());
   std::vector<bool> colliding(n, false);
-  for (int i = 0; i < n; ++i) colliding[i] = obstacles.nearestDistance(q.col(i)) < safe_distance_;
+  // The collision set keeps the margin: control points closer than d_safe + margin get anchors,
+  // so the optimised curve, which cuts inside its control polygon at a corner, still clears the
+  // dense post-check at d_safe.
+  const double collision_distance = safe_distance_ + clearance_margin_;
+  for (int i = 0; i < n; ++i) {
+    colliding[i] = obstacles.nearestDistance(q.col(i)) < collision_distance;
+  }
 
   auto fail = [&out](FrontEndFailure kind, const std::string& why) {
     out.feasible = false;
@@ -105,7 +111,9 @@ FrontEndResult FrontEnd::run(const Eigen::Matrix2Xd& q, int fixed_front, int fix
     for (const auto& [where, side] : previous_sides_) {
       if ((where - mid).norm() < 2.0) preferred = side;
     }
-    auto path = astar_.search(grid, q.col(a), q.col(b), preferred);
+    // Two-tier A*: the margin is kept where the row allows, given up (never below d_safe) only in
+    // a gap narrower than 2 (d_safe + margin).
+    auto path = astar_.search(grid, q.col(a), q.col(b), preferred, safe_distance_);
     out.expansions += astar_.lastExpansions();
     if (!path) {
       std::ostringstream os;

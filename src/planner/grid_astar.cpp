@@ -26,13 +26,13 @@ struct OpenEntry {
 
 bool GridAStar::lineFree(const InflatedOccupancy& grid, const Eigen::Vector2d& a,
                          const Eigen::Vector2d& b, const Eigen::Vector2i& start_cell,
-                         const Eigen::Vector2i& goal_cell) const {
+                         const Eigen::Vector2i& goal_cell, double bound) const {
   const double len = (b - a).norm();
   const int steps = std::max(1, static_cast<int>(std::ceil(len / (0.25 * grid.resolution()))));
   for (int k = 0; k <= steps; ++k) {
     const Eigen::Vector2i c = grid.cellOf(a + (b - a) * (static_cast<double>(k) / steps));
     if (c == start_cell || c == goal_cell) continue;
-    if (grid.blocked(c)) return false;
+    if (!(grid.clearance(c) >= bound)) return false;
   }
   return true;
 }
@@ -40,7 +40,8 @@ bool GridAStar::lineFree(const InflatedOccupancy& grid, const Eigen::Vector2d& a
 std::optional<std::vector<Eigen::Vector2d>> GridAStar::search(const InflatedOccupancy& grid,
                                                               const Eigen::Vector2d& start,
                                                               const Eigen::Vector2d& goal,
-                                                              int preferred_side) {
+                                                              int preferred_side,
+                                                              double hard_clearance) {
   expansions_ = 0;
   if (!start.allFinite() || !goal.allFinite()) return std::nullopt;
   const Eigen::Vector2i s = grid.cellOf(start);
@@ -53,8 +54,19 @@ std::optional<std::vector<Eigen::Vector2d>> GridAStar::search(const InflatedOccu
   parent_.assign(n, -1);
   closed_.assign(n, 0);
   auto index = [w](const Eigen::Vector2i& c) { return c.y() * w + c.x(); };
+  const double inflation = grid.inflationRadius();
+  const bool two_tier = hard_clearance < inflation;
+  const double hard =
+      two_tier ? std::min({hard_clearance, grid.clearance(s), grid.clearance(t)}) : inflation;
   auto passable = [&](const Eigen::Vector2i& c) {
-    return grid.inside(c) && (c == s || c == t || !grid.blocked(c));
+    return grid.inside(c) && (c == s || c == t || grid.clearance(c) >= hard);
+  };
+  // Cost factor of entering a cell: 1 when free, up to 1 + kMarginPenalty at the hard bound.
+  auto marginFactor = [&](const Eigen::Vector2i& c) {
+    const double cl = grid.clearance(c);
+    if (!two_tier || cl >= inflation) return 1.0f;
+    const double intrusion = std::clamp((inflation - cl) / (inflation - hard), 0.0, 1.0);
+    return 1.0f + kMarginPenalty * static_cast<float>(intrusion);
   };
 
   const Eigen::Vector2d chord = goal - start;
@@ -83,7 +95,7 @@ std::optional<std::vector<Eigen::Vector2d>> GridAStar::search(const InflatedOccu
         continue;
       }
       const int ni = index(nb);
-      float step = k < 4 ? 1.0f : kSqrt2;
+      float step = (k < 4 ? 1.0f : kSqrt2) * marginFactor(nb);
       if (preferred_side != 0) {
         const Eigen::Vector2d c_nb = grid.centreOf(nb) - start;
         const double side = chord.x() * c_nb.y() - chord.y() * c_nb.x();
@@ -100,19 +112,30 @@ std::optional<std::vector<Eigen::Vector2d>> GridAStar::search(const InflatedOccu
   if (!found) return std::nullopt;
 
   std::vector<Eigen::Vector2d> cells;
+  std::vector<double> cell_clearance;  // capped at the inflation radius; s and t do not count
   for (int i = index(t); i != -1; i = parent_[i]) {
-    cells.push_back(grid.centreOf(Eigen::Vector2i(i % w, i / w)));
+    const Eigen::Vector2i c(i % w, i / w);
+    cells.push_back(grid.centreOf(c));
+    cell_clearance.push_back(c == s || c == t ? inflation : std::min(inflation, grid.clearance(c)));
   }
   std::reverse(cells.begin(), cells.end());
+  std::reverse(cell_clearance.begin(), cell_clearance.end());
   cells.front() = start;
   cells.back() = goal;
 
-  // Line-of-sight shortcuts: from each kept vertex jump as far ahead as stays visible.
+  // Line-of-sight shortcuts: from each kept vertex jump as far ahead as stays visible, never
+  // closer to an obstacle than the least clearance of the grid cells the shortcut replaces.
   std::vector<Eigen::Vector2d> path{cells.front()};
   std::size_t i = 0;
   while (i + 1 < cells.size()) {
     std::size_t j = i + 1;
-    while (j + 1 < cells.size() && lineFree(grid, cells[i], cells[j + 1], s, t)) ++j;
+    double bound = std::min(cell_clearance[i], cell_clearance[j]);
+    while (j + 1 < cells.size()) {
+      const double next_bound = std::min(bound, cell_clearance[j + 1]);
+      if (!lineFree(grid, cells[i], cells[j + 1], s, t, next_bound)) break;
+      bound = next_bound;
+      ++j;
+    }
     path.push_back(cells[j]);
     i = j;
   }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace orchard_nav::planner {
@@ -59,10 +60,11 @@ void InflatedOccupancy::build(const std::vector<Eigen::Vector2d>& points, const 
   }
   resolution_ = resolution;
   origin_ = lo;
+  inflation_radius_ = inflation_radius;
   width_ = static_cast<int>(std::ceil((hi.x() - lo.x()) / resolution));
   height_ = static_cast<int>(std::ceil((hi.y() - lo.y()) / resolution));
   const std::size_t cells = static_cast<std::size_t>(width_) * height_;
-  blocked_.assign(cells, 0);
+  clearance_.assign(cells, std::numeric_limits<double>::infinity());
   seen_.assign(cells, 0);
 
   // 1. Occupancy into the OctoMap, each planar cell inserted once (the dense `seen_` mask only
@@ -80,22 +82,27 @@ void InflatedOccupancy::build(const std::vector<Eigen::Vector2d>& points, const 
     tree.updateNode(key, true, /*lazy_eval=*/true);
   }
 
-  // 2. Inflation: stamp a disc of radius inflation_radius around each occupied leaf centre.
-  const int r_cells = static_cast<int>(std::ceil(inflation_radius / resolution));
-  const double r2 = inflation_radius * inflation_radius;
-  std::vector<Eigen::Vector2i> disc;
-  for (int dy = -r_cells; dy <= r_cells; ++dy) {
-    for (int dx = -r_cells; dx <= r_cells; ++dx) {
-      if ((dx * dx + dy * dy) * resolution * resolution <= r2) disc.emplace_back(dx, dy);
-    }
-  }
-  for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
-    if (!tree.isNodeOccupied(*it)) continue;
-    const octomap::point3d c = it.getCoordinate();
-    const Eigen::Vector2i cell = cellOf(origin_ + Eigen::Vector2d(c.x(), c.y()));
-    for (const Eigen::Vector2i& d : disc) {
-      const Eigen::Vector2i n = cell + d;
-      if (inside(n)) blocked_[static_cast<std::size_t>(n.y()) * width_ + n.x()] = 1;
+  // 2. Clearance: every point lowers the clearance of the cell centres within inflation_radius
+  //    of it to their exact distance (a square of cells around the point's cell covers them).
+  //    Planar duplicates (the rings of a trunk seen at several heights) are stamped once.
+  std::vector<Eigen::Vector2d> unique_points(points);
+  auto less = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  };
+  std::sort(unique_points.begin(), unique_points.end(), less);
+  unique_points.erase(std::unique(unique_points.begin(), unique_points.end()), unique_points.end());
+  const int r_cells = static_cast<int>(std::ceil(inflation_radius / resolution)) + 1;
+  for (const Eigen::Vector2d& p : unique_points) {
+    const Eigen::Vector2i c = cellOf(p);
+    const int x0 = std::max(0, c.x() - r_cells), x1 = std::min(width_ - 1, c.x() + r_cells);
+    const int y0 = std::max(0, c.y() - r_cells), y1 = std::min(height_ - 1, c.y() + r_cells);
+    for (int y = y0; y <= y1; ++y) {
+      for (int x = x0; x <= x1; ++x) {
+        const double d = (centreOf({x, y}) - p).norm();
+        if (d >= inflation_radius) continue;
+        double& best = clearance_[static_cast<std::size_t>(y) * width_ + x];
+        best = std::min(best, d);
+      }
     }
   }
 }

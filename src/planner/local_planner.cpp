@@ -22,6 +22,16 @@ double secondsSince(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
+/// Unit gradient of the obstacle distance at q by central differences (0 where it is flat).
+Eigen::Vector2d distanceGradient(const ObstacleIndex& obstacles, const Eigen::Vector2d& q) {
+  constexpr double h = 0.01;
+  const Eigen::Vector2d dx(h, 0.0), dy(0.0, h);
+  const Eigen::Vector2d g(obstacles.nearestDistance(q + dx) - obstacles.nearestDistance(q - dx),
+                          obstacles.nearestDistance(q + dy) - obstacles.nearestDistance(q - dy));
+  const double norm = g.norm();
+  return norm > 1e-12 ? Eigen::Vector2d(g / norm) : Eigen::Vector2d::Zero();
+}
+
 /// Below this speed [m/s] the start state gets a forward acceleration instead, so that the curve
 /// still leaves along the heading.
 constexpr double kStandstillSpeed = 0.05;
@@ -89,7 +99,7 @@ std::optional<std::string> validateRequest(const PlanningRequest& r, const Param
 
 LocalPlanner::LocalPlanner(const Parameters& params)
     : params_((params.validate(), params)),
-      front_end_(params.safeDistance(), params.astar_resolution, params.astar_resolution) {}
+      front_end_(params.safeDistance(), params.astar_resolution, params.clearance_margin) {}
 
 PlanningResult LocalPlanner::plan(const PlanningRequest& request) {
   const auto t0 = Clock::now();
@@ -266,8 +276,17 @@ PlanningResult LocalPlanner::planValidated(const PlanningRequest& request) {
          << ", y = " << at.y() << ") after " << attempt << " retries";
       return stop(PlanStatus::kCollisionUnresolved, os.str());
     }
-    // Retry: the control points supporting the colliding segment join the collision set.
+    // Retry: the control points supporting the colliding segment join the collision set, and
+    // the anchors they already have move away from the obstacle by the clearance the curve
+    // lacks there (d_safe + margin - d(hit), along the distance gradient): an anchored point
+    // that fell short of its anchor would otherwise be pulled to the same place again.
     const int segment = std::clamp(static_cast<int>(*hit / P.knot_interval), 0, n - p - 1);
+    const Eigen::Vector2d at_hit = spline.value(*hit);
+    const double lack = d_safe + P.clearance_margin - obstacles_.nearestDistance(at_hit);
+    const Eigen::Vector2d away = distanceGradient(obstacles_, at_hit);
+    for (auto& a : anchors) {
+      if (a.index >= segment && a.index <= segment + p && lack > 0.0) a.anchor += lack * away;
+    }
     std::vector<bool> forced(n, false);
     for (int i = segment; i <= segment + p; ++i) forced[i] = true;
     FrontEndResult more = front_end_.run(q, p, p, obstacles_, anchored, forced);

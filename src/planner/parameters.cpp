@@ -56,6 +56,7 @@ void Parameters::validate() const {
   requirePositive(curvature_max, "curvature_max");
   requirePositive(max_acceleration, "max_acceleration");
   requireRange(astar_resolution, "astar_resolution", 0.02, 1.0, false);
+  requireRange(clearance_margin, "clearance_margin", 0.0, 1.0, false);
   requireRange(window_margin, "window_margin", 0.5, 50.0, false);
   require(max_iterations >= 1 && max_iterations <= 100000, "max_iterations",
           "an integer in [1, 100000]", max_iterations);

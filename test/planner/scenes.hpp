@@ -75,6 +75,42 @@ inline Scene rowWithObstacle(double obstacle_x = 6.0, int ring = 16) {
   return s;
 }
 
+/// Points on the outline of an axis-aligned box footprint centred at (cx, cy), `length` along x
+/// and `width` along y, every 0.05 m, at z = 0.2, 0.4, ..., 1.0 m (what a LiDAR or the scenario
+/// runner's oracle cloud gives for a bin on the path).
+inline void appendBox(std::vector<Eigen::Vector3f>& cloud, double cx, double cy, double length,
+                      double width) {
+  const double step = 0.05;
+  auto add = [&](double x, double y) {
+    for (int h = 1; h <= 5; ++h)
+      cloud.emplace_back(static_cast<float>(x), static_cast<float>(y), static_cast<float>(0.2 * h));
+  };
+  const int nx = static_cast<int>(std::round(length / step));
+  const int ny = static_cast<int>(std::round(width / step));
+  for (int k = 0; k <= nx; ++k) {
+    add(cx - 0.5 * length + length * k / nx, cy - 0.5 * width);
+    add(cx - 0.5 * length + length * k / nx, cy + 0.5 * width);
+  }
+  for (int k = 1; k < ny; ++k) {
+    add(cx - 0.5 * length, cy - 0.5 * width + width * k / ny);
+    add(cx + 0.5 * length, cy - 0.5 * width + width * k / ny);
+  }
+}
+
+/// The closed-loop scenario's scene (params/scenarios/ci_smoke.yaml): a 0.6 m deep, 1.0 m wide
+/// box on the path at x = box_x, with a trunk of each tree line level with it (trees every
+/// 1.5 m from box_x - 9 m). The gap between the box side (|y| = 0.5) and the trunk surface
+/// (|y| = 2.25 - 0.10) is 1.65 m, so a robot centre can keep at most 0.825 m from both: only
+/// 0.10 m more than d_safe = 0.725 m on each side - the tightest place of the manoeuvre.
+inline Scene rowWithBox(double box_x = 5.0) {
+  Scene s;
+  s.path = straightPath(0.0, 20.0);
+  appendTreeRows(s.cloud, box_x - 9.0, 23.0);
+  s.obstacle_centre = Eigen::Vector2d(box_x, 0.0);
+  appendBox(s.cloud, box_x, 0.0, 0.6, 1.0);
+  return s;
+}
+
 /// A row blocked wall to wall at x.
 inline Scene blockedRow(double wall_x = 5.0) {
   Scene s = openRow();

@@ -84,6 +84,51 @@ TEST(GridAStar, FindsAPathAroundAnObstacleKeepingTheInflatedClearance) {
   EXPECT_GT(max_offset, scenes::kObstacleRadius + 0.7);
 }
 
+TEST(GridAStar, TwoTierModeGoesThroughAGapNarrowerThanTheInflationInItsMiddle) {
+  // Two walls of points along x at y = 0 and y = 1.6 from x = 2 to 4: the gap's centre line
+  // y = 0.8 is 0.8 m from both. Inflated by 0.9 m the gap is closed; with the hard bound 0.7 m
+  // it is open (cells with clearance >= 0.7: y in [0.7, 0.9]) and taken through its middle.
+  std::vector<Eigen::Vector2d> pts;
+  for (double x = 2.0; x <= 4.0 + 1e-9; x += 0.05) {
+    pts.emplace_back(x, 0.0);
+    pts.emplace_back(x, 1.6);
+  }
+  for (double y = -3.0; y <= 0.0 + 1e-9; y += 0.05) pts.emplace_back(3.0, y);  // close below
+  for (double y = 1.6; y <= 5.0 + 1e-9; y += 0.05) pts.emplace_back(3.0, y);   // close above
+  InflatedOccupancy occ;
+  occ.build(pts, {0.0, -3.0}, {6.0, 5.0}, 0.1, 0.9);
+  GridAStar astar;
+  EXPECT_FALSE(astar.search(occ, {0.5, 0.8}, {5.5, 0.8}).has_value());
+  const auto path = astar.search(occ, {0.5, 0.8}, {5.5, 0.8}, 0, 0.7);
+  ASSERT_TRUE(path.has_value());
+  ObstacleIndex index;
+  index.build(pts);
+  for (std::size_t i = 0; i + 1 < path->size(); ++i) {
+    for (double f = 0.0; f <= 1.0; f += 0.01) {
+      const Eigen::Vector2d q = (*path)[i] + f * ((*path)[i + 1] - (*path)[i]);
+      // Inside the gap (x in [2, 4]) the path keeps the hard bound minus half a cell diagonal.
+      if (q.x() >= 2.0 && q.x() <= 4.0) {
+        EXPECT_GE(index.nearestDistance(q), 0.7 - 0.1 * std::sqrt(2.0) / 2.0) << q.transpose();
+      }
+    }
+  }
+}
+
+TEST(GridAStar, TwoTierModeEscapesFromAStartInsideTheMargin) {
+  // One point at the origin, inflated by 0.9 m; the start is 0.75 m from it (inside the
+  // inflation, outside the hard bound 0.7 m), every neighbour of its cell blocked in the
+  // one-tier mode. Two-tier mode finds the way out.
+  const std::vector<Eigen::Vector2d> pts{{0.0, 0.0}};
+  InflatedOccupancy occ;
+  occ.build(pts, {-3.0, -3.0}, {3.0, 3.0}, 0.1, 0.9);
+  GridAStar astar;
+  // Start cell centre (0.05, 0.75): its neighbours' centres are at most 0.85 m from the point.
+  EXPECT_FALSE(astar.search(occ, {0.0, 0.75}, {0.0, 2.5}).has_value());
+  const auto path = astar.search(occ, {0.0, 0.75}, {0.0, 2.5}, 0, 0.7);
+  ASSERT_TRUE(path.has_value());
+  EXPECT_EQ(path->back(), Eigen::Vector2d(0.0, 2.5));
+}
+
 TEST(GridAStar, ReportsNoPathWhenTheRowIsBlocked) {
   const auto pts = planar(scenes::blockedRow(6.0).cloud);
   InflatedOccupancy occ;

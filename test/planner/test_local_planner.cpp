@@ -105,6 +105,44 @@ TEST(LocalPlanner, ClosedLoopAvoidanceKeepsClearanceAndReturnsToThePath) {
   EXPECT_GT(hot, 100);  // every cycle after the first should hot start
 }
 
+TEST(LocalPlanner, ClosedLoopPassesABoxBesideATrunkWithTheRealSafeDistance) {
+  // The ci_smoke scenario in the planner alone: the robot approaches a 1.0 m wide box from 3 m
+  // before it at 0.6 m/s and is moved along each plan for 0.1 s (10 Hz, perfect tracking).
+  // Every cycle must give a plan (a failed cycle is a stopping plan: the robot would stall
+  // before the box) whose curve keeps d_safe, and the robot must get past the box.
+  Parameters params;
+  LocalPlanner planner{params};
+  const auto scene = scenes::rowWithBox(5.0);
+  const double d_safe = params.safeDistance();  // 0.725 m
+  Pose2D pose{2.0, 0.0, 0.0};
+  double speed = 0.6;
+  double time = 0.0;
+  double max_lateral = 0.0;
+  while (pose.x < 9.0 && time < 30.0) {
+    const PlanningResult r =
+        planner.plan(scenes::makeRequest(scene, pose.x, pose.y, pose.theta, speed, time));
+    ASSERT_TRUE(r.ok()) << "at x = " << pose.x << ", y = " << pose.y << ": " << r.reason;
+    const UniformBSpline& traj = *r.trajectory;
+    // Every plan, not only the executed part, every 0.02 s (<= 2 cm apart at <= 1 m/s).
+    for (double t = 0.0; t <= traj.duration(); t += 0.02) {
+      ASSERT_GE(clearance(traj.value(t), scene.cloud), d_safe) << "plan at x = " << pose.x;
+    }
+    const Eigen::Vector2d p = traj.value(0.1);
+    const Eigen::Vector2d v = traj.derivative(0.1, 1);
+    pose = {p.x(), p.y(), std::atan2(v.y(), v.x())};
+    speed = v.norm();
+    time += 0.1;
+    max_lateral = std::max(max_lateral, std::abs(p.y()));
+  }
+  // Past the box (x > 5.3 + d_safe) well before the 30 s limit (9 m - 2 m at 0.6 m/s ~ 12 s).
+  EXPECT_GE(pose.x, 9.0);
+  EXPECT_LT(time, 20.0);
+  // Beside the box: centre at least half the box width + d_safe off the path (0.5 + 0.725).
+  EXPECT_GT(max_lateral, 0.5 + d_safe);
+  // ... and at least d_safe inside the tree line's trunks (2.25 - 0.10 - 0.725 = 1.425).
+  EXPECT_LT(max_lateral, scenes::kRowHalfWidth - scenes::kTrunkRadius - d_safe);
+}
+
 TEST(LocalPlanner, BlockedRowGivesAStoppingPlanWithItsReason) {
   Parameters params;
   LocalPlanner planner{params};

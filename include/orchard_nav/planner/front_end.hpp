@@ -1,11 +1,14 @@
 // Collision-free initial trajectory generator (paper, "front-end"): collision set, guiding path
 // tau by A* on the inflated OctoMap occupancy, and one anchor p_i on tau per colliding index.
 //
-// For each run of consecutive colliding control points (d_obs(Q_i) < d_safe) A* searches from the
-// last free control point before the run to the first free one after it (stepping further out
-// while those sit in inflated cells). The colliding Q_i of the run, i in (a, b), get the anchors
-// p_i = tau((i - a) / (b - a) * length(tau)): distinct, ordered like the indices and spaced like
-// the uniform knots.
+// For each run of consecutive colliding control points (d_obs(Q_i) < d_safe + margin: the
+// optimiser gets a clearance buffer over the post-check's d_safe) A* searches from the last free
+// control point before the run to the first free one after it (stepping further out while those
+// sit in inflated cells), on the occupancy inflated by d_safe + margin in two-tier mode: cells
+// between d_safe and d_safe + margin are passable at a cost (GridAStar), so a gap that leaves less
+// than the margin is still found, through its middle. The colliding Q_i of the run, i in (a, b),
+// get the anchors p_i = tau((i - a) / (b - a) * length(tau)): distinct, ordered like the indices
+// and spaced like the uniform knots.
 #pragma once
 
 #include <Eigen/Core>
@@ -45,7 +48,8 @@ struct FrontEndResult {
 class FrontEnd {
  public:
   /// @pre safe_distance > 0, resolution in [0.01, 10], clearance_margin >= 0.
-  ///      The occupancy is inflated by safe_distance + clearance_margin.
+  ///      The collision set and the occupancy's inflation use safe_distance + clearance_margin;
+  ///      A* never goes below safe_distance (Parameters::clearance_margin).
   FrontEnd(double safe_distance, double resolution, double clearance_margin);
 
   /// Sets the obstacles and the window of this cycle (in a frame translated by `origin` from the

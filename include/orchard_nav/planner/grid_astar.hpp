@@ -2,9 +2,16 @@
 // octile-distance heuristic (admissible and consistent, so the first path found is shortest on the
 // grid). The grid path is then shortened by line-of-sight shortcuts checked against the same
 // inflated grid, giving the guiding path tau as a polyline from `start` to `goal`.
+//
+// Optional two-tier mode (hard_clearance below the grid's inflation radius, like Nav2's lethal /
+// inscribed / inflated costs): cells whose clearance c lies in [hard, inflation) are passable at
+// a cost that grows linearly with the intrusion, step * (1 + kMarginPenalty * (inflation - c) /
+// (inflation - hard)), so the path keeps the full margin where the free space allows and uses
+// the margin - as far from both sides as possible - only in a gap narrower than that.
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <optional>
 #include <vector>
 
@@ -20,11 +27,21 @@ class GridAStar {
   /// `preferred_side` (+1 left of start->goal, -1 right, 0 none) makes moves into cells on the
   /// other side 50 % dearer: hysteresis so that a symmetric obstacle is passed on the same side
   /// from one cycle to the next (costs only grow, so the heuristic stays admissible).
+  /// `hard_clearance` (default: the grid's inflation radius, i.e. only free cells) enables the
+  /// two-tier mode above. Cells below it are impassable, except that the search never demands
+  /// more than its own endpoints have: the effective bound is min(hard, c(start), c(goal)), so a
+  /// start that lies inside the margin (a robot that got close to an obstacle) still escapes.
+  /// Shortcuts never pass closer to an obstacle than the grid cells they replace.
   /// @pre start and goal finite; cells outside the grid give nullopt.
   std::optional<std::vector<Eigen::Vector2d>> search(const InflatedOccupancy& grid,
                                                      const Eigen::Vector2d& start,
                                                      const Eigen::Vector2d& goal,
-                                                     int preferred_side = 0);
+                                                     int preferred_side = 0,
+                                                     double hard_clearance = INFINITY);
+
+  /// Extra cost factor per unit of relative intrusion into the margin (two-tier mode): a step
+  /// through a cell at the hard bound costs 1 + kMarginPenalty times a free step.
+  static constexpr float kMarginPenalty = 4.0f;
 
   /// Side of a path relative to the chord from its first to its last point: the sign of the cross
   /// product at the point farthest from the chord (0 for a straight path).
@@ -34,8 +51,10 @@ class GridAStar {
   int lastExpansions() const { return expansions_; }
 
  private:
+  /// Whether every cell along a-b (except the start and goal cells) has clearance >= bound.
   bool lineFree(const InflatedOccupancy& grid, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                const Eigen::Vector2i& start_cell, const Eigen::Vector2i& goal_cell) const;
+                const Eigen::Vector2i& start_cell, const Eigen::Vector2i& goal_cell,
+                double bound) const;
 
   std::vector<float> g_;
   std::vector<int> parent_;

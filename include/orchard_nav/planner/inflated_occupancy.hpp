@@ -1,12 +1,18 @@
 // The front-end's occupancy: obstacle points of the local window are stored in an OctoMap
 // (planar robot: every point is projected onto one z slice, so each occupied leaf is one planar
-// cell of size `resolution`), and a dense configuration-space layer marks every cell whose
-// centre is within `inflation_radius` of an occupied voxel centre as blocked - the way a Nav2
-// inflation layer turns obstacles into robot-centre space. The OctoMap keys are taken relative to
-// the window's lower corner, so odometry coordinates of any size stay inside OctoMap's key range.
+// cell of size `resolution`), and a dense configuration-space layer holds, per cell, the exact
+// distance from the cell centre to the nearest cloud point (the way a Nav2 inflation layer turns
+// obstacles into robot-centre space). A cell is blocked when that clearance is below
+// `inflation_radius`. The OctoMap keys are taken relative to the window's lower corner, so
+// odometry coordinates of any size stay inside OctoMap's key range.
 //
-// Guarantee: a point o of the cloud lies within resolution * sqrt(2) / 2 of its voxel centre, so
-// a free cell centre c has true clearance ||c - o|| >= inflation_radius - resolution / sqrt(2).
+// Why exact point distances and not discs around voxel centres: a voxel centre is up to
+// resolution * sqrt(2) / 2 (7 cm at 0.1 m) from the points it stands for, so disc inflation
+// blocks cells whose true clearance is up to 7 cm above the radius. In a 1.65 m gap between a
+// bin and a trunk (at most 0.825 m from both) that closed the only passage at 0.825 m inflation.
+//
+// Guarantee: a free cell centre c has true clearance ||c - o|| >= inflation_radius for every
+// cloud point o, and clearance() is exact below inflation_radius.
 #pragma once
 
 #include <Eigen/Core>
@@ -23,8 +29,9 @@ class InflatedOccupancy {
   InflatedOccupancy(const InflatedOccupancy&) = delete;
   InflatedOccupancy& operator=(const InflatedOccupancy&) = delete;
 
-  /// Rebuilds the OctoMap and the inflated layer over the window [lo, hi].
-  /// Points outside the window are ignored.
+  /// Rebuilds the OctoMap and the clearance layer over the window [lo, hi]. Points outside the
+  /// window are ignored for the OctoMap; points up to inflation_radius outside it still reach
+  /// the clearance of the cells inside. Cost O(points * (inflation_radius / resolution)^2).
   /// @pre lo < hi component-wise, window at most 2000 m wide, resolution in [0.01, 10],
   ///      inflation_radius >= 0, all finite (throws std::invalid_argument otherwise).
   void build(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& lo,
@@ -40,9 +47,13 @@ class InflatedOccupancy {
     return cell.x() >= 0 && cell.y() >= 0 && cell.x() < width_ && cell.y() < height_;
   }
   /// Cells outside the window are blocked.
-  bool blocked(const Eigen::Vector2i& cell) const {
-    return !inside(cell) || blocked_[static_cast<std::size_t>(cell.y()) * width_ + cell.x()] != 0;
+  bool blocked(const Eigen::Vector2i& cell) const { return clearance(cell) < inflation_radius_; }
+  /// Distance [m] from the cell centre to the nearest cloud point: exact when below
+  /// inflationRadius(), +infinity when at or above it (not computed there); 0 outside the window.
+  double clearance(const Eigen::Vector2i& cell) const {
+    return inside(cell) ? clearance_[static_cast<std::size_t>(cell.y()) * width_ + cell.x()] : 0.0;
   }
+  double inflationRadius() const { return inflation_radius_; }
   Eigen::Vector2i cellOf(const Eigen::Vector2d& p) const;
   Eigen::Vector2d centreOf(const Eigen::Vector2i& cell) const;
 
@@ -53,7 +64,8 @@ class InflatedOccupancy {
   double resolution_ = 0.1;
   int width_ = 0;
   int height_ = 0;
-  std::vector<std::uint8_t> blocked_;
+  double inflation_radius_ = 0.0;
+  std::vector<double> clearance_;
   std::vector<std::uint8_t> seen_;
 };
 

@@ -59,6 +59,12 @@ struct Parameters {
   // --- Front-end ---------------------------------------------------------------------------------
   /// Cell size of the OctoMap occupancy and of the A* grid [m]. Default 0.10. Range [0.02, 1].
   double astar_resolution = 0.10;
+  /// Clearance buffer of the optimiser over d_safe [m]: control points closer than d_safe + this
+  /// form the collision set and A* keeps this much more than d_safe where the free space allows
+  /// (only the dense post-check uses d_safe itself). Without it a plan whose control points just
+  /// clear d_safe passes a box corner a few cm inside d_safe (the curve cuts its control polygon)
+  /// and is rejected. Default 0.10. Range [0, 1].
+  double clearance_margin = 0.10;
   /// Margin added around the initial trajectory's control points to form the local window in
   /// which obstacles are considered and A* searches [m]. Default 3.0. Range [0.5, 50].
   double window_margin = 3.0;
