@@ -1,0 +1,75 @@
+# Deployment and node-swap checks (issue 7): the docker/ entrypoint as a script, shellcheck on
+# every script, the Dockerfile's build stage, and the system running with one of our nodes
+# replaced by a foreign (Cyclone DDS) one. None of them needs a Docker engine.
+
+# 1. docker/entrypoint.sh against a fake node command (argv, environment, exit codes, exec).
+add_test(NAME interop_docker_entrypoint
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/entrypoint_test.sh
+                 ${PROJECT_SOURCE_DIR}/docker/entrypoint.sh)
+set_tests_properties(interop_docker_entrypoint PROPERTIES TIMEOUT 60 LABELS docker)
+
+# 2. The Dockerfile builds with the same scripts as README and CI, copies every node, and
+# installs every runtime library the node executables built in this tree link (ldd + dpkg -S).
+add_test(NAME interop_dockerfile
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dockerfile_test.sh ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR}/src/apps)
+set_tests_properties(interop_dockerfile PROPERTIES TIMEOUT 60 LABELS docker)
+
+# docker/compose.yaml (+ compose.shm.yaml, --profile demo) with docker-compose config; skipped
+# (exit 77) when docker-compose is not installed.
+add_test(NAME interop_compose_config
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compose_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(interop_compose_config PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77
+                                                       LABELS docker)
+
+# 3. shellcheck on scripts/, docker/ and .ci/run; skipped (exit 77) when it is not installed.
+add_test(NAME interop_shellcheck
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/shellcheck_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(interop_shellcheck PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77 LABELS docker)
+
+# 4. docker/fastdds_*.xml parse to what docker/README.md says, and our Context ignores the
+# default XML profile's transports. Every test in its own process with the SHM profile as the
+# default profile file.
+add_executable(test_interop_dds_profiles dds_profiles_test.cpp)
+target_include_directories(test_interop_dds_profiles PRIVATE ${PROJECT_SOURCE_DIR}/test/ros)
+target_link_libraries(test_interop_dds_profiles
+  PRIVATE orchard_nav_ros orchard_nav_warnings GTest::gtest_main)
+target_compile_definitions(test_interop_dds_profiles PRIVATE
+  DOCKER_DIR="${PROJECT_SOURCE_DIR}/docker")
+gtest_discover_tests(test_interop_dds_profiles DISCOVERY_TIMEOUT 120
+  PROPERTIES TIMEOUT 60 LABELS dds
+             ENVIRONMENT FASTRTPS_DEFAULT_PROFILES_FILE=${PROJECT_SOURCE_DIR}/docker/fastdds_shm.xml)
+
+# 5. Node swap: our sim driven by a Cyclone DDS C controller instead of ours.
+find_package(CycloneDDS CONFIG QUIET)
+find_program(CYCLONE_IDLC idlc)
+if(NOT CycloneDDS_FOUND OR NOT CYCLONE_IDLC OR NOT TARGET orchard_nav_sim_node)
+  message(STATUS "Cyclone DDS (cyclonedds-dev, cyclonedds-tools) or orchard_nav_sim not found: "
+                 "test_interop_node_swap is not built")
+  return()
+endif()
+include(${CMAKE_CURRENT_SOURCE_DIR}/cyclone_types.cmake)
+orchard_nav_add_cyclone_types(orchard_nav_test_interop_types TYPES
+  builtin_interfaces/msg/Time std_msgs/msg/Header
+  geometry_msgs/msg/Vector3 geometry_msgs/msg/Twist geometry_msgs/msg/Point
+  geometry_msgs/msg/Quaternion geometry_msgs/msg/Pose geometry_msgs/msg/PoseArray
+  geometry_msgs/msg/PoseWithCovariance geometry_msgs/msg/TwistWithCovariance
+  nav_msgs/msg/Odometry)
+
+add_executable(orchard_nav_test_foreign_controller foreign_controller.c)
+set_target_properties(orchard_nav_test_foreign_controller PROPERTIES C_STANDARD 99
+                                                                     C_STANDARD_REQUIRED ON)
+target_link_libraries(orchard_nav_test_foreign_controller
+  PRIVATE orchard_nav_test_interop_types orchard_nav_warnings m)
+
+add_executable(test_interop_node_swap node_swap_test.cpp)
+target_include_directories(test_interop_node_swap PRIVATE ${PROJECT_SOURCE_DIR}/test/ros)
+target_link_libraries(test_interop_node_swap
+  PRIVATE orchard_nav_ros orchard_nav_warnings GTest::gtest_main)
+target_compile_definitions(test_interop_node_swap PRIVATE
+  FOREIGN_CONTROLLER_PATH="$<TARGET_FILE:orchard_nav_test_foreign_controller>"
+  SIM_PATH="$<TARGET_FILE:orchard_nav_sim_node>"
+  PARAMS_DIR="${PROJECT_SOURCE_DIR}/params")
+add_dependencies(test_interop_node_swap orchard_nav_test_foreign_controller orchard_nav_sim_node)
+gtest_discover_tests(test_interop_node_swap DISCOVERY_TIMEOUT 120
+                     PROPERTIES TIMEOUT 60 LABELS dds)

@@ -1,0 +1,37 @@
+# orchard_nav_add_cyclone_types(<target> TYPES pkg/msg/Name ...)
+#
+# A static library <target> holding Cyclone DDS C types for the given ROS messages, made from
+# orchard_nav_msggen's --dds-names IDL (ROS 2 wire names, e.g. geometry_msgs::msg::dds_::Twist_)
+# with Cyclone's idlc. List every type a listed type includes: idlc compiles one file at a time
+# and the generated headers include one another as "pkg/msg/Name.h", so each goes into a folder
+# that mirrors pkg/msg. The IDL is written at build time into the current binary dir (never
+# committed). Requires CycloneDDS::ddsc and CYCLONE_IDLC (find them before calling).
+function(orchard_nav_add_cyclone_types target)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "TYPES")
+  if(NOT arg_TYPES)
+    message(FATAL_ERROR "orchard_nav_add_cyclone_types(${target}): TYPES is empty")
+  endif()
+  set(idl_dir ${CMAKE_CURRENT_BINARY_DIR}/${target}_idl)
+  set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/${target}_gen)
+  set(idl_stamp ${idl_dir}/.stamp)
+  add_custom_command(
+    OUTPUT ${idl_stamp}
+    COMMAND orchard_nav_msggen --dds-names ${idl_dir}
+    COMMAND ${CMAKE_COMMAND} -E touch ${idl_stamp}
+    DEPENDS orchard_nav_msggen
+    COMMENT "Generating dds_-named IDL for ${target}")
+  set(sources "")
+  foreach(type IN LISTS arg_TYPES)
+    add_custom_command(
+      OUTPUT ${gen_dir}/${type}.c ${gen_dir}/${type}.h
+      COMMAND ${CYCLONE_IDLC} -l c -Wno-implicit-extensibility -I ${idl_dir} -b ${idl_dir}
+              -o ${gen_dir} ${idl_dir}/${type}.idl
+      DEPENDS ${idl_stamp}
+      COMMENT "idlc ${type} (${target})")
+    list(APPEND sources ${gen_dir}/${type}.c)
+  endforeach()
+  add_library(${target} STATIC ${sources})
+  target_include_directories(${target} PUBLIC ${gen_dir})
+  target_link_libraries(${target} PUBLIC CycloneDDS::ddsc)
+  target_compile_options(${target} PRIVATE -w)  # generated code
+endfunction()
