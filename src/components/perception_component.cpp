@@ -3,10 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
+#include "message_conversions.hpp"
 #include "perception_conversions.hpp"
+#include "text_format.hpp"
 
 namespace orchard_nav::components {
 namespace {
@@ -14,15 +15,9 @@ namespace {
 namespace conv = perception_conversions;
 using perception::ProcessError;
 using std::chrono::milliseconds;
+using text_format::fixed;
 
 constexpr milliseconds kWarnPeriod{1000};
-
-std::string fixed(double value, int digits = 2) {
-  std::ostringstream out;
-  out.precision(digits);
-  out << std::fixed << value;
-  return out.str();
-}
 
 /// Median of `values` (reordered); 0 when empty.
 double median(std::vector<double>& values) {
@@ -61,7 +56,7 @@ PerceptionComponent::PerceptionComponent(ros::Context& context, ros::NodeOptions
       ", mounted at (" + fixed(m.x) + ", " + fixed(m.y) + ", " + fixed(m.z) + ") m rpy (" +
       fixed(m.roll, 3) + ", " + fixed(m.pitch, 3) + ", " + fixed(m.yaw, 3) +
       ") rad in base_link) with poses from " + node_.resolve("odom") + ", publishing " +
-      node_.resolve("obstacle_points") + " in " + conv::kOdomFrame);
+      node_.resolve("obstacle_points") + " in " + msg_conv::kOdomFrame);
 }
 
 PerceptionComponent::~PerceptionComponent() = default;
@@ -112,12 +107,13 @@ void PerceptionComponent::onCloud(const sensor_msgs::msg::PointCloud2& msg) {
   const auto received = std::chrono::steady_clock::now();
   ++counts_.clouds_received;
   try {
-    conv::stampNanoseconds(msg.header().stamp());
+    msg_conv::toNanoseconds(msg.header().stamp());
   } catch (const std::invalid_argument& e) {
     rejectCloud("bad_stamp", e.what());
     return;
   }
-  const perception::ProcessResult result = pipeline_->process(conv::toPointCloudData(msg), *poses_);
+  const perception::ProcessResult result =
+      pipeline_->process(msg_conv::toPointCloudData(msg), *poses_);
   switch (result.error) {
     case ProcessError::kNone:
       break;

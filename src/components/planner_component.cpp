@@ -1,11 +1,11 @@
 #include "orchard_nav/components/planner_component.hpp"
 
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
 #include "orchard_nav/planner/trajectory_output.hpp"
 #include "planner_conversions.hpp"
+#include "text_format.hpp"
 
 namespace orchard_nav::components {
 namespace {
@@ -13,19 +13,13 @@ namespace {
 namespace conv = planner_conversions;
 using planner::PlanStatus;
 using std::chrono::milliseconds;
+using text_format::fixed;
 
 constexpr milliseconds kWarnPeriod{1000};
 constexpr milliseconds kStatusPeriod{10000};
 /// A cloud triggers a cycle unless the previous one is more recent than this many periods
 /// (so cloud-triggered and timer cycles together stay below 2 x rate_hz).
 constexpr double kMinCycleFraction = 0.5;
-
-std::string fixed(double value, int digits = 2) {
-  std::ostringstream out;
-  out.precision(digits);
-  out << std::fixed << value;
-  return out.str();
-}
 
 }  // namespace
 

@@ -5,11 +5,15 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
-#include <optional>
 #include <stdexcept>
 
 namespace orchard_nav::components::planner_conversions {
 namespace {
+
+using msg_conv::requireCount;
+using msg_conv::requireOdomFrame;
+using msg_conv::toPoseMessage;
+using msg_conv::toTimeMessage;
 
 // The decoder copies float32 bytes as they are: it needs a little-endian host, like the wire.
 static_assert(std::numeric_limits<float>::is_iec559, "IEEE 754 float32 expected");
@@ -26,26 +30,10 @@ std::string at(const std::string& what, std::size_t i) {
   return what + "[" + std::to_string(i) + "]";
 }
 
-void requireCount(std::size_t size, std::size_t max_size, const std::string& what,
-                  const std::string& limit_name) {
-  if (size == 0) fail(what + " is empty");
-  if (size > max_size) {
-    fail(what + " has " + std::to_string(size) + " poses, more than " + limit_name + " = " +
-         std::to_string(max_size));
-  }
-}
-
 Eigen::Vector2d positionOf(const geometry_msgs::msg::Pose& pose, const std::string& what) {
   requireFinite(pose.position().x(), what + ".position.x");
   requireFinite(pose.position().y(), what + ".position.y");
   return {pose.position().x(), pose.position().y()};
-}
-
-geometry_msgs::msg::Quaternion yawQuaternion(double yaw) {
-  geometry_msgs::msg::Quaternion q;
-  q.z(std::sin(0.5 * yaw));
-  q.w(std::cos(0.5 * yaw));
-  return q;
 }
 
 bool isLittleEndianHost() {
@@ -82,57 +70,21 @@ float readFloat(const std::uint8_t* bytes) {
 
 }  // namespace
 
-double toSeconds(const builtin_interfaces::msg::Time& stamp) {
-  if (stamp.nanosec() >= 1000000000u) {
-    fail("stamp nanosec " + std::to_string(stamp.nanosec()) + " is not below 1e9");
-  }
-  return static_cast<double>(stamp.sec()) + 1e-9 * static_cast<double>(stamp.nanosec());
-}
-
-builtin_interfaces::msg::Time toTimeMessage(double seconds) {
-  if (!std::isfinite(seconds) || seconds < 0.0 || seconds >= 2147483648.0) {
-    fail("time " + std::to_string(seconds) + " s is not in [0, 2^31) s");
-  }
-  const auto ns = static_cast<std::int64_t>(std::llround(seconds * 1e9));
-  builtin_interfaces::msg::Time t;
-  t.sec(static_cast<std::int32_t>(ns / 1000000000));
-  t.nanosec(static_cast<std::uint32_t>(ns % 1000000000));
-  return t;
-}
-
-void requirePlanningFrame(const std::string& frame_id, const std::string& what) {
-  if (!frame_id.empty() && frame_id != kPlanningFrame) {
-    fail(what + " is in frame '" + frame_id + "', expected '" + kPlanningFrame +
-         "' (the planner does not transform)");
-  }
-}
-
 RobotState robotStateFromOdometry(const nav_msgs::msg::Odometry& odometry) {
-  requirePlanningFrame(odometry.header().frame_id(), "odometry");
-  const auto& pose = odometry.pose().pose();
-  const auto& q = pose.orientation();
-  const Eigen::Vector2d p = positionOf(pose, "pose");
-  requireFinite(q.x(), "pose.orientation.x");
-  requireFinite(q.y(), "pose.orientation.y");
-  requireFinite(q.z(), "pose.orientation.z");
-  requireFinite(q.w(), "pose.orientation.w");
-  const double norm = std::sqrt(q.x() * q.x() + q.y() * q.y() + q.z() * q.z() + q.w() * q.w());
-  if (std::abs(norm - 1.0) > kQuaternionNormTolerance) {
-    fail("pose.orientation is not a unit quaternion (|q| = " + std::to_string(norm) + ")");
-  }
+  const Pose2D pose = msg_conv::planarPoseFromOdometry(odometry);
   const double speed = odometry.twist().twist().linear().x();
   requireFinite(speed, "twist.linear.x");
-  return {{p.x(), p.y(), yawFromQuaternion(q.x(), q.y(), q.z(), q.w())}, speed};
+  return {pose, speed};
 }
 
 TaskPath taskPathFromPath(const nav_msgs::msg::Path& path, std::size_t max_poses) {
-  requirePlanningFrame(path.header().frame_id(), "path");
-  requireCount(path.poses().size(), max_poses, "path", "max_path_poses");
+  requireOdomFrame(path.header().frame_id(), "path");
+  requireCount(path.poses().size(), max_poses, "path", "poses", "max_path_poses");
   TaskPath out;
   out.points.reserve(path.poses().size());
   for (std::size_t i = 0; i < path.poses().size(); ++i) {
     const auto& stamped = path.poses()[i];
-    requirePlanningFrame(stamped.header().frame_id(), at("poses", i));
+    requireOdomFrame(stamped.header().frame_id(), at("poses", i));
     out.points.push_back(positionOf(stamped.pose(), at("poses", i)));
   }
   return out;
@@ -141,29 +93,24 @@ TaskPath taskPathFromPath(const nav_msgs::msg::Path& path, std::size_t max_poses
 TaskPath taskPathFromWaypoints(const geometry_msgs::msg::PoseArray& poses,
                                const std_msgs::msg::Float32MultiArray& speeds,
                                std::size_t max_poses) {
-  requirePlanningFrame(poses.header().frame_id(), "waypoints");
-  requireCount(poses.poses().size(), max_poses, "waypoints", "max_path_poses");
+  requireOdomFrame(poses.header().frame_id(), "waypoints");
+  requireCount(poses.poses().size(), max_poses, "waypoints", "poses", "max_path_poses");
   if (speeds.data().size() != poses.poses().size()) {
     fail("waypoints has " + std::to_string(poses.poses().size()) +
          " poses but waypoint_speeds has " + std::to_string(speeds.data().size()) + " speeds");
   }
   TaskPath out;
   out.points.reserve(poses.poses().size());
-  out.speeds.reserve(poses.poses().size());
   for (std::size_t i = 0; i < poses.poses().size(); ++i) {
     out.points.push_back(positionOf(poses.poses()[i], at("poses", i)));
-    const double v = speeds.data()[i];
-    if (!std::isfinite(v) || v < 0.0) {
-      fail(at("speeds", i) + " = " + std::to_string(v) + " is not finite and >= 0");
-    }
-    out.speeds.push_back(v);
   }
+  out.speeds = msg_conv::speedsFromArray(speeds);
   return out;
 }
 
 DecodedCloud decodeObstacleCloud(const sensor_msgs::msg::PointCloud2& cloud,
                                  std::size_t max_points) {
-  requirePlanningFrame(cloud.header().frame_id(), "cloud");
+  requireOdomFrame(cloud.header().frame_id(), "cloud");
   if (cloud.is_bigendian()) fail("cloud is big-endian (only little-endian is decoded)");
   if (!isLittleEndianHost()) fail("this host is big-endian: the decoder needs little-endian");
   const std::uint64_t width = cloud.width();
@@ -217,9 +164,7 @@ nav_msgs::msg::Path localPlanMessage(const std::vector<planner::TrajectorySample
     geometry_msgs::msg::PoseStamped pose;
     pose.header().frame_id(kPlanningFrame);
     pose.header().stamp(toTimeMessage(s.t));
-    pose.pose().position().x(s.x);
-    pose.pose().position().y(s.y);
-    pose.pose().orientation(yawQuaternion(s.theta));
+    pose.pose(toPoseMessage(Pose2D{s.x, s.y, s.theta}));
     path.poses().push_back(std::move(pose));
   }
   return path;
@@ -238,9 +183,7 @@ nav_msgs::msg::Path guidePathMessage(const std::vector<Eigen::Vector2d>& points,
     }
     geometry_msgs::msg::PoseStamped pose;
     pose.header() = path.header();
-    pose.pose().position().x(points[i].x());
-    pose.pose().position().y(points[i].y());
-    pose.pose().orientation(yawQuaternion(yaw));
+    pose.pose(toPoseMessage(Pose2D{points[i].x(), points[i].y(), yaw}));
     path.poses().push_back(std::move(pose));
   }
   return path;

@@ -9,28 +9,16 @@
 #include <string>
 #include <vector>
 
+#include "message_conversions.hpp"
 #include "orchard_nav/geometry/pose2d.hpp"
 #include "orchard_nav/planner/planning_types.hpp"
 #include "orchard_nav/ros/messages.hpp"
 
 namespace orchard_nav::components::planner_conversions {
 
-/// The planning frame (REP 105). Inputs in another frame are refused (the node has no tf); an
-/// empty frame_id is taken to mean this frame.
-inline constexpr const char* kPlanningFrame = "odom";
-
-/// A quaternion is accepted when | |q| - 1 | <= this (float round trips stay far inside).
-inline constexpr double kQuaternionNormTolerance = 1e-3;
-
-/// builtin_interfaces/Time in seconds. @throws std::invalid_argument if nanosec >= 1e9.
-double toSeconds(const builtin_interfaces::msg::Time& stamp);
-
-/// builtin_interfaces/Time of `seconds`, rounded to the nearest nanosecond (nanosec < 1e9).
-/// @throws std::invalid_argument for a negative or non-finite time, or one past 2^31 s.
-builtin_interfaces::msg::Time toTimeMessage(double seconds);
-
-/// @throws std::invalid_argument unless `frame_id` is empty or kPlanningFrame.
-void requirePlanningFrame(const std::string& frame_id, const std::string& what);
+/// The planning frame (REP 105): msg_conv::kOdomFrame. Inputs in another frame are refused (the
+/// node has no tf); an empty frame_id is taken to mean this frame (msg_conv::requireOdomFrame).
+inline constexpr const char* kPlanningFrame = msg_conv::kOdomFrame;
 
 /// The robot state of a nav_msgs/Odometry.
 struct RobotState {
@@ -38,8 +26,8 @@ struct RobotState {
   double speed = 0.0;  ///< twist.twist.linear.x, forward speed in base_link [m/s]
 };
 
-/// @throws std::invalid_argument if the frame is not the planning frame, a value is not finite
-/// or the orientation is not a unit quaternion.
+/// @throws std::invalid_argument as msg_conv::planarPoseFromOdometry (frame, finite pose, unit
+/// quaternion), or if twist.linear.x is not finite.
 RobotState robotStateFromOdometry(const nav_msgs::msg::Odometry& odometry);
 
 /// The task path given to the planner: points in the planning frame and, for /waypoints, one
@@ -57,7 +45,7 @@ TaskPath taskPathFromPath(const nav_msgs::msg::Path& path, std::size_t max_poses
 /// The positions of a geometry_msgs/PoseArray (/waypoints) with the speeds of its
 /// std_msgs/Float32MultiArray (/waypoint_speeds, one per pose, m/s, 0 = pause; the layout is
 /// ignored). @throws std::invalid_argument as taskPathFromPath, or if the lengths differ or a
-/// speed is negative or not finite.
+/// speed is negative or not finite (msg_conv::speedsFromArray).
 TaskPath taskPathFromWaypoints(const geometry_msgs::msg::PoseArray& poses,
                                const std_msgs::msg::Float32MultiArray& speeds,
                                std::size_t max_poses);

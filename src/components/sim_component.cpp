@@ -3,22 +3,23 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <iomanip>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
 
+#include "message_conversions.hpp"
 #include "orchard_nav/sim/simulator.hpp"
 #include "sim_conversions.hpp"
 #include "sim_world_file.hpp"
+#include "text_format.hpp"
 
 namespace orchard_nav::components {
 namespace {
 
 namespace conv = sim_conversions;
+using msg_conv::kOdomFrame;
+using text_format::fixed;
 using SteadyClock = std::chrono::steady_clock;
 
-constexpr const char* kOdomFrame = "odom";
 constexpr const char* kBaseFrame = "base_link";
 // A tick steps until it has spent this much wall time or advanced this much sim time, then
 // lets the executor serve cmd_vel and other callbacks before the next tick (so commands are
@@ -29,12 +30,6 @@ constexpr double kTickMaxSimSeconds = 0.05;
 // pacing), i.e. run slower than real_time_factor rather than in bursts.
 constexpr double kMaxLagSeconds = 0.1;
 constexpr auto kLagLogPeriod = std::chrono::seconds(5);
-
-std::string fixed(double value, int digits) {
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(digits) << value;
-  return s.str();
-}
 
 SimNodeSettings declareSettings(ros::ParameterStore& p) {
   SimNodeSettings s;
@@ -256,15 +251,15 @@ void SimComponent::State::publishDue() {
     clock_ticks = static_cast<std::uint64_t>(std::floor(t * settings.clock_rate_hz + 1e-9)) + 1;
   }
   if (const auto m = simulator->takeMeasurement()) {
-    odom_pub->publish(conv::toOdometry(conv::toPoseMessage(m->pose), m->twist, odom_noise, m->stamp,
-                                       kOdomFrame, kBaseFrame));
+    odom_pub->publish(conv::toOdometry(msg_conv::toPoseMessage(m->pose), m->twist, odom_noise,
+                                       m->stamp, kOdomFrame, kBaseFrame));
     tf_pub->publish(conv::toTransformMessage(m->pose, m->stamp, kOdomFrame, kBaseFrame));
     ground_truth_pub->publish(conv::toOdometry(conv::toPoseMessage(simulator->trueBasePose3d()),
                                                simulator->trueTwist(), exact, t, kOdomFrame,
                                                kBaseFrame));
   }
   if (auto scan = simulator->scan()) {
-    cloud_pub->publish(conv::toPointCloud2(std::move(scan->cloud)));
+    cloud_pub->publish(msg_conv::toPointCloud2(std::move(scan->cloud)));
   }
 }
 

@@ -1,14 +1,14 @@
 #include "sim_conversions.hpp"
 
+#include "message_conversions.hpp"
+
 #include <cmath>
-#include <limits>
-#include <stdexcept>
-#include <utility>
 
 namespace orchard_nav::components::sim_conversions {
 namespace {
 
-constexpr std::int64_t kNanosecondsPerSecond = 1000000000;
+using msg_conv::toTimeMessage;
+using msg_conv::yawToQuaternion;
 
 void setDiagonal(std::array<double, 36>& covariance, const std::array<double, 6>& diagonal) {
   covariance.fill(0.0);
@@ -24,47 +24,12 @@ std_msgs::msg::Header header(double stamp_seconds, const std::string& frame_id) 
 
 }  // namespace
 
-builtin_interfaces::msg::Time toTimeMessage(double seconds) {
-  if (!std::isfinite(seconds) || seconds < 0.0 ||
-      seconds >= static_cast<double>(std::numeric_limits<std::int32_t>::max())) {
-    throw std::invalid_argument("toTimeMessage: expected a finite time in [0, 2^31) s, got " +
-                                std::to_string(seconds));
-  }
-  const auto total_ns = static_cast<std::int64_t>(std::llround(seconds * 1e9));
-  builtin_interfaces::msg::Time t;
-  t.sec(static_cast<std::int32_t>(total_ns / kNanosecondsPerSecond));
-  t.nanosec(static_cast<std::uint32_t>(total_ns % kNanosecondsPerSecond));
-  return t;
-}
-
-double toSeconds(const builtin_interfaces::msg::Time& stamp) {
-  return static_cast<double>(stamp.sec()) + static_cast<double>(stamp.nanosec()) * 1e-9;
-}
-
-geometry_msgs::msg::Quaternion yawToQuaternion(double yaw) {
-  geometry_msgs::msg::Quaternion q;
-  q.x(0.0);
-  q.y(0.0);
-  q.z(std::sin(0.5 * yaw));
-  q.w(std::cos(0.5 * yaw));
-  return q;
-}
-
 geometry_msgs::msg::Quaternion toQuaternionMessage(const Eigen::Quaterniond& q) {
   geometry_msgs::msg::Quaternion out;
   out.x(q.x());
   out.y(q.y());
   out.z(q.z());
   out.w(q.w());
-  return out;
-}
-
-geometry_msgs::msg::Pose toPoseMessage(const Pose2D& pose) {
-  geometry_msgs::msg::Pose out;
-  out.position().x(pose.x);
-  out.position().y(pose.y);
-  out.position().z(0.0);
-  out.orientation(yawToQuaternion(pose.theta));
   return out;
 }
 
@@ -75,12 +40,6 @@ geometry_msgs::msg::Pose toPoseMessage(const Eigen::Isometry3d& pose) {
   out.position().z(pose.translation().z());
   out.orientation(toQuaternionMessage(Eigen::Quaterniond(pose.rotation()).normalized()));
   return out;
-}
-
-Pose2D toPose2D(const geometry_msgs::msg::Pose& pose) {
-  const auto& q = pose.orientation();
-  return Pose2D{pose.position().x(), pose.position().y(),
-                yawFromQuaternion(q.x(), q.y(), q.z(), q.w())};
 }
 
 geometry_msgs::msg::Twist toTwistMessage(const sim::BodyTwist& twist) {
@@ -149,30 +108,6 @@ geometry_msgs::msg::PoseStamped toPoseStamped(const geometry_msgs::msg::Pose& po
 rosgraph_msgs::msg::Clock toClockMessage(double seconds) {
   rosgraph_msgs::msg::Clock out;
   out.clock(toTimeMessage(seconds));
-  return out;
-}
-
-sensor_msgs::msg::PointCloud2 toPointCloud2(PointCloudData cloud) {
-  sensor_msgs::msg::PointCloud2 out;
-  out.header().stamp().sec(cloud.stamp_sec);
-  out.header().stamp().nanosec(cloud.stamp_nanosec);
-  out.header().frame_id(cloud.frame_id);
-  out.height(cloud.height);
-  out.width(cloud.width);
-  out.fields().reserve(cloud.fields.size());
-  for (const PointFieldData& f : cloud.fields) {
-    sensor_msgs::msg::PointField field;
-    field.name(f.name);
-    field.offset(f.offset);
-    field.datatype(f.datatype);
-    field.count(f.count);
-    out.fields().push_back(field);
-  }
-  out.is_bigendian(cloud.is_bigendian);
-  out.point_step(cloud.point_step);
-  out.row_step(cloud.row_step);
-  out.data(std::move(cloud.data));
-  out.is_dense(cloud.is_dense);
   return out;
 }
 

@@ -1,6 +1,7 @@
 // Pure conversions between the simulator core's types and the ROS messages the sim node
 // publishes or consumes. No DDS entity is touched here: every function is a value → value
-// mapping, unit-tested without a participant (test/components/sim_conversions_test.cpp).
+// mapping, unit-tested without a participant (test/components/sim_conversions_test.cpp). Time,
+// planar poses and point clouds are the shared ones of message_conversions.hpp.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -8,7 +9,6 @@
 #include <optional>
 #include <string>
 
-#include "orchard_nav/geometry/point_cloud_data.hpp"
 #include "orchard_nav/geometry/pose2d.hpp"
 #include "orchard_nav/ros/messages.hpp"
 #include "orchard_nav/sim/localisation.hpp"
@@ -21,27 +21,11 @@ namespace orchard_nav::components::sim_conversions {
 /// a fusing filter gives it no weight. [m², rad², (m/s)², (rad/s)²]
 constexpr double kUnmeasuredVariance = 1.0e6;
 
-/// builtin_interfaces/Time of `seconds` ≥ 0, rounded to the nearest nanosecond
-/// (sec = ⌊round(t·10⁹) / 10⁹⌋, nanosec = the remainder, so nanosec < 10⁹ always).
-/// @throws std::invalid_argument for a negative or non-finite time, or one past 2³¹ s.
-builtin_interfaces::msg::Time toTimeMessage(double seconds);
-
-/// The time in seconds of a builtin_interfaces/Time (sec + nanosec·10⁻⁹).
-double toSeconds(const builtin_interfaces::msg::Time& stamp);
-
-/// Rotation by `yaw` about +z: q = (0, 0, sin(yaw/2), cos(yaw/2)).
-geometry_msgs::msg::Quaternion yawToQuaternion(double yaw);
-
 geometry_msgs::msg::Quaternion toQuaternionMessage(const Eigen::Quaterniond& q);
 
-/// Planar pose in a Pose message: z = 0, roll = pitch = 0.
-geometry_msgs::msg::Pose toPoseMessage(const Pose2D& pose);
-
-/// A 3D pose (e.g. the true base pose lifted and tilted by the terrain).
+/// A 3D pose (e.g. the true base pose lifted and tilted by the terrain). The planar one is
+/// msg_conv::toPoseMessage(const Pose2D&).
 geometry_msgs::msg::Pose toPoseMessage(const Eigen::Isometry3d& pose);
-
-/// Planar pose of a Pose message: (x, y, yaw of the quaternion).
-Pose2D toPose2D(const geometry_msgs::msg::Pose& pose);
 
 /// Body twist in a Twist message: linear (vx, vy, 0), angular (0, 0, wz).
 geometry_msgs::msg::Twist toTwistMessage(const sim::BodyTwist& twist);
@@ -77,12 +61,8 @@ tf2_msgs::msg::TFMessage toTransformMessage(const Pose2D& parent_T_child, double
 geometry_msgs::msg::PoseStamped toPoseStamped(const geometry_msgs::msg::Pose& pose,
                                               double stamp_seconds, const std::string& frame_id);
 
-/// rosgraph_msgs/Clock of `seconds` (see toTimeMessage).
+/// rosgraph_msgs/Clock of `seconds` (see msg_conv::toTimeMessage).
 rosgraph_msgs::msg::Clock toClockMessage(double seconds);
-
-/// sensor_msgs/PointCloud2 holding the same header, layout, fields and bytes, field by field
-/// (taken by value: pass an rvalue to move the bytes instead of copying a 1-2 MB scan).
-sensor_msgs::msg::PointCloud2 toPointCloud2(PointCloudData cloud);
 
 /// The commanded (linear.x, angular.z) of a Twist; nothing when any of its six components is
 /// NaN or infinite (a corrupt message must never move the robot). The other four components

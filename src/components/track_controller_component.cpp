@@ -3,29 +3,24 @@
 #include <fastdds/dds/publisher/Publisher.hpp>
 
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
+#include "text_format.hpp"
 #include "track_controller_conversions.hpp"
 
 namespace orchard_nav::components {
 namespace {
 
+namespace conv = track_controller_conversions;
 using controller::State;
 using std::chrono::milliseconds;
+using text_format::fixed;
 
 constexpr milliseconds kWarnPeriod{1000};
 /// Issues of one mission listed in the log; the rest are counted.
 constexpr std::size_t kMaxListedIssues = 20;
 
 std::string sourceName(bool local_plan) { return local_plan ? "/local_plan" : "/waypoints"; }
-
-std::string fixed(double value, int digits = 2) {
-  std::ostringstream out;
-  out.precision(digits);
-  out << std::fixed << value;
-  return out.str();
-}
 
 }  // namespace
 
@@ -185,7 +180,7 @@ void TrackControllerComponent::reject(const std::string& topic, const std::strin
 
 void TrackControllerComponent::onOdometry(const nav_msgs::msg::Odometry& msg) {
   try {
-    pose_ = poseFromOdometry(msg);
+    pose_ = conv::poseFromOdometry(msg);
   } catch (const std::invalid_argument& e) {
     reject("odom", e.what());
     return;
@@ -196,7 +191,7 @@ void TrackControllerComponent::onOdometry(const nav_msgs::msg::Odometry& msg) {
 
 void TrackControllerComponent::onLocalPlan(const nav_msgs::msg::Path& msg) {
   try {
-    auto mission = missionFromPath(msg, settings_.max_waypoints);
+    auto mission = conv::missionFromPath(msg, settings_.max_waypoints);
     plan_received_ = now();
     followMission(mission, Source::kLocalPlan);
   } catch (const std::invalid_argument& e) {
@@ -206,7 +201,7 @@ void TrackControllerComponent::onLocalPlan(const nav_msgs::msg::Path& msg) {
 
 void TrackControllerComponent::onWaypoints(const geometry_msgs::msg::PoseArray& msg) {
   try {
-    posesFromPoseArray(msg, settings_.max_waypoints);
+    conv::posesFromPoseArray(msg, settings_.max_waypoints);
   } catch (const std::invalid_argument& e) {
     pending_poses_.reset();
     reject("waypoints", e.what());
@@ -217,7 +212,7 @@ void TrackControllerComponent::onWaypoints(const geometry_msgs::msg::PoseArray& 
 
 void TrackControllerComponent::onWaypointSpeeds(const std_msgs::msg::Float32MultiArray& msg) {
   try {
-    speedsFromArray(msg, settings_.max_waypoints);
+    conv::speedsFromArray(msg, settings_.max_waypoints);
   } catch (const std::invalid_argument& e) {
     pending_speeds_.reset();
     reject("waypoint_speeds", e.what());
@@ -240,7 +235,8 @@ void TrackControllerComponent::tryFormWaypointMission() {
     return;
   }
   try {
-    auto mission = missionFromWaypoints(*pending_poses_, *pending_speeds_, settings_.max_waypoints);
+    auto mission =
+        conv::missionFromWaypoints(*pending_poses_, *pending_speeds_, settings_.max_waypoints);
     pending_poses_.reset();
     pending_speeds_.reset();
     followMission(mission, Source::kWaypoints);
@@ -388,7 +384,7 @@ void TrackControllerComponent::onTimer() {
 }
 
 void TrackControllerComponent::publishCommand(double v, double omega) {
-  const auto twist = twistFromCommand(v, omega);
+  const auto twist = conv::twistFromCommand(v, omega);
   if (endpoints_->twist) {
     endpoints_->twist->publish(twist);
     return;

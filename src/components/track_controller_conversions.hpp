@@ -1,7 +1,8 @@
 // Message ⇄ core conversions of the track_controller node, with the validation every wire
 // input gets before it can reach the controller. Pure functions, no DDS: each either returns
 // the core value or throws std::invalid_argument saying what was wrong and where (index), so
-// the node can count the input, warn (throttled) and ignore it.
+// the node can count the input, warn (throttled) and ignore it. Pose, stamp and speed checks are
+// the shared ones of message_conversions.hpp.
 #pragma once
 
 #include <cstddef>
@@ -11,32 +12,23 @@
 #include "orchard_nav/geometry/pose2d.hpp"
 #include "orchard_nav/ros/messages.hpp"
 
-namespace orchard_nav::components {
+namespace orchard_nav::components::track_controller_conversions {
 
-/// A quaternion is accepted when | |q| - 1 | <= this (float round-trips and hand-typed
-/// quaternions stay well inside; a zero or unnormalised one is a bug upstream).
-inline constexpr double kQuaternionNormTolerance = 1e-3;
-
-/// Planar pose of a geometry_msgs/Pose: (x, y, yaw). Rolled or pitched poses are projected.
-/// @throws std::invalid_argument if a value is not finite or the quaternion is not unit.
-Pose2D poseFromMessage(const geometry_msgs::msg::Pose& pose);
-
-/// builtin_interfaces/Time in seconds. @throws std::invalid_argument if nanosec >= 1e9.
-double secondsFromStamp(const builtin_interfaces::msg::Time& stamp);
-
-/// The robot pose of a nav_msgs/Odometry (pose.pose; twist and covariances are not used).
-/// @throws std::invalid_argument as poseFromMessage.
+/// The robot pose of a nav_msgs/Odometry (pose.pose; twist and covariances are not used). The
+/// frame_id is not checked.
+/// @throws std::invalid_argument as msg_conv::toPose2D, prefixed "odometry pose: ".
 Pose2D poseFromOdometry(const nav_msgs::msg::Odometry& odometry);
 
 /// The poses of a geometry_msgs/PoseArray (/waypoints).
-/// @throws std::invalid_argument if it is empty, has more than `max_poses`, or a pose is bad.
+/// @throws std::invalid_argument if it is empty, has more than `max_poses`, or a pose is bad
+///         (msg_conv::toPose2D, prefixed "poses[i]: ").
 std::vector<Pose2D> posesFromPoseArray(const geometry_msgs::msg::PoseArray& poses,
                                        std::size_t max_poses);
 
 /// The speeds of a std_msgs/Float32MultiArray (/waypoint_speeds) [m/s]; the layout is ignored
 /// (a flat array, as `ros2 topic pub` writes it).
 /// @throws std::invalid_argument if it is empty, has more than `max_speeds`, or a speed is
-///         negative or not finite.
+///         negative or not finite (msg_conv::speedsFromArray).
 std::vector<double> speedsFromArray(const std_msgs::msg::Float32MultiArray& speeds,
                                     std::size_t max_speeds);
 
@@ -49,10 +41,11 @@ controller::Mission missionFromWaypoints(const geometry_msgs::msg::PoseArray& po
 /// A mission from a nav_msgs/Path (/local_plan) whose pose stamps are planned times:
 /// controller::missionFromTimedPath, speed = ds / dt.
 /// @throws std::invalid_argument if the path is empty, has more than `max_poses`, a pose or
-///         stamp is bad, or the stamps are not strictly increasing.
+///         stamp is bad (msg_conv::toPose2D, msg_conv::toSeconds, prefixed "poses[i]: "), or
+///         the stamps are not strictly increasing.
 controller::Mission missionFromPath(const nav_msgs::msg::Path& path, std::size_t max_poses);
 
 /// geometry_msgs/Twist with linear.x = v and angular.z = omega, every other field 0.
 geometry_msgs::msg::Twist twistFromCommand(double v, double omega);
 
-}  // namespace orchard_nav::components
+}  // namespace orchard_nav::components::track_controller_conversions

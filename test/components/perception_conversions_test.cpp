@@ -1,16 +1,15 @@
-// Perception node conversions without DDS: odometry → stamped pose (with its validation),
-// PointCloud2 → PointCloudData, obstacle points → PointCloud2. Expected values by hand.
+// Perception node conversions without DDS: odometry → stamped pose (with its validation) and
+// obstacle points → PointCloud2 (PointCloud2 ⇄ PointCloudData and the stamp checks are tested in
+// message_conversions_test.cpp). Expected values by hand.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <stdexcept>
-#include <tuple>
 #include <vector>
 
 #include "perception_conversions.hpp"
-#include "sim_conversions.hpp"
 
 namespace orchard_nav {
 namespace {
@@ -85,64 +84,6 @@ TEST(PerceptionConversions, BadOdometryIsRefusedWithItsReason) {
   m = odometry();
   m.header().stamp().nanosec(1'000'000'000u);
   refuses(m, "nanosec");
-}
-
-TEST(PerceptionConversions, StampNanosecondsIsExactAndRefusesUnnormalisedTimes) {
-  builtin_interfaces::msg::Time t;
-  t.sec(1'700'000'000);
-  t.nanosec(999'999'999u);
-  EXPECT_EQ(conv::stampNanoseconds(t), 1'700'000'000'999'999'999);
-  t.nanosec(1'000'000'000u);
-  EXPECT_THROW(conv::stampNanoseconds(t), std::invalid_argument);
-}
-
-TEST(PerceptionConversions, PointCloud2ToPointCloudDataKeepsEveryFieldAndByte) {
-  sensor_msgs::msg::PointCloud2 m;
-  m.header().frame_id("os_sensor");
-  m.header().stamp().sec(7);
-  m.header().stamp().nanosec(8);
-  m.height(2);
-  m.width(3);
-  for (const auto& [name, offset, type] :
-       std::vector<std::tuple<const char*, std::uint32_t, std::uint8_t>>{
-           {"x", 0, 7}, {"y", 4, 7}, {"z", 8, 7}, {"ring", 12, 4}}) {
-    sensor_msgs::msg::PointField f;
-    f.name(name);
-    f.offset(offset);
-    f.datatype(type);
-    f.count(1);
-    m.fields().push_back(f);
-  }
-  m.is_bigendian(false);
-  m.point_step(16);
-  m.row_step(50);  // deliberately inconsistent: the conversion copies, the decoder judges
-  m.data(std::vector<std::uint8_t>{1, 2, 3, 250});
-  m.is_dense(true);
-
-  const PointCloudData c = conv::toPointCloudData(m);
-  EXPECT_EQ(c.frame_id, "os_sensor");
-  EXPECT_EQ(c.stamp_sec, 7);
-  EXPECT_EQ(c.stamp_nanosec, 8u);
-  EXPECT_EQ(c.height, 2u);
-  EXPECT_EQ(c.width, 3u);
-  ASSERT_EQ(c.fields.size(), 4u);
-  EXPECT_EQ(c.fields[3].name, "ring");
-  EXPECT_EQ(c.fields[3].offset, 12u);
-  EXPECT_EQ(c.fields[3].datatype, 4);
-  EXPECT_EQ(c.fields[3].count, 1u);
-  EXPECT_FALSE(c.is_bigendian);
-  EXPECT_EQ(c.point_step, 16u);
-  EXPECT_EQ(c.row_step, 50u);
-  EXPECT_EQ(c.data, (std::vector<std::uint8_t>{1, 2, 3, 250}));
-  EXPECT_TRUE(c.is_dense);
-
-  // And back through the simulator's conversion: the same message.
-  const auto back = components::sim_conversions::toPointCloud2(c);
-  EXPECT_EQ(back.header().frame_id(), "os_sensor");
-  EXPECT_EQ(back.row_step(), 50u);
-  EXPECT_EQ(back.data(), m.data());
-  ASSERT_EQ(back.fields().size(), 4u);
-  EXPECT_EQ(back.fields()[3].name(), "ring");
 }
 
 TEST(PerceptionConversions, ObstacleCloudIsXyzFloat32InOdomWithTheCloudStamp) {

@@ -17,8 +17,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include "child_process.hpp"
+#include "message_conversions.hpp"
 #include "orchard_nav/components/perception_component.hpp"
-#include "sim_conversions.hpp"
 #include "synthetic_clouds.hpp"
 
 namespace orchard_nav {
@@ -51,7 +51,7 @@ sensor_msgs::msg::PointCloud2 boxScan(std::int64_t stamp_ns) {
   cloud.frame_id = "os_sensor";
   cloud.stamp_sec = static_cast<std::int32_t>(stamp_ns / 1'000'000'000);
   cloud.stamp_nanosec = static_cast<std::uint32_t>(stamp_ns % 1'000'000'000);
-  return components::sim_conversions::toPointCloud2(std::move(cloud));
+  return components::msg_conv::toPointCloud2(std::move(cloud));
 }
 
 nav_msgs::msg::Odometry odometryAt(std::int64_t stamp_ns) {

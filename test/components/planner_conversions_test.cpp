@@ -1,5 +1,6 @@
 // The planner node's message conversions, without DDS: PointCloud2 decoding and its layout
-// checks, task paths from Path and PoseArray + speeds, odometry, and the published paths.
+// checks, task paths from Path and PoseArray + speeds, odometry, and the published paths (time
+// conversions are tested in message_conversions_test.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -244,18 +245,6 @@ TEST(PlannerOutput, GuidePathOrientedAlongSegments) {
   EXPECT_NEAR(path.poses()[0].pose().orientation().w(), 1.0, 1e-12);             // along +x
   EXPECT_NEAR(path.poses()[1].pose().orientation().z(), std::sqrt(0.5), 1e-12);  // along +y
   EXPECT_NEAR(path.poses()[2].pose().orientation().z(), std::sqrt(0.5), 1e-12);  // last: kept
-}
-
-TEST(PlannerOutput, TimeRoundTripAndRange) {
-  const auto t = conv::toTimeMessage(12.000000001);
-  EXPECT_EQ(t.sec(), 12);
-  EXPECT_EQ(t.nanosec(), 1u);
-  EXPECT_DOUBLE_EQ(conv::toSeconds(t), 12.000000001);
-  EXPECT_FALSE(rejection([] { conv::toTimeMessage(-1.0); }).empty());
-  EXPECT_FALSE(rejection([] { conv::toTimeMessage(std::nan("")); }).empty());
-  builtin_interfaces::msg::Time bad;
-  bad.nanosec(1000000000u);
-  EXPECT_FALSE(rejection([&] { conv::toSeconds(bad); }).empty());
 }
 
 }  // namespace

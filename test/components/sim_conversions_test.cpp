@@ -1,65 +1,19 @@
-// Core ⇄ message conversions of the sim node, without DDS. Expected values are worked out by
-// hand in the comments.
+// Core ⇄ message conversions of the sim node, without DDS (time, planar poses and point clouds
+// are tested with message_conversions in message_conversions_test.cpp). Expected values are
+// worked out by hand in the comments.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 #include <stdexcept>
-#include <tuple>
 
+#include "message_conversions.hpp"
 #include "sim_conversions.hpp"
 
 namespace orchard_nav::components::sim_conversions {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-TEST(SimConversions, TimeSplitsIntoSecondsAndRoundedNanoseconds) {
-  // 12.3456789015 s → 12 s + 345678901.5 ns, rounded to 345678902 (to the nearest ns; the
-  // double holds 12.34567890149999…, so accept either neighbour of the half).
-  const auto t = toTimeMessage(12.3456789015);
-  EXPECT_EQ(t.sec(), 12);
-  EXPECT_NEAR(static_cast<double>(t.nanosec()), 345678901.5, 0.6);
-  // 1.9999999999 s is 0.1 ns short of 2 s: rounds up into the next second, nanosec = 0.
-  const auto carry = toTimeMessage(1.9999999999);
-  EXPECT_EQ(carry.sec(), 2);
-  EXPECT_EQ(carry.nanosec(), 0u);
-  EXPECT_EQ(toTimeMessage(0.0).sec(), 0);
-  EXPECT_EQ(toTimeMessage(0.0).nanosec(), 0u);
-  EXPECT_DOUBLE_EQ(toSeconds(toTimeMessage(3.25)), 3.25);
-}
-
-TEST(SimConversions, TimeRejectsNegativeAndNonFinite) {
-  EXPECT_THROW(toTimeMessage(-0.001), std::invalid_argument);
-  EXPECT_THROW(toTimeMessage(std::numeric_limits<double>::quiet_NaN()), std::invalid_argument);
-  EXPECT_THROW(toTimeMessage(std::numeric_limits<double>::infinity()), std::invalid_argument);
-  EXPECT_THROW(toTimeMessage(3.0e9), std::invalid_argument);  // past 2^31 s
-}
-
-TEST(SimConversions, YawQuaternionByHand) {
-  // yaw = π/2: q = (0, 0, sin π/4, cos π/4) = (0, 0, √2/2, √2/2).
-  const auto q = yawToQuaternion(kPi / 2);
-  EXPECT_DOUBLE_EQ(q.x(), 0.0);
-  EXPECT_DOUBLE_EQ(q.y(), 0.0);
-  EXPECT_NEAR(q.z(), std::sqrt(0.5), 1e-15);
-  EXPECT_NEAR(q.w(), std::sqrt(0.5), 1e-15);
-  // yaw = π: q = (0, 0, 1, 0).
-  const auto half_turn = yawToQuaternion(kPi);
-  EXPECT_NEAR(half_turn.z(), 1.0, 1e-15);
-  EXPECT_NEAR(half_turn.w(), 0.0, 1e-15);
-}
-
-TEST(SimConversions, PlanarPoseSurvivesTheRoundTrip) {
-  for (const double yaw : {-3.0, -kPi / 2, -0.2, 0.0, 0.7, kPi / 2, 3.1}) {
-    const Pose2D pose{1.5, -2.25, yaw};
-    const geometry_msgs::msg::Pose msg = toPoseMessage(pose);
-    EXPECT_DOUBLE_EQ(msg.position().z(), 0.0);
-    const Pose2D back = toPose2D(msg);
-    EXPECT_DOUBLE_EQ(back.x, 1.5);
-    EXPECT_DOUBLE_EQ(back.y, -2.25);
-    EXPECT_NEAR(wrapAngle(back.theta - yaw), 0.0, 1e-12) << "yaw " << yaw;
-  }
-}
 
 TEST(SimConversions, TiltedPoseKeepsItsHeading) {
   // Rz(0.8) · Ry(0.05) · Rx(-0.03): ZYX yaw of this rotation is 0.8 by construction.
@@ -72,7 +26,7 @@ TEST(SimConversions, TiltedPoseKeepsItsHeading) {
   EXPECT_DOUBLE_EQ(msg.position().z(), 0.12);
   const auto& q = msg.orientation();
   EXPECT_NEAR(q.x() * q.x() + q.y() * q.y() + q.z() * q.z() + q.w() * q.w(), 1.0, 1e-12);
-  EXPECT_NEAR(toPose2D(msg).theta, 0.8, 1e-12);
+  EXPECT_NEAR(msg_conv::toPose2D(msg).theta, 0.8, 1e-12);
 }
 
 TEST(SimConversions, OdometryCarriesFramesStampTwistAndCovariances) {
@@ -83,7 +37,7 @@ TEST(SimConversions, OdometryCarriesFramesStampTwistAndCovariances) {
   localisation.linear_velocity_stddev = 0.1;    // σ² = 0.01
   localisation.angular_velocity_stddev = 0.02;  // σ² = 4e-4
   const OdometryNoise noise = odometryNoise(localisation);
-  const auto odom = toOdometry(toPoseMessage(Pose2D{1.0, 2.0, 0.5}),
+  const auto odom = toOdometry(msg_conv::toPoseMessage(Pose2D{1.0, 2.0, 0.5}),
                                sim::BodyTwist{0.4, -0.01, 0.2}, noise, 7.5, "odom", "base_link");
   EXPECT_EQ(odom.header().frame_id(), "odom");
   EXPECT_EQ(odom.child_frame_id(), "base_link");
@@ -114,8 +68,8 @@ TEST(SimConversions, OdometryCarriesFramesStampTwistAndCovariances) {
   }
   OdometryNoise exact;
   exact.unmeasured_variance = 0.0;
-  const auto truth =
-      toOdometry(toPoseMessage(Pose2D{}), sim::BodyTwist{}, exact, 0.0, "odom", "base_link");
+  const auto truth = toOdometry(msg_conv::toPoseMessage(Pose2D{}), sim::BodyTwist{}, exact, 0.0,
+                                "odom", "base_link");
   for (const double v : truth.pose().covariance()) EXPECT_EQ(v, 0.0);
 }
 
@@ -133,53 +87,12 @@ TEST(SimConversions, TransformIsOdomToBaseLink) {
   EXPECT_NEAR(t.transform().rotation().w(), std::sqrt(0.5), 1e-15);
 }
 
-TEST(SimConversions, PointCloudIsCopiedFieldByField) {
-  PointCloudData cloud;
-  cloud.stamp_sec = 42;
-  cloud.stamp_nanosec = 100000000;
-  cloud.frame_id = "os_sensor";
-  cloud.height = 2;
-  cloud.width = 3;
-  // The layout of an Ouster-like point: x@0, y@4, z@8, intensity@12 float32 (7), ring@16 uint16
-  // (4), 20 bytes a point.
-  for (const auto& [name, offset, type] :
-       {std::tuple<const char*, std::uint32_t, std::uint8_t>{"x", 0, 7},
-        {"y", 4, 7},
-        {"z", 8, 7},
-        {"intensity", 12, 7},
-        {"ring", 16, 4}}) {
-    cloud.fields.push_back(PointFieldData{name, offset, type, 1});
-  }
-  cloud.point_step = 20;
-  cloud.row_step = 3 * cloud.point_step;
-  cloud.data.resize(2 * 3 * cloud.point_step);
-  for (std::size_t i = 0; i < cloud.data.size(); ++i)
-    cloud.data[i] = static_cast<std::uint8_t>(i * 7);
-  cloud.is_dense = false;
-
-  const sensor_msgs::msg::PointCloud2 msg = toPointCloud2(cloud);
-  EXPECT_EQ(msg.header().stamp().sec(), 42);
-  EXPECT_EQ(msg.header().stamp().nanosec(), 100000000u);
-  EXPECT_EQ(msg.header().frame_id(), "os_sensor");
-  EXPECT_EQ(msg.height(), 2u);
-  EXPECT_EQ(msg.width(), 3u);
-  EXPECT_FALSE(msg.is_bigendian());
-  EXPECT_EQ(msg.point_step(), 20u);
-  EXPECT_EQ(msg.row_step(), 60u);
-  EXPECT_FALSE(msg.is_dense());
-  EXPECT_EQ(msg.data(), cloud.data);
-  const struct {
-    const char* name;
-    std::uint32_t offset;
-    std::uint8_t datatype;
-  } expected[] = {{"x", 0, 7}, {"y", 4, 7}, {"z", 8, 7}, {"intensity", 12, 7}, {"ring", 16, 4}};
-  ASSERT_EQ(msg.fields().size(), 5u);
-  for (std::size_t i = 0; i < 5; ++i) {
-    EXPECT_EQ(msg.fields()[i].name(), expected[i].name);
-    EXPECT_EQ(msg.fields()[i].offset(), expected[i].offset);
-    EXPECT_EQ(msg.fields()[i].datatype(), expected[i].datatype);
-    EXPECT_EQ(msg.fields()[i].count(), 1u);
-  }
+TEST(SimConversions, ClockCarriesTheSimTime) {
+  // 7.5 s = 7 s + 500,000,000 ns.
+  const auto clock = toClockMessage(7.5);
+  EXPECT_EQ(clock.clock().sec(), 7);
+  EXPECT_EQ(clock.clock().nanosec(), 500000000u);
+  EXPECT_THROW(toClockMessage(-1.0), std::invalid_argument);
 }
 
 TEST(SimConversions, VelocityCommandRejectsAnyNonFiniteComponent) {

@@ -14,13 +14,12 @@
 #include <vector>
 
 #include "child_process.hpp"
+#include "message_conversions.hpp"
 #include "orchard_nav/components/sim_component.hpp"
-#include "sim_conversions.hpp"
 
 namespace orchard_nav::components {
 namespace {
 
-namespace conv = sim_conversions;
 using std::chrono::seconds;
 
 struct Sample {
@@ -73,16 +72,16 @@ TEST_F(SimNodeTest, PublishesSimTimeDataAndFollowsCmdVel) {
   std::shared_ptr<const sensor_msgs::msg::PointCloud2> cloud;
   auto clock_sub = node_->createSubscription<rosgraph_msgs::msg::Clock>(
       "/clock", ros::Qos::bestEffortLatest(),
-      [&](const auto& m) { clocks.push_back(conv::toSeconds(m->clock())); });
+      [&](const auto& m) { clocks.push_back(msg_conv::toSeconds(m->clock())); });
   auto odom_sub = node_->createSubscription<nav_msgs::msg::Odometry>(
       "/odom", ros::Qos::defaults(10), [&](const auto& m) {
         EXPECT_EQ(m->header().frame_id(), "odom");
         EXPECT_EQ(m->child_frame_id(), "base_link");
-        odom_stamps.push_back(conv::toSeconds(m->header().stamp()));
+        odom_stamps.push_back(msg_conv::toSeconds(m->header().stamp()));
       });
   auto truth_sub = node_->createSubscription<nav_msgs::msg::Odometry>(
       "/sim/ground_truth", ros::Qos::defaults(10), [&](const auto& m) {
-        truth.push_back({conv::toSeconds(m->header().stamp()), m->pose().pose().position().x(),
+        truth.push_back({msg_conv::toSeconds(m->header().stamp()), m->pose().pose().position().x(),
                          m->pose().pose().position().y(), m->twist().twist().linear().x()});
       });
   auto cloud_sub = node_->createSubscription<sensor_msgs::msg::PointCloud2>(
@@ -112,7 +111,7 @@ TEST_F(SimNodeTest, PublishesSimTimeDataAndFollowsCmdVel) {
   for (const char* required : {"x", "y", "z", "intensity", "ring"}) {
     EXPECT_NE(std::find(names.begin(), names.end(), required), names.end()) << required;
   }
-  EXPECT_LT(conv::toSeconds(cloud->header().stamp()), 100.0);
+  EXPECT_LT(msg_conv::toSeconds(cloud->header().stamp()), 100.0);
 
   // 2. No cmd_vel yet: at rest at the initial pose (the vehicle is exact without a command).
   EXPECT_EQ(truth.back().x, 0.0);
@@ -202,7 +201,7 @@ TEST_F(SimNodeTest, ReportsTheFirstContactOnALatchedTopic) {
   // base_link at first contact: front 0.6 m ahead of it touches x = 1.3 → x ≈ 0.7 (one 10 ms
   // step at ≤ 0.5 m/s overshoots by ≤ 5 mm).
   EXPECT_NEAR(contact->pose().position().x(), 0.7, 0.01);
-  EXPECT_GT(conv::toSeconds(contact->header().stamp()), 1.0);
+  EXPECT_GT(msg_conv::toSeconds(contact->header().stamp()), 1.0);
 }
 
 }  // namespace

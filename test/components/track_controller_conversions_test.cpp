@@ -1,5 +1,6 @@
 // Message -> core conversions of the track_controller node, without DDS: good inputs give the
-// expected core values, every kind of bad input is refused with a message saying what and where.
+// expected core values, every kind of bad input is refused with a message saying what and where
+// (the pose and stamp checks they share are tested in message_conversions_test.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,7 +8,7 @@
 
 #include "track_controller_conversions.hpp"
 
-namespace orchard_nav::components {
+namespace orchard_nav::components::track_controller_conversions {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -55,31 +56,6 @@ void expectRejected(F&& f, const std::string& needle) {
   }
 }
 
-TEST(TrackControllerConversions, PoseTakesYawOfAUnitQuaternion) {
-  // q = (0, 0, sin 45°, cos 45°) is a 90° turn about z: yaw = pi/2.
-  const Pose2D p = poseFromMessage(pose(1.5, -2.0, M_PI / 2));
-  EXPECT_DOUBLE_EQ(p.x, 1.5);
-  EXPECT_DOUBLE_EQ(p.y, -2.0);
-  EXPECT_NEAR(p.theta, M_PI / 2, 1e-12);
-}
-
-TEST(TrackControllerConversions, PoseRefusesNonFiniteAndNonUnitQuaternions) {
-  auto p = pose(0, 0, 0);
-  p.position().x(kNaN);
-  expectRejected([&] { poseFromMessage(p); }, "position.x");
-  p = pose(0, 0, 0);
-  p.orientation().z(std::numeric_limits<double>::infinity());
-  expectRejected([&] { poseFromMessage(p); }, "orientation.z");
-  p = pose(0, 0, 0);
-  p.orientation().w(0.0);  // the all-zero quaternion: |q| = 0
-  expectRejected([&] { poseFromMessage(p); }, "unit quaternion");
-  p = pose(0, 0, 0);
-  p.orientation().w(1.002);  // |q| = 1.002, off by 2e-3 > 1e-3
-  expectRejected([&] { poseFromMessage(p); }, "unit quaternion");
-  p.orientation().w(1.0005);  // off by 5e-4: a float round-trip, accepted
-  EXPECT_NO_THROW(poseFromMessage(p));
-}
-
 TEST(TrackControllerConversions, OdometryUsesPosePose) {
   nav_msgs::msg::Odometry odom;
   odom.pose().pose(pose(3.0, 4.0, -M_PI / 4));
@@ -89,15 +65,6 @@ TEST(TrackControllerConversions, OdometryUsesPosePose) {
   EXPECT_NEAR(p.theta, -M_PI / 4, 1e-12);
   odom.pose().pose().position().y(kNaN);
   expectRejected([&] { poseFromOdometry(odom); }, "odometry pose: position.y");
-}
-
-TEST(TrackControllerConversions, StampInSeconds) {
-  builtin_interfaces::msg::Time t;
-  t.sec(12);
-  t.nanosec(500000000u);
-  EXPECT_DOUBLE_EQ(secondsFromStamp(t), 12.5);
-  t.nanosec(1000000000u);
-  expectRejected([&] { secondsFromStamp(t); }, "nanosec");
 }
 
 TEST(TrackControllerConversions, WaypointsAndSpeedsMakeAMission) {
@@ -166,4 +133,4 @@ TEST(TrackControllerConversions, TwistCarriesVAndOmegaOnly) {
 }
 
 }  // namespace
-}  // namespace orchard_nav::components
+}  // namespace orchard_nav::components::track_controller_conversions
