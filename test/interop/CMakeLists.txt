@@ -2,10 +2,11 @@
 # every script, the Dockerfile's build stage, and the system running with one of our nodes
 # replaced by a foreign (Cyclone DDS) one. None of them needs a Docker engine.
 
-# 1. docker/entrypoint.sh against a fake node command (argv, environment, exit codes, exec).
+# 1. docker/entrypoint.sh against a fake node command (argv, environment, exit codes, exec),
+# then the real sim through it (SIGTERM → clean exit) when that was built.
 add_test(NAME interop_docker_entrypoint
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/entrypoint_test.sh
-                 ${PROJECT_SOURCE_DIR}/docker/entrypoint.sh)
+                 ${PROJECT_SOURCE_DIR}/docker/entrypoint.sh ${PROJECT_BINARY_DIR}/src/apps)
 set_tests_properties(interop_docker_entrypoint PROPERTIES TIMEOUT 60 LABELS docker)
 
 # 2. The Dockerfile builds with the same scripts as README and CI, copies every node, and

@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
 # Tests docker/entrypoint.sh as a script, without docker: fake node executables on PATH record
-# their argv, ROS_DOMAIN_ID and PID, and exit with a chosen code.
-#   entrypoint_test.sh PATH/TO/entrypoint.sh
+# their argv, ROS_DOMAIN_ID and PID, and exit with a chosen code. With APPS_DIR (a build's
+# src/apps holding orchard_nav_sim), the real sim is also started through the entrypoint and
+# must end cleanly (exit 0, its shutdown summary logged) on SIGTERM, as under `docker stop`.
+#   entrypoint_test.sh PATH/TO/entrypoint.sh [APPS_DIR]
 set -uo pipefail
 
-entrypoint=${1:?usage: entrypoint_test.sh PATH/TO/entrypoint.sh}
+entrypoint=${1:?usage: entrypoint_test.sh PATH/TO/entrypoint.sh [APPS_DIR]}
+apps_dir=${2:-}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 mkdir -p "$work/bin" "$work/params"
@@ -120,6 +123,23 @@ launched=$!
 wait "$launched"
 [ "$(cat "$work/pid" 2>/dev/null)" = "$launched" ] ||
   fail "the node ran as PID $(cat "$work/pid" 2>/dev/null), not as the entrypoint's $launched"
+
+# The real node through the entrypoint: SIGTERM to the entrypoint's PID is handled by the node.
+if [ -n "$apps_dir" ] && [ -x "$apps_dir/orchard_nav_sim" ]; then
+  PATH="$apps_dir:$PATH" ORCHARD_NAV_PARAMS_FILE='' ROS_DOMAIN_ID=$((($$ % 200) + 10)) \
+    ORCHARD_NAV_ROS_ARGS="-p lidar_enabled:=false" bash "$entrypoint" sim >"$work/sim.log" 2>&1 &
+  sim_pid=$!
+  for _ in $(seq 100); do
+    grep -q "world" "$work/sim.log" && break
+    sleep 0.1
+  done
+  kill -TERM "$sim_pid"
+  wait "$sim_pid"
+  sim_status=$?
+  [ "$sim_status" -eq 0 ] || fail "orchard_nav_sim exited $sim_status on SIGTERM: $(cat "$work/sim.log")"
+  grep -q "stopping at sim time" "$work/sim.log" || fail "the sim did not shut down cleanly"
+  echo "real node: orchard_nav_sim ended cleanly on SIGTERM"
+fi
 
 if [ "$failures" -ne 0 ]; then
   echo "$failures failure(s)" >&2
