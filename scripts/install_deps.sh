@@ -28,6 +28,8 @@ packages=(
   nodejs
   # process tools used by the scripts
   procps
+  # checks of the deployment files (test/interop): shell scripts and the compose file
+  shellcheck docker-compose
 )
 
 apt-get update
