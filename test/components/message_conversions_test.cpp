@@ -11,6 +11,7 @@
 #include <tuple>
 #include <vector>
 
+#include "conversion_test_support.hpp"
 #include "message_conversions.hpp"
 #include "text_format.hpp"
 
@@ -21,36 +22,8 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-/// The message of the std::invalid_argument `f` throws ("" if it does not throw).
-template <typename F>
-std::string rejection(F&& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
-}
-
-// Expects `f` to throw std::invalid_argument whose message contains `needle`.
-template <typename F>
-void expectRejected(F&& f, const std::string& needle) {
-  const std::string why = rejection(std::forward<F>(f));
-  EXPECT_NE(why.find(needle), std::string::npos)
-      << "expected an error mentioning '" << needle << "', got '" << why << "'";
-}
-
-geometry_msgs::msg::Pose pose(double x, double y, double yaw) {
-  geometry_msgs::msg::Pose p;
-  p.position().x(x);
-  p.position().y(y);
-  p.position().z(0.0);
-  p.orientation().x(0.0);
-  p.orientation().y(0.0);
-  p.orientation().z(std::sin(yaw / 2));
-  p.orientation().w(std::cos(yaw / 2));
-  return p;
-}
+using test::expectRejected;
+using test::rejection;
 
 builtin_interfaces::msg::Time stamp(std::int32_t sec, std::uint32_t nanosec) {
   builtin_interfaces::msg::Time t;
@@ -148,26 +121,26 @@ TEST(MessageConversionsPose, PlanarPoseSurvivesTheRoundTrip) {
 
 TEST(MessageConversionsPose, TakesYawOfAUnitQuaternion) {
   // q = (0, 0, sin 45°, cos 45°) is a 90° turn about z: yaw = pi/2.
-  const Pose2D p = toPose2D(pose(1.5, -2.0, kPi / 2));
+  const Pose2D p = toPose2D(test::yawPose(1.5, -2.0, kPi / 2));
   EXPECT_DOUBLE_EQ(p.x, 1.5);
   EXPECT_DOUBLE_EQ(p.y, -2.0);
   EXPECT_NEAR(p.theta, kPi / 2, 1e-12);
 }
 
 TEST(MessageConversionsPose, RefusesNonFiniteAndNonUnitQuaternions) {
-  auto p = pose(0, 0, 0);
+  auto p = test::yawPose(0, 0, 0);
   p.position().x(kNaN);
   expectRejected([&] { toPose2D(p); }, "position.x is not finite");
-  p = pose(0, 0, 0);
+  p = test::yawPose(0, 0, 0);
   p.position().z(kInf);  // z is dropped from the planar pose but still checked
   expectRejected([&] { toPose2D(p); }, "position.z is not finite");
-  p = pose(0, 0, 0);
+  p = test::yawPose(0, 0, 0);
   p.orientation().z(kInf);
   expectRejected([&] { toPose2D(p); }, "orientation.z");
-  p = pose(0, 0, 0);
+  p = test::yawPose(0, 0, 0);
   p.orientation().w(0.0);  // the all-zero quaternion: |q| = 0
   expectRejected([&] { toPose2D(p); }, "orientation is not a unit quaternion (|q| = 0.000000)");
-  p = pose(0, 0, 0);
+  p = test::yawPose(0, 0, 0);
   p.orientation().w(1.002);  // |q| = 1.002, off by 2e-3 > 1e-3
   expectRejected([&] { toPose2D(p); }, "unit quaternion");
   p.orientation().w(1.0005);  // off by 5e-4: a float round-trip, accepted
@@ -177,19 +150,19 @@ TEST(MessageConversionsPose, RefusesNonFiniteAndNonUnitQuaternions) {
 }
 
 TEST(MessageConversionsPose, FieldNamesCarryThePrefix) {
-  auto p = pose(0, 0, 0);
+  auto p = test::yawPose(0, 0, 0);
   p.position().y(kNaN);
   expectRejected([&] { requireValidPose(p, "pose"); }, "pose.position.y is not finite");
-  p = pose(0, 0, 0);
+  p = test::yawPose(0, 0, 0);
   p.orientation().w(0.5);  // |q| = 0.5
   expectRejected([&] { requireValidPose(p, "pose"); }, "pose.orientation is not a unit quaternion");
-  EXPECT_NO_THROW(requireValidPose(pose(3, 4, 1), "pose"));
+  EXPECT_NO_THROW(requireValidPose(test::yawPose(3, 4, 1), "pose"));
 }
 
 TEST(MessageConversionsPose, OdometryPoseIsCheckedForFrameAndValues) {
   nav_msgs::msg::Odometry odom;
   odom.header().frame_id("odom");
-  odom.pose().pose(pose(3.0, 4.0, -kPi / 4));
+  odom.pose().pose(test::yawPose(3.0, 4.0, -kPi / 4));
   const Pose2D p = planarPoseFromOdometry(odom);
   EXPECT_DOUBLE_EQ(p.x, 3.0);
   EXPECT_DOUBLE_EQ(p.y, 4.0);

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "conversion_test_support.hpp"
 #include "planner_conversions.hpp"
 #include "planner_test_messages.hpp"
 
@@ -17,20 +18,10 @@ namespace {
 namespace conv = components::planner_conversions;
 using test::makeCloud;
 using test::makeXyzCloud;
+using test::rejection;
 
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 constexpr float kInf = std::numeric_limits<float>::infinity();
-
-/// The message of the std::invalid_argument `f` throws ("" if it does not throw).
-template <typename F>
-std::string rejection(F&& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
-}
 
 bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;

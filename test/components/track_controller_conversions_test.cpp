@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "conversion_test_support.hpp"
 #include "track_controller_conversions.hpp"
 
 namespace orchard_nav::components::track_controller_conversions {
@@ -13,21 +14,11 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-geometry_msgs::msg::Pose pose(double x, double y, double yaw) {
-  geometry_msgs::msg::Pose p;
-  p.position().x(x);
-  p.position().y(y);
-  p.position().z(0.0);
-  p.orientation().x(0.0);
-  p.orientation().y(0.0);
-  p.orientation().z(std::sin(yaw / 2));
-  p.orientation().w(std::cos(yaw / 2));
-  return p;
-}
+using test::expectRejected;
 
 geometry_msgs::msg::PoseArray poseArray(int n) {
   geometry_msgs::msg::PoseArray a;
-  for (int i = 0; i < n; ++i) a.poses().push_back(pose(1.0 * i, 0.0, 0.0));
+  for (int i = 0; i < n; ++i) a.poses().push_back(test::yawPose(1.0 * i, 0.0, 0.0));
   return a;
 }
 
@@ -39,26 +30,15 @@ std_msgs::msg::Float32MultiArray speeds(std::vector<float> v) {
 
 geometry_msgs::msg::PoseStamped stamped(double x, double y, std::int32_t sec, std::uint32_t ns) {
   geometry_msgs::msg::PoseStamped s;
-  s.pose(pose(x, y, 0.0));
+  s.pose(test::yawPose(x, y, 0.0));
   s.header().stamp().sec(sec);
   s.header().stamp().nanosec(ns);
   return s;
 }
 
-// Expects `f` to throw std::invalid_argument whose message contains `needle`.
-template <typename F>
-void expectRejected(F&& f, const std::string& needle) {
-  try {
-    f();
-    ADD_FAILURE() << "accepted; expected an error mentioning '" << needle << "'";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-  }
-}
-
 TEST(TrackControllerConversions, OdometryUsesPosePose) {
   nav_msgs::msg::Odometry odom;
-  odom.pose().pose(pose(3.0, 4.0, -M_PI / 4));
+  odom.pose().pose(test::yawPose(3.0, 4.0, -M_PI / 4));
   const Pose2D p = poseFromOdometry(odom);
   EXPECT_DOUBLE_EQ(p.x, 3.0);
   EXPECT_DOUBLE_EQ(p.y, 4.0);
