@@ -26,6 +26,7 @@ planner:
     max_acceleration: 1.0          # a_max; also the braking of stopping plans [m/s^2], > 0
     # --- Front-end ---
     astar_resolution: 0.10         # cell size of the OctoMap occupancy and the A* grid [m], [0.02, 1]
+    clearance_margin: 0.10         # optimiser's buffer over d_safe: collision set and A* keep d_safe + this where there is room, so the curve (which cuts its control polygon) still passes the d_safe post-check [m], [0, 1]
     window_margin: 3.0             # margin around the initial trajectory for obstacles and A* [m], [0.5, 50]
     # --- Optimiser (L-BFGS) ---
     max_iterations: 200            # iteration cap per L-BFGS solve, [1, 100000]

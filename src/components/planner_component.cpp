@@ -328,6 +328,9 @@ void PlannerComponent::declareParameters() {
            "a_max, soft acceleration limit and braking of stops [m/s^2], > 0", 0.0, 100.0);
   c.astar_resolution = real("astar_resolution", d.astar_resolution,
                             "cell size of the OctoMap occupancy and the A* grid [m]", 0.02, 1.0);
+  c.clearance_margin =
+      real("clearance_margin", d.clearance_margin,
+           "optimiser's clearance buffer over d_safe for the collision set and A* [m]", 0.0, 1.0);
   c.window_margin =
       real("window_margin", d.window_margin,
            "margin around the initial trajectory for obstacles and A* [m]", 0.5, 50.0);

@@ -7,19 +7,24 @@ namespace orchard_nav::planner {
 
 std::optional<double> firstCollisionTime(const UniformBSpline& curve,
                                          const ObstacleIndex& obstacles, double safe_distance,
-                                         double min_step) {
-  if (!(safe_distance >= 0.0) || !(min_step > 0.0)) {
-    throw std::invalid_argument("firstCollisionTime: safe_distance >= 0 and min_step > 0");
+                                         double min_step, double escape_distance) {
+  if (escape_distance < 0.0) escape_distance = safe_distance;
+  if (!(safe_distance >= 0.0) || !(min_step > 0.0) || !(escape_distance <= safe_distance)) {
+    throw std::invalid_argument(
+        "firstCollisionTime: safe_distance >= 0, min_step > 0 and escape_distance <= "
+        "safe_distance");
   }
   if (obstacles.empty()) return std::nullopt;
   const double v_bound = curve.speedBound();
   const double total = curve.duration();
+  double bound = escape_distance;
   double t = 0.0;
   while (true) {
     const double d = obstacles.nearestDistance(curve.value(t));
-    if (d < safe_distance + min_step) return t;
+    if (d >= safe_distance + min_step) bound = safe_distance;  // out: d_safe from here on
+    if (d < bound + min_step) return t;
     if (t >= total || v_bound <= 0.0) return std::nullopt;
-    t = std::min(total, t + (d - safe_distance) / v_bound);
+    t = std::min(total, t + (d - bound) / v_bound);
   }
 }
 

@@ -176,12 +176,21 @@ PlanningResult LocalPlanner::planValidated(const PlanningRequest& request) {
   obstacles_.build(std::move(local_points));
   front_end_.beginCycle(&obstacles_.points(), lo, hi, origin);
 
+  // Step 0: a start inside d_safe but clear of the footprint escapes, never closer than now.
   const double d_start = obstacles_.nearestDistance(Eigen::Vector2d::Zero());
+  double start_clearance = d_safe;
   if (d_start < d_safe) {
-    std::ostringstream os;
-    os << "robot is " << d_start << " m from an obstacle, closer than d_safe = " << d_safe << " m";
-    return stop(PlanStatus::kStartInCollision, os.str());
+    const double tolerance = std::max(kEscapeTolerance, 2.0 * P.check_min_step);
+    const double r = P.circumscribedRadius();
+    if (d_start <= r + tolerance) {
+      std::ostringstream os;
+      os << "robot is " << d_start << " m from an obstacle, within its circumscribed radius " << r
+         << " m + " << tolerance << " m (d_safe = " << d_safe << " m)";
+      return stop(PlanStatus::kStartInCollision, os.str());
+    }
+    start_clearance = d_start - tolerance;
   }
+  result.stats.start_clearance = start_clearance;
 
   const Eigen::Vector2d heading(std::cos(request.pose.theta), std::sin(request.pose.theta));
   BoundaryState start;
@@ -194,7 +203,15 @@ PlanningResult LocalPlanner::planValidated(const PlanningRequest& request) {
   const int n = static_cast<int>(q_ref.cols());
 
   // Front-end on Phi_0.
-  FrontEndResult fe = front_end_.run(q_ref, p, p, obstacles_, {});
+  // Escaping (step 0): the control points of the first segments join the collision set from the
+  // start, so that they get anchors on the guiding path, which keeps the margin where there is
+  // room, instead of being pulled back to the task path past the obstacle they are beside.
+  std::vector<bool> escape_forced;
+  if (start_clearance < d_safe) {
+    escape_forced.assign(n, false);
+    for (int i = p; i < std::min(n, 3 * p); ++i) escape_forced[i] = true;
+  }
+  FrontEndResult fe = front_end_.run(q_ref, p, p, obstacles_, {}, escape_forced);
   result.stats.astar_expansions += fe.expansions;
   if (!fe.feasible) return stop(PlanStatus::kBlocked, fe.reason);
   std::vector<CollisionAnchor> anchors = fe.anchors;
@@ -257,7 +274,7 @@ PlanningResult LocalPlanner::planValidated(const PlanningRequest& request) {
 
     UniformBSpline spline(q, p, P.knot_interval);
     const std::optional<double> hit =
-        firstCollisionTime(spline, obstacles_, d_safe, P.check_min_step);
+        firstCollisionTime(spline, obstacles_, d_safe, P.check_min_step, start_clearance);
     if (!hit) {
       result.status = PlanStatus::kSuccess;
       result.stats.colliding_points = static_cast<int>(anchors.size());

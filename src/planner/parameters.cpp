@@ -32,9 +32,11 @@ void requireNonNegative(double v, const char* field) {
 
 }  // namespace
 
-double Parameters::safeDistance() const {
-  return std::hypot(0.5 * robot_length, 0.5 * robot_width) + safety_buffer;
+double Parameters::circumscribedRadius() const {
+  return std::hypot(0.5 * robot_length, 0.5 * robot_width);
 }
+
+double Parameters::safeDistance() const { return circumscribedRadius() + safety_buffer; }
 
 void Parameters::validate() const {
   requirePositive(robot_length, "robot_length");

@@ -188,6 +188,44 @@ TEST(LocalPlanner, RobotInsideTheSafetyDistanceStops) {
   EXPECT_DOUBLE_EQ(r.samples[0].v, 0.0);
 }
 
+TEST(LocalPlanner, RobotInsideTheCircumscribedRadiusOfABoxStops) {
+  // Box side at y = 0.5; robot centre at y = 1.1: 0.60 m < r = hypot(0.5, 0.375) = 0.625 m, a
+  // corner of the footprint may touch the box: no escape.
+  LocalPlanner planner{Parameters{}};
+  const auto scene = scenes::rowWithBox(5.0);
+  const PlanningResult r = planner.plan(scenes::makeRequest(scene, 5.0, 1.1, 0.0, 0.6, 0.0));
+  EXPECT_EQ(r.status, PlanStatus::kStartInCollision) << r.reason;
+  EXPECT_FALSE(r.trajectory.has_value());
+}
+
+TEST(LocalPlanner, RobotInsideTheSafetyDistanceButClearOfTheBoxEscapes) {
+  // Box side at y = 0.5; robot centre at (5.0, 1.2) heading +x at 0.6 m/s: 0.70 m from the box,
+  // inside d_safe = 0.725 m but outside r = 0.625 m (a tracking error beside the obstacle). The
+  // plan must exist, never come closer than the start (minus the escape tolerance: >= 0.67 m),
+  // and end out of d_safe. The trunks level with the box are 2.25 - 1.2 - 0.10 = 0.95 m away.
+  Parameters params;
+  LocalPlanner planner{params};
+  const auto scene = scenes::rowWithBox(5.0);
+  const double d_start = 0.70;
+  ASSERT_NEAR(clearance(Eigen::Vector2d(5.0, 1.2), scene.cloud), d_start, 1e-6);
+  const PlanningResult r = planner.plan(scenes::makeRequest(scene, 5.0, 1.2, 0.0, 0.6, 0.0));
+  ASSERT_TRUE(r.ok()) << r.reason;
+  EXPECT_NEAR(r.stats.start_clearance, d_start - LocalPlanner::kEscapeTolerance, 1e-6);
+  const UniformBSpline& traj = *r.trajectory;
+  bool out = false;
+  for (double t = 0.0; t <= traj.duration(); t += 0.02) {
+    const double c = clearance(traj.value(t), scene.cloud);
+    ASSERT_GE(c, d_start - LocalPlanner::kEscapeTolerance) << "t = " << t;
+    if (c >= params.safeDistance()) out = true;
+    if (out) {
+      ASSERT_GE(c, params.safeDistance()) << "back inside d_safe at t = " << t;
+    }
+  }
+  EXPECT_TRUE(out);
+  // It moves on past the box (x > 5.3), not back or to a stop.
+  EXPECT_GT(traj.value(traj.duration()).x(), 5.3 + params.safeDistance());
+}
+
 TEST(LocalPlanner, EndOfThePathIsReportedAsGoalReached) {
   LocalPlanner planner{Parameters{}};
   const auto scene = scenes::openRow();

@@ -17,9 +17,16 @@ namespace orchard_nav::planner {
 
 /// First time found at which the curve comes closer than safe_distance + min_step to an obstacle,
 /// or nullopt if the whole curve keeps >= safe_distance.
-/// @pre safe_distance >= 0, min_step > 0.
+///
+/// Escape mode (escape_distance < safe_distance, a start already inside d_safe): the bound is
+/// escape_distance from t = 0 until the first check point with d >= safe_distance + min_step, and
+/// safe_distance from there on, so the curve may stay as close as escape_distance while it gets
+/// out but must keep safe_distance once it is out. Each step is sized with the bound in force, so
+/// the guarantee holds for the continuous curve as above.
+/// @pre safe_distance >= 0, min_step > 0, 0 <= escape_distance <= safe_distance (default: equal,
+///      the plain check).
 std::optional<double> firstCollisionTime(const UniformBSpline& curve,
                                          const ObstacleIndex& obstacles, double safe_distance,
-                                         double min_step);
+                                         double min_step, double escape_distance = -1.0);
 
 }  // namespace orchard_nav::planner

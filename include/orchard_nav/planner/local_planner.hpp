@@ -1,5 +1,11 @@
 // Smooth-Planner (DESIGN section 4): one replanning cycle per plan() call.
 //
+//   0. Start check (extension): a robot closer than d_safe to an obstacle (d_start < d_safe,
+//      e.g. after a tracking error) would otherwise stop for good, every cycle refused. If it is
+//      still outside the footprint's circumscribed radius r (d_start > r + kEscapeTolerance: it
+//      cannot touch the obstacle), it escapes: the cycle plans as usual, but the dense post-check
+//      demands d >= d_start - kEscapeTolerance (never closer than now) until the curve first
+//      reaches d_safe and d_safe from there on. Closer than that gives kStartInCollision.
 //   1. Phi_0: uniform B-spline along the next `horizon` of the task path, first p control points
 //      fixed by the robot state (leaves tangent to the heading), last p on the path.
 //   2. Collision set: control points with d_obs < d_safe (k-d tree over the projected cloud).
@@ -24,6 +30,11 @@ namespace orchard_nav::planner {
 
 class LocalPlanner {
  public:
+  /// Tolerance of the escape from a start inside d_safe [m] (step 0): the escaping curve may come
+  /// this much closer than the start (the curve leaves along the heading, which may run parallel
+  /// to the obstacle); it must exceed Parameters::check_min_step by the post-check's construction.
+  static constexpr double kEscapeTolerance = 0.03;
+
   /// @throws std::invalid_argument if params.validate() fails.
   explicit LocalPlanner(const Parameters& params);
 

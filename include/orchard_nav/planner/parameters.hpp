@@ -109,6 +109,9 @@ struct Parameters {
 
   /// d_safe = sqrt((L/2)^2 + (W/2)^2) + delta (paper eq. 2) [m].
   double safeDistance() const;
+  /// r = sqrt((L/2)^2 + (W/2)^2), the footprint's circumscribed radius [m]: an obstacle farther
+  /// than this from the centre cannot touch the robot in any heading.
+  double circumscribedRadius() const;
 
   /// Throws std::invalid_argument naming the first field out of range and what was expected.
   void validate() const;

@@ -36,7 +36,9 @@ enum class PlanStatus {
   kGoalReached,          ///< the end of the task path is reached: stopping trajectory
   kBlocked,              ///< no collision-free guiding path: stopping trajectory
   kCollisionUnresolved,  ///< still colliding after the retries: stopping trajectory
-  kStartInCollision,     ///< the robot is already closer than d_safe: stopping trajectory
+  kStartInCollision,     ///< the robot is within the circumscribed radius r (+ tolerance) of an
+                         ///< obstacle, i.e. it may touch it: stopping trajectory (between r
+                         ///< and d_safe the planner escapes instead, LocalPlanner step 0)
   kInvalidInput,         ///< the request was refused; samples hold a stop at the given pose if
                          ///< the pose is finite, else nothing
 };
@@ -64,6 +66,9 @@ struct PlanStats {
   int astar_expansions = 0;        ///< A* nodes expanded
   int obstacle_points = 0;         ///< obstacle points inside the local window
   bool hot_started = false;        ///< initial guess was the previous solution
+  /// Clearance the plan had to keep until it is d_safe from every obstacle [m]: d_safe, or less
+  /// when the start was already inside d_safe (escape, LocalPlanner step 0).
+  double start_clearance = 0.0;
 };
 
 struct PlanningResult {
