@@ -64,7 +64,6 @@ void InflatedOccupancy::build(const std::vector<Eigen::Vector2d>& points, const 
   width_ = static_cast<int>(std::ceil((hi.x() - lo.x()) / resolution));
   height_ = static_cast<int>(std::ceil((hi.y() - lo.y()) / resolution));
   const std::size_t cells = static_cast<std::size_t>(width_) * height_;
-  clearance_.assign(cells, std::numeric_limits<double>::infinity());
   seen_.assign(cells, 0);
 
   // 1. Occupancy into the OctoMap, each planar cell inserted once (the dense `seen_` mask only
@@ -82,29 +81,63 @@ void InflatedOccupancy::build(const std::vector<Eigen::Vector2d>& points, const 
     tree.updateNode(key, true, /*lazy_eval=*/true);
   }
 
-  // 2. Clearance: every point lowers the clearance of the cell centres within inflation_radius
-  //    of it to their exact distance (a square of cells around the point's cell covers them).
-  //    Planar duplicates (the rings of a trunk seen at several heights) are stamped once.
+  // 2. Clearance, lazily: the distinct planar points (the rings of a trunk seen at several
+  //    heights collapse) are bucketed on an inflation_radius grid over the window grown by the
+  //    radius; clearance() searches the 3 x 3 buckets around a cell centre.
+  clearance_.assign(cells, std::numeric_limits<double>::quiet_NaN());
   std::vector<Eigen::Vector2d> unique_points(points);
   auto less = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
     return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
   };
   std::sort(unique_points.begin(), unique_points.end(), less);
   unique_points.erase(std::unique(unique_points.begin(), unique_points.end()), unique_points.end());
-  const int r_cells = static_cast<int>(std::ceil(inflation_radius / resolution)) + 1;
-  for (const Eigen::Vector2d& p : unique_points) {
-    const Eigen::Vector2i c = cellOf(p);
-    const int x0 = std::max(0, c.x() - r_cells), x1 = std::min(width_ - 1, c.x() + r_cells);
-    const int y0 = std::max(0, c.y() - r_cells), y1 = std::min(height_ - 1, c.y() + r_cells);
-    for (int y = y0; y <= y1; ++y) {
-      for (int x = x0; x <= x1; ++x) {
-        const double d = (centreOf({x, y}) - p).norm();
-        if (d >= inflation_radius) continue;
-        double& best = clearance_[static_cast<std::size_t>(y) * width_ + x];
-        best = std::min(best, d);
+  bucket_size_ = std::max(inflation_radius, resolution);
+  bucket_origin_ = lo - Eigen::Vector2d::Constant(bucket_size_);
+  bucket_width_ = static_cast<int>(std::ceil((hi.x() - lo.x()) / bucket_size_)) + 3;
+  bucket_height_ = static_cast<int>(std::ceil((hi.y() - lo.y()) / bucket_size_)) + 3;
+  const auto bucket_of = [this](const Eigen::Vector2d& p) {
+    const Eigen::Vector2d b = (p - bucket_origin_) / bucket_size_;
+    return Eigen::Vector2i(static_cast<int>(std::floor(b.x())), static_cast<int>(std::floor(b.y())));
+  };
+  const std::size_t buckets = static_cast<std::size_t>(bucket_width_) * bucket_height_;
+  std::vector<int> count(buckets + 1, 0);
+  std::vector<int> bucket_index(unique_points.size(), -1);
+  for (std::size_t i = 0; i < unique_points.size(); ++i) {
+    const Eigen::Vector2i b = bucket_of(unique_points[i]);
+    if (b.x() < 0 || b.y() < 0 || b.x() >= bucket_width_ || b.y() >= bucket_height_) continue;
+    bucket_index[i] = b.y() * bucket_width_ + b.x();
+    ++count[static_cast<std::size_t>(bucket_index[i]) + 1];
+  }
+  for (std::size_t b = 1; b <= buckets; ++b) count[b] += count[b - 1];
+  bucket_start_ = count;
+  bucket_points_.assign(static_cast<std::size_t>(count[buckets]), Eigen::Vector2d::Zero());
+  std::vector<int> fill(count.begin(), count.end() - 1);
+  for (std::size_t i = 0; i < unique_points.size(); ++i) {
+    if (bucket_index[i] < 0) continue;
+    bucket_points_[static_cast<std::size_t>(fill[static_cast<std::size_t>(bucket_index[i])]++)] =
+        unique_points[i];
+  }
+}
+
+double InflatedOccupancy::clearance(const Eigen::Vector2i& cell) const {
+  if (!inside(cell)) return 0.0;
+  double& cached = clearance_[static_cast<std::size_t>(cell.y()) * width_ + cell.x()];
+  if (!std::isnan(cached)) return cached;
+  const Eigen::Vector2d c = centreOf(cell);
+  const Eigen::Vector2d b = (c - bucket_origin_) / bucket_size_;
+  const int bx = static_cast<int>(std::floor(b.x())), by = static_cast<int>(std::floor(b.y()));
+  double best = std::numeric_limits<double>::infinity();
+  for (int y = std::max(0, by - 1); y <= std::min(bucket_height_ - 1, by + 1); ++y) {
+    for (int x = std::max(0, bx - 1); x <= std::min(bucket_width_ - 1, bx + 1); ++x) {
+      const std::size_t k = static_cast<std::size_t>(y) * bucket_width_ + x;
+      for (int i = bucket_start_[k]; i < bucket_start_[k + 1]; ++i) {
+        best = std::min(best, (bucket_points_[static_cast<std::size_t>(i)] - c).norm());
       }
     }
   }
+  // Exact below the radius (every point within it lies in the 3 x 3 buckets); beyond, +inf.
+  cached = best < inflation_radius_ ? best : std::numeric_limits<double>::infinity();
+  return cached;
 }
 
 }  // namespace orchard_nav::planner

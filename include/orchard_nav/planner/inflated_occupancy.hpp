@@ -31,7 +31,8 @@ class InflatedOccupancy {
 
   /// Rebuilds the OctoMap and the clearance layer over the window [lo, hi]. Points outside the
   /// window are ignored for the OctoMap; points up to inflation_radius outside it still reach
-  /// the clearance of the cells inside. Cost O(points * (inflation_radius / resolution)^2).
+  /// the clearance of the cells inside. Cost O(points) here; clearance() is computed per cell
+  /// on first use.
   /// @pre lo < hi component-wise, window at most 2000 m wide, resolution in [0.01, 10],
   ///      inflation_radius >= 0, all finite (throws std::invalid_argument otherwise).
   void build(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& lo,
@@ -50,9 +51,9 @@ class InflatedOccupancy {
   bool blocked(const Eigen::Vector2i& cell) const { return clearance(cell) < inflation_radius_; }
   /// Distance [m] from the cell centre to the nearest cloud point: exact when below
   /// inflationRadius(), +infinity when at or above it (not computed there); 0 outside the window.
-  double clearance(const Eigen::Vector2i& cell) const {
-    return inside(cell) ? clearance_[static_cast<std::size_t>(cell.y()) * width_ + cell.x()] : 0.0;
-  }
+  /// Computed on first use of each cell and cached: A* reads only the cells it expands, so a
+  /// cycle costs O(expanded cells), not O(points x cells of an inflation disc).
+  double clearance(const Eigen::Vector2i& cell) const;
   double inflationRadius() const { return inflation_radius_; }
   Eigen::Vector2i cellOf(const Eigen::Vector2d& p) const;
   Eigen::Vector2d centreOf(const Eigen::Vector2i& cell) const;
@@ -65,8 +66,18 @@ class InflatedOccupancy {
   int width_ = 0;
   int height_ = 0;
   double inflation_radius_ = 0.0;
-  std::vector<double> clearance_;
+  /// Cache of clearance() per cell; NaN = not computed yet.
+  mutable std::vector<double> clearance_;
   std::vector<std::uint8_t> seen_;
+  /// The cloud's distinct planar points bucketed on a grid of inflation_radius cells (CSR:
+  /// bucket b holds bucket_points_[bucket_start_[b] .. bucket_start_[b + 1])), so a clearance
+  /// below the radius is found among the 3 x 3 buckets around a cell centre.
+  Eigen::Vector2d bucket_origin_ = Eigen::Vector2d::Zero();
+  double bucket_size_ = 1.0;
+  int bucket_width_ = 0;
+  int bucket_height_ = 0;
+  std::vector<int> bucket_start_;
+  std::vector<Eigen::Vector2d> bucket_points_;
 };
 
 }  // namespace orchard_nav::planner
