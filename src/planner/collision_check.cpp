@@ -18,10 +18,13 @@ std::optional<double> firstCollisionTime(const UniformBSpline& curve,
   const double v_bound = curve.speedBound();
   const double total = curve.duration();
   double bound = escape_distance;
+  // Out once farther than both d_safe and the start: d_safe from there on.
+  const double out_level =
+      std::max(safe_distance, obstacles.nearestDistance(curve.value(0.0))) + min_step;
   double t = 0.0;
   while (true) {
     const double d = obstacles.nearestDistance(curve.value(t));
-    if (d >= safe_distance + min_step) bound = safe_distance;  // out: d_safe from here on
+    if (d >= out_level) bound = safe_distance;
     if (d < bound + min_step) return t;
     if (t >= total || v_bound <= 0.0) return std::nullopt;
     t = std::min(total, t + (d - bound) / v_bound);

@@ -36,6 +36,12 @@ Eigen::Vector2d distanceGradient(const ObstacleIndex& obstacles, const Eigen::Ve
 /// still leaves along the heading.
 constexpr double kStandstillSpeed = 0.05;
 
+/// Escaping from rest: share of the away-from-obstacle direction added to the leaving direction.
+constexpr double kEscapeAwayShare = 0.3;
+
+/// Escaping: retries allowed beyond Parameters::max_retries.
+constexpr int kEscapeExtraRetries = 4;
+
 }  // namespace
 
 const char* toString(PlanStatus status) {
@@ -176,11 +182,12 @@ PlanningResult LocalPlanner::planValidated(const PlanningRequest& request) {
   obstacles_.build(std::move(local_points));
   front_end_.beginCycle(&obstacles_.points(), lo, hi, origin);
 
-  // Step 0: a start inside d_safe but clear of the footprint escapes, never closer than now.
+  // Step 0: a start within d_safe (+ tolerance) but clear of the footprint escapes: the plan must
+  // keep min(d_safe, d_start - tolerance), never closer than now, until it is out of d_safe.
   const double d_start = obstacles_.nearestDistance(Eigen::Vector2d::Zero());
+  const double tolerance = std::max(kEscapeTolerance, 2.0 * P.check_min_step);
   double start_clearance = d_safe;
-  if (d_start < d_safe) {
-    const double tolerance = std::max(kEscapeTolerance, 2.0 * P.check_min_step);
+  if (d_start < d_safe + tolerance) {
     const double r = P.circumscribedRadius();
     if (d_start <= r + tolerance) {
       std::ostringstream os;
@@ -188,14 +195,43 @@ PlanningResult LocalPlanner::planValidated(const PlanningRequest& request) {
          << " m + " << tolerance << " m (d_safe = " << d_safe << " m)";
       return stop(PlanStatus::kStartInCollision, os.str());
     }
-    start_clearance = d_start - tolerance;
+    start_clearance = std::min(d_safe, d_start - tolerance);
   }
   result.stats.start_clearance = start_clearance;
 
   const Eigen::Vector2d heading(std::cos(request.pose.theta), std::sin(request.pose.theta));
   BoundaryState start;
   start.velocity = v0 * heading;
-  if (v0 < kStandstillSpeed) start.acceleration = 0.5 * P.max_acceleration * heading;
+  // The normal acceleration (hence the curvature) the previous plan has now, so that consecutive
+  // plans join with continuous curvature: with a = 0 every plan would leave straight along the
+  // heading and a tracker that follows only the first decimetres of each plan would never start
+  // turning (EGO-Planner likewise starts from the previous trajectory's state). The tangential
+  // part stays 0 (the speed comes from odometry). Clamped to a_max.
+  const bool previous_usable =
+      P.hot_start && previous_ && request.time >= previous_->start_time &&
+      request.time - previous_->start_time < previous_->spline.duration() &&
+      (previous_->spline.value(request.time - previous_->start_time) - origin).norm() <=
+          P.hot_start_max_deviation;
+  if (previous_usable) {
+    const Eigen::Vector2d normal(-heading.y(), heading.x());
+    Eigen::Vector2d a =
+        normal.dot(previous_->spline.derivative(request.time - previous_->start_time, 2)) * normal;
+    if (a.norm() > P.max_acceleration) a *= P.max_acceleration / a.norm();
+    start.acceleration = a;
+  }
+  if (v0 < kStandstillSpeed) {
+    // From rest the curve leaves along this acceleration. Escaping (step 0), a heading towards
+    // the obstacle is bent onto its tangent and a little away (the tracker turns in place first),
+    // since straight ahead would come closer than the start.
+    Eigen::Vector2d leave = heading;
+    if (start_clearance < d_safe) {
+      const Eigen::Vector2d away = distanceGradient(obstacles_, Eigen::Vector2d::Zero());
+      const double towards = std::min(0.0, leave.dot(away));
+      const Eigen::Vector2d bent = leave - towards * away + kEscapeAwayShare * away;
+      if (bent.norm() > 1e-9) leave = bent.normalized();
+    }
+    start.acceleration = 0.5 * P.max_acceleration * leave;
+  }
   auto is_free = [&](const Eigen::Vector2d& q) { return obstacles_.nearestDistance(q) >= d_safe; };
   std::optional<ReferenceTrajectory> reference = buildReference(window, start, P, is_free);
   if (!reference) return stop(PlanStatus::kBlocked, "no collision-free end point on the task path");
@@ -255,6 +291,9 @@ PlanningResult LocalPlanner::planValidated(const PlanningRequest& request) {
   const CurvatureCost curvature(P.curvature_max);
   const Eigen::VectorXd accel_weights = startAccelerationWeights(p, P.knot_interval);
   double budget = P.max_solve_time;
+  // Escaping (step 0) the curve must bend away within the first segments, which takes a few
+  // more anchor updates than an ordinary detour (still within the time budget).
+  const int retry_limit = P.max_retries + (start_clearance < d_safe ? kEscapeExtraRetries : 0);
   for (int attempt = 0;; ++attempt) {
     std::vector<bool> attracted(n);
     for (int i = 0; i < n; ++i) attracted[i] = !anchored[i];
@@ -286,7 +325,7 @@ PlanningResult LocalPlanner::planValidated(const PlanningRequest& request) {
       previous_ = PreviousSolution{*result.trajectory, request.time};
       return result;
     }
-    if (attempt >= P.max_retries || budget <= 0.0) {
+    if (attempt >= retry_limit || budget <= 0.0) {
       std::ostringstream os;
       const Eigen::Vector2d at = spline.value(*hit) + origin;
       os << "trajectory still within d_safe of an obstacle at t = " << *hit << " s (x = " << at.x()

@@ -226,6 +226,27 @@ TEST(LocalPlanner, RobotInsideTheSafetyDistanceButClearOfTheBoxEscapes) {
   EXPECT_GT(traj.value(traj.duration()).x(), 5.3 + params.safeDistance());
 }
 
+TEST(LocalPlanner, RobotAtRestHeadingPastABoxCornerJustOutsideTheSafetyDistanceEscapes) {
+  // Where ci_smoke's robot once stopped: at rest at (4.01, 0.767) heading 1.04 rad, 0.740 m from
+  // the box corner (4.7, 0.5) (hypot(0.69, 0.267)), within d_safe + 0.03 m. Straight ahead comes
+  // closer to the corner (heading . (corner - robot) > 0), so the plan must leave bent away and
+  // never come closer than the start minus the tolerance.
+  Parameters params;
+  LocalPlanner planner{params};
+  const auto scene = scenes::rowWithBox(5.0);
+  const double d_start = std::hypot(0.69, 0.267);
+  ASSERT_NEAR(clearance(Eigen::Vector2d(4.01, 0.767), scene.cloud), d_start, 1e-6);
+  const PlanningResult r = planner.plan(scenes::makeRequest(scene, 4.01, 0.767, 1.04, 0.0, 0.0));
+  ASSERT_TRUE(r.ok()) << r.reason;
+  const UniformBSpline& traj = *r.trajectory;
+  for (double t = 0.0; t <= traj.duration(); t += 0.02) {
+    ASSERT_GE(clearance(traj.value(t), scene.cloud),
+              std::min(params.safeDistance(), d_start - LocalPlanner::kEscapeTolerance))
+        << "t = " << t;
+  }
+  EXPECT_GT(traj.value(traj.duration()).x(), 5.3 + params.safeDistance());
+}
+
 TEST(LocalPlanner, EndOfThePathIsReportedAsGoalReached) {
   LocalPlanner planner{Parameters{}};
   const auto scene = scenes::openRow();

@@ -18,8 +18,9 @@ namespace orchard_nav::planner {
 /// First time found at which the curve comes closer than safe_distance + min_step to an obstacle,
 /// or nullopt if the whole curve keeps >= safe_distance.
 ///
-/// Escape mode (escape_distance < safe_distance, a start already inside d_safe): the bound is
-/// escape_distance from t = 0 until the first check point with d >= safe_distance + min_step, and
+/// Escape mode (escape_distance < safe_distance, a start inside or just outside d_safe): the bound
+/// is escape_distance from t = 0 until the first check point with
+/// d >= max(safe_distance, d(0)) + min_step (out of d_safe and farther than the start), and
 /// safe_distance from there on, so the curve may stay as close as escape_distance while it gets
 /// out but must keep safe_distance once it is out. Each step is sized with the bound in force, so
 /// the guarantee holds for the continuous curve as above.

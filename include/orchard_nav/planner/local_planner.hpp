@@ -1,11 +1,13 @@
 // Smooth-Planner (DESIGN section 4): one replanning cycle per plan() call.
 //
-//   0. Start check (extension): a robot closer than d_safe to an obstacle (d_start < d_safe,
-//      e.g. after a tracking error) would otherwise stop for good, every cycle refused. If it is
-//      still outside the footprint's circumscribed radius r (d_start > r + kEscapeTolerance: it
-//      cannot touch the obstacle), it escapes: the cycle plans as usual, but the dense post-check
-//      demands d >= d_start - kEscapeTolerance (never closer than now) until the curve first
-//      reaches d_safe and d_safe from there on. Closer than that gives kStartInCollision.
+//   0. Start check (extension): a robot closer than d_safe to an obstacle (e.g. after a tracking
+//      error), or just outside it but heading towards it from rest, would otherwise stop for good,
+//      every cycle refused. If d_start < d_safe + kEscapeTolerance and the robot is still outside
+//      the footprint's circumscribed radius r (d_start > r + kEscapeTolerance: it cannot touch
+//      the obstacle), it escapes: the cycle plans as usual (the first segments anchored on the
+//      guiding path), but the dense post-check demands d >= min(d_safe, d_start -
+//      kEscapeTolerance) (never closer than now) until the curve first reaches d_safe, and d_safe
+//      from there on. Closer than r + kEscapeTolerance gives kStartInCollision.
 //   1. Phi_0: uniform B-spline along the next `horizon` of the task path, first p control points
 //      fixed by the robot state (leaves tangent to the heading), last p on the path.
 //   2. Collision set: control points with d_obs < d_safe (k-d tree over the projected cloud).
