@@ -34,6 +34,9 @@ world:                         # the sim's world (sim/sim_yaml.hpp; test/sim/dat
     length: 32.0               # [m]
     start_x: -6.0              # [m]
     first_row_y: -2.25         # [m]
+  trees:                       # canopies start above the robot (< 1 m tall), as in rows kept
+    trunk_height: 1.3          # passable for machines; the default 0.7 m bottom hangs into the
+    trunk_height_jitter: 0.1   # alley below the 0.9 m LiDAR [m]
   boxes:
     - {name: obstacle, x: 8.0, y: 0.0, yaw: 0.0, length: 0.6, width: 1.0, height: 1.0}
 sim: {}                        # the sim's vehicle / lidar / localisation models (defaults)
@@ -44,6 +47,8 @@ evaluation:
   return_tolerance: 0.1        # check: max|e| after the manoeuvre <= this [m]
 nodes:                         # parameter overrides per node (over params/<node>.yaml)
   sim: {}
-  perception: {}
+  perception:
+    crop.max_z: 1.1            # obstacles up to robot height + margin [m in base_link]: below
+                               # the canopies (>= 1.2 m), above the 1.0 m box
   planner: {}
   track_controller: {}
