@@ -1,6 +1,6 @@
 // orchard_nav: the user's command line.
-//   orchard_nav demo [--pattern zigzag|curved|straight] [--spacing 1.0] [--controller MODE]
-//                    [--rtf 2] [--out DIR]
+//   orchard_nav demo [--pattern curved|straight|zigzag] [--spacing 1.0] [--controller MODE]
+//                    [--rtf 4] [--out DIR]
 // runs one waypoint-following trial of the controller paper over Fast DDS: orchard_nav_sim and
 // orchard_nav_track_controller as separate processes, the mission published by this process,
 // progress while it runs, and the waypoint-error table at the end.
@@ -120,7 +120,7 @@ int main(int argc, char** argv) {
   CLI::App app{"orchard_nav: local planning and track control for orchard rows"};
   app.require_subcommand(1);
   runner::WaypointTrialConfig config;
-  std::string pattern = "zigzag";
+  std::string pattern = "curved";  // reaches the goal in ~21 s of sim time at 1.0 m spacing
   std::string out = "out/demo";
   CLI::App* demo = app.add_subcommand("demo", "one waypoint-following trial over DDS");
   demo->add_option("--pattern", pattern, "straight, curved or zigzag")

@@ -21,7 +21,7 @@ struct WaypointTrialConfig {
   std::string log_dir;                 ///< children's logs; empty: discard into /dev/null
   std::string mcap_path;               ///< recording of every topic; empty: none
   int domain_id = 0;
-  controller::Pattern pattern = controller::Pattern::kZigZag;
+  controller::Pattern pattern = controller::Pattern::kCurved;
   double spacing = 1.0;                ///< waypoint spacing [m]
   double speed = 0.6;                  ///< nominal speed [m/s]
   std::string controller_mode = "clipped_p2p";
