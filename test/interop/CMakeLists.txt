@@ -58,6 +58,9 @@ orchard_nav_add_cyclone_types(orchard_nav_test_interop_types TYPES
   nav_msgs/msg/Odometry)
 
 add_executable(orchard_nav_test_foreign_controller foreign_controller.c)
+# cyclone_program.h: the helpers it shares with the Cyclone interop peer.
+target_include_directories(orchard_nav_test_foreign_controller PRIVATE
+  ${PROJECT_SOURCE_DIR}/test/ros/cyclone)
 set_target_properties(orchard_nav_test_foreign_controller PROPERTIES C_STANDARD 99
                                                                      C_STANDARD_REQUIRED ON)
 target_link_libraries(orchard_nav_test_foreign_controller

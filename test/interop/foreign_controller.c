@@ -26,6 +26,9 @@
 #include <string.h>
 
 #include "dds/dds.h"
+
+#define CYCLONE_PROGRAM_NAME "foreign_controller"
+#include "cyclone_program.h"
 #include "geometry_msgs/msg/PoseArray.h"
 #include "geometry_msgs/msg/Twist.h"
 #include "nav_msgs/msg/Odometry.h"
@@ -37,33 +40,6 @@ static const double kOmegaMax = 1.0;      /* [rad/s] */
 static const double kGoalTolerance = 0.1; /* [m] */
 static const dds_duration_t kOdomTimeout = DDS_MSECS(500);
 static const dds_duration_t kPeriod = DDS_MSECS(20);
-
-static volatile sig_atomic_t stop_requested = 0;
-static void on_signal(int sig) {
-  (void)sig;
-  stop_requested = 1;
-}
-
-static dds_entity_t check(dds_entity_t e, const char* what) {
-  if (e < 0) {
-    fprintf(stderr, "foreign_controller: %s: %s\n", what, dds_strretcode(e));
-    exit(1);
-  }
-  return e;
-}
-
-static dds_domainid_t parse_domain(void) {
-  const char* env = getenv("ROS_DOMAIN_ID");
-  if (env == NULL || *env == '\0') return 0;
-  char* end = NULL;
-  const long id = strtol(env, &end, 10);
-  if (*end != '\0' || id < 0 || id > 232) {
-    fprintf(stderr, "foreign_controller: ROS_DOMAIN_ID='%s': expected an integer in [0, 232]\n",
-            env);
-    exit(2);
-  }
-  return (dds_domainid_t)id;
-}
 
 static double clamp(double x, double lo, double hi) { return x < lo ? lo : (x > hi ? hi : x); }
 
@@ -136,11 +112,7 @@ static geometry_msgs_msg_dds__Twist_ command(state_t* s) {
 }
 
 int main(void) {
-  struct sigaction action;
-  memset(&action, 0, sizeof action);
-  action.sa_handler = on_signal;
-  sigaction(SIGTERM, &action, NULL);
-  sigaction(SIGINT, &action, NULL);
+  install_stop_signals();
 
   const dds_entity_t participant =
       check(dds_create_participant(parse_domain(), NULL, NULL), "participant");

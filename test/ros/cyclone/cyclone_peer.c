@@ -14,6 +14,9 @@
 #include <string.h>
 
 #include "dds/dds.h"
+
+#define CYCLONE_PROGRAM_NAME "cyclone_peer"
+#include "cyclone_program.h"
 #include "peer_print.h"
 
 /* Large point clouds arrive as bursts of 64 KB datagrams from Fast DDS: ask for a receive
@@ -23,12 +26,6 @@ static const char* kConfig =
     "<CycloneDDS><Domain id=\"any\"><Internal>"
     "<SocketReceiveBufferSize min=\"default\" max=\"4MB\"/>"
     "</Internal></Domain></CycloneDDS>";
-
-static volatile sig_atomic_t stop_requested = 0;
-static void on_signal(int sig) {
-  (void)sig;
-  stop_requested = 1;
-}
 
 typedef void (*print_fn)(const void* sample);
 static void print_twist_any(const void* s) { print_twist(s); }
@@ -51,26 +48,6 @@ static echo_t echoes[] = {
     {"path", &nav_msgs_msg_dds__Path__desc, print_path_any, 0, 0},
 };
 enum { kEchoCount = sizeof(echoes) / sizeof(echoes[0]), kBatch = 16 };
-
-static dds_entity_t check(dds_entity_t e, const char* what) {
-  if (e < 0) {
-    fprintf(stderr, "cyclone_peer: %s: %s\n", what, dds_strretcode(e));
-    exit(1);
-  }
-  return e;
-}
-
-static int parse_domain(void) {
-  const char* env = getenv("ROS_DOMAIN_ID");
-  if (env == NULL || *env == '\0') return 0;
-  char* end = NULL;
-  const long id = strtol(env, &end, 10);
-  if (*end != '\0' || id < 0 || id > 232) {
-    fprintf(stderr, "cyclone_peer: ROS_DOMAIN_ID='%s': expected an integer in [0, 232]\n", env);
-    exit(2);
-  }
-  return (int)id;
-}
 
 static void create_echo(dds_entity_t participant, const dds_qos_t* qos, echo_t* echo) {
   char in_name[64], out_name[64];
@@ -138,13 +115,9 @@ static void attach(dds_entity_t waitset, dds_entity_t reader) {
 }
 
 int main(void) {
-  struct sigaction action;
-  memset(&action, 0, sizeof action);
-  action.sa_handler = on_signal;
-  sigaction(SIGTERM, &action, NULL);
-  sigaction(SIGINT, &action, NULL);
+  install_stop_signals();
 
-  const dds_domainid_t domain_id = (dds_domainid_t)parse_domain();
+  const dds_domainid_t domain_id = parse_domain();
   const dds_entity_t domain = check(dds_create_domain(domain_id, kConfig), "domain");
   const dds_entity_t participant =
       check(dds_create_participant(domain_id, NULL, NULL), "participant");
