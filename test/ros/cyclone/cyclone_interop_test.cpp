@@ -262,12 +262,15 @@ TEST_F(CycloneInteropTest, CycloneDiscoverySeesRosTypeNamesTypeHashesAndEnclave)
   test::PeerLog log;
   const auto complete = [&] {
     log = test::PeerLog::read(log_path_);
-    if (log.participant_user_data.empty()) return false;
     for (const auto& e : expected) {
       if (!find(log, "pub", "rt/cyclone/in/" + e.name)) return false;
       if (!find(log, "sub", "rt/cyclone/out/" + e.name)) return false;
     }
-    return true;
+    const std::string ours = log.endpoints.front().participant;
+    for (const auto& [key, user_data] : log.participants) {
+      if (key == ours) return true;
+    }
+    return false;
   };
   // The file is polled: a no-op timer makes spinUntil re-check every 100 ms.
   timer_ = node_->createTimer(std::chrono::milliseconds(100), [] {});
@@ -286,8 +289,20 @@ TEST_F(CycloneInteropTest, CycloneDiscoverySeesRosTypeNamesTypeHashesAndEnclave)
       EXPECT_EQ(endpoint->user_data, "typehash=" + e.hash + ";") << kind << " " << topic << e.name;
     }
   }
-  ASSERT_EQ(log.participant_user_data.size(), 1u) << "one remote participant: ours";
-  EXPECT_EQ(log.participant_user_data[0], "enclave=/;");
+  // All our endpoints belong to one participant (one per process), announced once, with the
+  // USER_DATA rmw gives a participant.
+  const std::string ours = find(log, "pub", "rt/cyclone/in/twist")->participant;
+  for (const auto& e : log.endpoints) {
+    if (e.topic.rfind("rt/cyclone/", 0) == 0) {
+      EXPECT_EQ(e.participant, ours) << e.kind << " " << e.topic;
+    }
+  }
+  std::vector<std::string> our_user_data;
+  for (const auto& [key, user_data] : log.participants) {
+    if (key == ours) our_user_data.push_back(user_data);
+  }
+  ASSERT_EQ(our_user_data.size(), 1u) << "our participant announced once";
+  EXPECT_EQ(our_user_data[0], "enclave=/;");
 }
 
 }  // namespace

@@ -14,10 +14,12 @@ struct PeerLog {
   /// One map per RECV line, in order: "type" → the message name, then every key=value.
   std::vector<std::map<std::string, std::string>> received;
   struct Endpoint {
-    std::string kind, topic, type, user_data;
+    std::string kind, topic, type, participant, user_data;  ///< participant: its GUID in hex
   };
   std::vector<Endpoint> endpoints;
-  std::vector<std::string> participant_user_data;
+  /// Every remote participant seen: (GUID in hex, USER_DATA). Other test processes on the same
+  /// domain may show up here, so the test picks ours by the GUID its endpoints carry.
+  std::vector<std::pair<std::string, std::string>> participants;
 
   /// Reads `path`; a last line without '\n' (still being written) is ignored.
   static PeerLog read(const std::string& path) {
@@ -40,12 +42,12 @@ struct PeerLog {
         log.received.push_back(fields);
       } else if (tag == "ENDPOINT") {
         Endpoint e;
-        words >> e.kind >> e.topic >> e.type >> e.user_data;
+        words >> e.kind >> e.topic >> e.type >> e.participant >> e.user_data;
         log.endpoints.push_back(e);
       } else if (tag == "PARTICIPANT") {
-        std::string user_data;
-        words >> user_data;
-        log.participant_user_data.push_back(user_data);
+        std::string key, user_data;
+        words >> key >> user_data;
+        log.participants.emplace_back(key, user_data);
       }
     }
     return log;

@@ -82,14 +82,22 @@ void print_path(const nav_msgs_msg_dds__Path_* m) {
   end_line();
 }
 
+/* A GUID as 32 hex digits, so endpoints can be tied to the participant that owns them. */
+static void print_guid(const dds_guid_t* g) {
+  for (int i = 0; i < 16; ++i) printf("%02x", g->v[i]);
+  fputc(' ', stdout);
+}
+
 void print_endpoint(const char* kind, const dds_builtintopic_endpoint_t* e) {
   printf("ENDPOINT %s %s %s ", kind, e->topic_name, e->type_name);
+  print_guid(&e->participant_key);
   print_user_data(e->qos);
   end_line();
 }
 
 void print_participant(const dds_builtintopic_participant_t* p) {
   fputs("PARTICIPANT ", stdout);
+  print_guid(&p->key);
   print_user_data(p->qos);
   end_line();
 }
