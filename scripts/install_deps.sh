@@ -24,6 +24,10 @@ packages=(
   cyclonedds-dev cyclonedds-tools
   # reports: plots
   gnuplot-nox
+  # operator HMI bridge (Foxglove WebSocket protocol) and its headless-browser test
+  libwebsocketpp-dev libasio-dev chromium
+  # fuzz targets (libFuzzer with ASan/UBSan)
+  clang
   # the MCAP reader test runs the official @mcap/core reader (npm, added below)
   nodejs
   # process tools used by the scripts
