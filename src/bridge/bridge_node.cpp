@@ -1,0 +1,222 @@
+#include "orchard_nav/bridge/bridge_node.hpp"
+
+#include <fastdds/rtps/common/SerializedPayload.h>
+
+#include <chrono>
+#include <map>
+#include <stdexcept>
+
+#include "orchard_nav/bridge/catalog.hpp"
+#include "orchard_nav/msgs/type_registry.hpp"
+#include "orchard_nav/ros/raw_endpoint.hpp"
+#include "websocket_server.hpp"
+
+#ifndef ORCHARD_NAV_WEB_ROOT
+#define ORCHARD_NAV_WEB_ROOT ""
+#endif
+
+namespace orchard_nav::bridge {
+
+namespace {
+
+using Strings = std::vector<std::string>;
+
+ros::Qos rosQos(TopicQos qos) {
+  switch (qos) {
+    case TopicQos::kBestEffort:
+      return ros::Qos::sensorData();
+    case TopicQos::kReliable:
+      return ros::Qos::defaults();
+    case TopicQos::kLatched:
+      return ros::Qos::latched();
+  }
+  return ros::Qos::defaults();
+}
+
+std::vector<std::uint8_t> serialize(const std_srvs::srv::Trigger_Response& response) {
+  std_srvs::srv::Trigger_ResponsePubSubType type;
+  auto& r = const_cast<std_srvs::srv::Trigger_Response&>(response);
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(&r)());
+  if (!type.serialize(&r, &payload)) throw std::runtime_error("Trigger response: CDR failed");
+  return {payload.data, payload.data + payload.length};
+}
+
+std::uint64_t nowNs() {
+  return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                        std::chrono::system_clock::now().time_since_epoch())
+                                        .count());
+}
+
+}  // namespace
+
+struct BridgeNode::Impl : Backend {
+  Impl(ros::Context& context, ros::NodeOptions options) : node(context, std::move(options)) {}
+
+  void declareParameters();
+  void createEndpoints();
+
+  // Backend, on the network thread.
+  void channelInUse(std::uint32_t channel_id, bool in_use) override {
+    node.executor().post([this, channel_id, in_use] { setRelay(channel_id, in_use); });
+  }
+  bool publish(std::size_t index, const std::vector<std::uint8_t>& cdr) override {
+    return publishers.at(index)->publish(cdr.data(), cdr.size());
+  }
+  void callService(std::size_t index, const std::vector<std::uint8_t>&, ServiceDone done) override {
+    // A Trigger request has no content: the client's bytes are not needed to form it.
+    node.executor().post([this, index, done] {
+      const auto& client = clients.at(index);
+      const std::string& name = catalog->services().at(index).name;
+      if (!client->serviceReady()) {
+        done(std::nullopt, name + ": no server (is its node running?)");
+        return;
+      }
+      const bool sent = client->asyncCall(
+          std_srvs::srv::Trigger_Request(),
+          [done](const std_srvs::srv::Trigger_Response& r) { done(serialize(r), ""); });
+      if (!sent) done(std::nullopt, name + ": the request could not be written");
+    });
+  }
+  void log(bool warning, const std::string& line) override {
+    node.logger().log(warning ? ros::LogLevel::kWarn : ros::LogLevel::kInfo, line);
+  }
+
+  // On the executor thread.
+  void setRelay(std::uint32_t channel_id, bool in_use) {
+    if (!in_use) {
+      relays.erase(channel_id);
+      return;
+    }
+    const RelayedTopic* topic = catalog->topicByChannel(channel_id);
+    if (topic == nullptr || relays.count(channel_id) != 0) return;
+    WebSocketServer* s = server.get();
+    try {
+      relays[channel_id] = std::make_unique<ros::RawSubscription>(
+          node.context(), node.ns(), node.name(), ros::topicToDds(topic->channel.topic),
+          topic->channel.schema_name, rosQos(topic->qos),
+          [s, channel_id](const std::shared_ptr<const ros::SerializedMessage>& m) {
+            const std::uint64_t stamp = m->source_timestamp_ns > 0
+                                            ? static_cast<std::uint64_t>(m->source_timestamp_ns)
+                                            : nowNs();
+            s->deliver(channel_id, std::shared_ptr<const std::vector<std::uint8_t>>(m, &m->bytes),
+                       stamp);
+          });
+    } catch (const std::exception& e) {
+      node.logger().error("cannot subscribe " + topic->channel.topic + ": " + e.what());
+    }
+  }
+
+  ros::Node node;
+  BridgeParameters parameters;
+  ServerOptions server_options;
+  std::unique_ptr<Catalog> catalog;
+  std::vector<std::unique_ptr<ros::RawPublisher>> publishers;
+  std::vector<std::shared_ptr<ros::ServiceClient<ros::TriggerService>>> clients;
+  std::map<std::uint32_t, std::unique_ptr<ros::RawSubscription>> relays;
+  std::unique_ptr<WebSocketServer> server;  // last: stopped and destroyed first
+};
+
+void BridgeNode::Impl::declareParameters() {
+  auto& p = node.parameters();
+  server_options.port = static_cast<std::uint16_t>(p.declare<std::int64_t>(
+      "port", 8765, "TCP port of the WebSocket and HTTP server, 0 any free port", 0.0, 65535.0));
+  server_options.address = p.declare<std::string>(
+      "address", "0.0.0.0", "interface address to listen on (0.0.0.0 all IPv4, :: all IPv6)");
+  parameters.topics = p.declare<Strings>(
+      "topics",
+      {"/odom", "/sim/ground_truth", "/tf", "/obstacle_points", "/ouster/points", "/local_plan",
+       "/guide_path", "/plan", "/waypoints", "/waypoint_speeds", "/cmd_vel"},
+      "topics relayed to clients (subscribed while a client wants them)");
+  parameters.topic_types = p.declare<Strings>(
+      "topic_types",
+      {"nav_msgs/msg/Odometry", "nav_msgs/msg/Odometry", "tf2_msgs/msg/TFMessage",
+       "sensor_msgs/msg/PointCloud2", "sensor_msgs/msg/PointCloud2", "nav_msgs/msg/Path",
+       "nav_msgs/msg/Path", "nav_msgs/msg/Path", "geometry_msgs/msg/PoseArray",
+       "std_msgs/msg/Float32MultiArray", "geometry_msgs/msg/Twist"},
+      "ROS type of each entry of topics");
+  parameters.topic_qos =
+      p.declare<Strings>("topic_qos",
+                         {"best_effort", "best_effort", "best_effort", "best_effort", "best_effort",
+                          "reliable", "reliable", "latched", "latched", "latched", "best_effort"},
+                         "QoS of each entry of topics: best_effort, reliable or latched");
+  parameters.client_publish_topics =
+      p.declare<Strings>("client_publish_topics", {"/waypoints", "/waypoint_speeds"},
+                         "topics clients may publish (latched writers)");
+  parameters.client_publish_types = p.declare<Strings>(
+      "client_publish_types", {"geometry_msgs/msg/PoseArray", "std_msgs/msg/Float32MultiArray"},
+      "ROS type of each entry of client_publish_topics");
+  parameters.trigger_services = p.declare<Strings>(
+      "trigger_services",
+      {"/track_controller/start", "/track_controller/stop", "/track_controller/reset"},
+      "std_srvs/srv/Trigger services clients may call");
+  parameters.max_message_bytes = static_cast<std::size_t>(p.declare<std::int64_t>(
+      "max_message_bytes", 4 * 1024 * 1024,
+      "largest client message handled; larger: error status [bytes]", 1024.0, 256.0 * 1024 * 1024));
+  server_options.send_buffer_limit_bytes = static_cast<std::size_t>(
+      p.declare<std::int64_t>("send_buffer_limit_bytes", 16 * 1024 * 1024,
+                              "per-client send backlog above which message data is dropped [bytes]",
+                              1024.0, 1024.0 * 1024 * 1024));
+  server_options.service_timeout_ms = static_cast<std::uint32_t>(
+      1000.0 * p.declare<double>("service_timeout", 5.0,
+                                 "a service call without a reply after this fails [s]", 0.1,
+                                 600.0));
+  server_options.web_root =
+      p.declare<std::string>("web_root", "", "folder of the mission page; empty: the built-in one");
+  if (server_options.web_root.empty()) server_options.web_root = ORCHARD_NAV_WEB_ROOT;
+
+  // Names as the graph sees them (remaps applied), so -r /odom:=/robot/odom works.
+  for (auto* list :
+       {&parameters.topics, &parameters.client_publish_topics, &parameters.trigger_services}) {
+    for (std::string& name : *list) {
+      if (!name.empty() && name[0] == '/') name = node.resolve(name);
+    }
+  }
+  try {
+    catalog = std::make_unique<Catalog>(parameters, msgs::builtinTypes());
+  } catch (const std::invalid_argument& e) {
+    throw ros::ParameterError(node.fullyQualifiedName() + ": " + e.what());
+  }
+}
+
+void BridgeNode::Impl::createEndpoints() {
+  for (const PublishableTopic& t : catalog->publishable()) {
+    publishers.push_back(std::make_unique<ros::RawPublisher>(node.context(), node.ns(), node.name(),
+                                                             ros::topicToDds(t.topic), t.type,
+                                                             ros::Qos::latched()));
+  }
+  for (const ServiceInfo& s : catalog->services()) {
+    clients.push_back(node.createClient<ros::TriggerService>(s.name));
+  }
+  try {
+    server = std::make_unique<WebSocketServer>(*catalog, *this, server_options);
+  } catch (const std::invalid_argument& e) {
+    throw ros::ParameterError(node.fullyQualifiedName() + ": " + e.what());
+  }
+}
+
+BridgeNode::BridgeNode(ros::Context& context, ros::NodeOptions options)
+    : impl_(std::make_unique<Impl>(context, std::move(options))) {
+  impl_->declareParameters();
+  impl_->node.finishParameters();
+  impl_->createEndpoints();
+  const auto& c = *impl_->catalog;
+  impl_->node.logger().info("Foxglove WebSocket server on ws://" + impl_->server_options.address +
+                            ":" + std::to_string(port()) +
+                            " (mission page http://<host>:" + std::to_string(port()) +
+                            "/): " + std::to_string(c.topics().size()) + " topics, " +
+                            std::to_string(c.publishable().size()) + " client-publish topics, " +
+                            std::to_string(c.services().size()) + " services");
+}
+
+BridgeNode::~BridgeNode() {
+  onShutdown();
+  impl_->relays.clear();  // no DDS callback reaches the server after this
+}
+
+std::uint16_t BridgeNode::port() const { return impl_->server->port(); }
+
+void BridgeNode::onShutdown() {
+  if (impl_->server) impl_->server->stop();
+}
+
+}  // namespace orchard_nav::bridge
