@@ -10,7 +10,7 @@
 #include "orchard_nav/evaluation/path_errors.hpp"
 #include "orchard_nav/evaluation/report_tables.hpp"
 #include "orchard_nav/geometry/pose2d.hpp"
-#include "scene.hpp"
+#include "orchard_nav/runner/scene.hpp"
 
 namespace orchard_nav::runner {
 namespace {

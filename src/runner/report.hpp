@@ -7,18 +7,11 @@
 #include "orchard_nav/evaluation/clearance.hpp"
 #include "orchard_nav/evaluation/polyline.hpp"
 #include "orchard_nav/runner/scenario_runner.hpp"
+#include "orchard_nav/runner/scene.hpp"
 #include "orchard_nav/sim/world.hpp"
 
 namespace orchard_nav::runner {
 
-/// What every trial of a scenario is evaluated against.
-struct SceneGeometry {
-  evaluation::Obstacles obstacles;  ///< trunks, boxes, cylinders of the (seeded) world
-  evaluation::Footprint footprint;
-  std::optional<evaluation::Polyline> task_path;  ///< orchard_avoidance
-};
-
-SceneGeometry sceneGeometry(const Scenario& scenario, const sim::World& world);
 
 /// Computes the trial's metrics (record.evaluated = false when too few samples) and writes
 /// out_dir/record.folder/trajectory.csv (full rate) and trajectory_0.2s.csv.

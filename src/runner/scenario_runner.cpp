@@ -7,7 +7,7 @@
 
 #include "orchard_nav/controller/patterns.hpp"
 #include "report.hpp"
-#include "scene.hpp"
+#include "orchard_nav/runner/scene.hpp"
 
 namespace fs = std::filesystem;
 

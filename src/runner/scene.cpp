@@ -1,4 +1,4 @@
-#include "scene.hpp"
+#include "orchard_nav/runner/scene.hpp"
 
 #include <cmath>
 
