@@ -20,7 +20,7 @@ track_controller:
     resample_spacing: 0.0          # densify every mission to this waypoint spacing, 0 off [m], 0 or [0.01, 100]
     autostart: true                # drive a new trajectory at once; false: wait for ~/start
     odom_timeout: 0.5              # /odom older than this (at reception) -> zero Twist [s], (0, 60]
-    plan_timeout: 1.0              # a followed /local_plan older than this -> zero Twist [s], (0, 60]
+    plan_timeout: 0.2              # a followed /local_plan older than this -> zero Twist [s], (0, 60]; 2 periods of the 10 Hz planner, so a dead planner stops the robot within 0.3 s
     publish_stamped: false         # publish geometry_msgs/TwistStamped instead of Twist on /cmd_vel
     robot_base_frame: base_link    # header.frame_id of a TwistStamped command
     max_waypoints: 10000           # longer PoseArray / Path / speed arrays are rejected, [1, 100000]

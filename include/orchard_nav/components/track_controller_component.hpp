@@ -40,7 +40,7 @@ namespace orchard_nav::components {
 /// The node's own settings (the controller's are controller::Parameters).
 struct TrackControllerSettings {
   double odom_timeout = 0.5;  ///< [s] odometry older than this → zero Twist, range (0, 60]
-  double plan_timeout = 1.0;  ///< [s] followed /local_plan older than this → zero Twist, (0, 60]
+  double plan_timeout = 0.2;  ///< [s] followed /local_plan older than this → zero Twist, (0, 60]
   bool publish_stamped = false;  ///< publish TwistStamped instead of Twist on /cmd_vel
   std::string robot_base_frame = "base_link";  ///< TwistStamped header.frame_id
   std::size_t max_waypoints = 10000;  ///< larger PoseArray / Path / speed arrays are rejected
