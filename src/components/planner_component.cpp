@@ -146,10 +146,12 @@ void PlannerComponent::tryFormWaypointPath() {
   const std::size_t n_poses = pending_poses_->poses().size();
   const std::size_t n_speeds = pending_speeds_->data().size();
   if (n_poses != n_speeds) {
+    const auto count = ++rejected_["waypoint_speeds"];
     warnThrottled("pair waypoints", node_.resolve("waypoints") + " has " + std::to_string(n_poses) +
                                         " poses but " + node_.resolve("waypoint_speeds") + " has " +
                                         std::to_string(n_speeds) +
-                                        " speeds: waiting for a matching pair");
+                                        " speeds: waiting for a matching pair (" +
+                                        std::to_string(count) + " mismatches so far)");
     return;
   }
   const auto poses = std::move(pending_poses_);
