@@ -131,6 +131,14 @@ void PerceptionComponent::onCloud(const sensor_msgs::msg::PointCloud2& msg) {
       rejectCloud("wrong_frame", result.message);
       return;
   }
+  if (result.counts.input > 0 && result.counts.finite == 0) {
+    // A scan without one finite return (a blinded sensor, or NaN/Inf written by a faulty
+    // driver) says nothing about obstacles: published as an empty obstacle cloud it would tell
+    // the planner that the way is clear.
+    rejectCloud("no_finite_points",
+                "all " + std::to_string(result.counts.input) + " points are NaN or infinite");
+    return;
+  }
   endpoints_->obstacles->publish(conv::obstacleCloudMessage(result.points, result.stamp_ns));
   ++counts_.clouds_published;
   last_stages_ = result.counts;

@@ -44,7 +44,7 @@ struct PerceptionCounts {
   std::uint64_t clouds_published = 0;
   std::uint64_t clouds_without_pose = 0;  ///< dropped: no pose near the stamp
   /// Rejected clouds per reason: perception::toString(DecodeError) ("row_step_mismatch", ...),
-  /// "wrong_frame" or "bad_stamp".
+  /// "wrong_frame", "bad_stamp" or "no_finite_points" (not one finite point in a non-empty scan).
   std::map<std::string, std::uint64_t> clouds_rejected;
   std::uint64_t odometry_received = 0;
   std::uint64_t odometry_rejected = 0;
