@@ -77,8 +77,13 @@ struct BridgeNode::Impl : Backend {
       if (!sent) done(std::nullopt, name + ": the request could not be written");
     });
   }
-  void log(bool warning, const std::string& line) override {
-    node.logger().log(warning ? ros::LogLevel::kWarn : ros::LogLevel::kInfo, line);
+  void log(bool warning, const std::string& line, const std::string& throttle_key) override {
+    const auto level = warning ? ros::LogLevel::kWarn : ros::LogLevel::kInfo;
+    if (throttle_key.empty()) {
+      node.logger().log(level, line);
+    } else {
+      node.logger().logThrottled(level, throttle_key, std::chrono::milliseconds(1000), line);
+    }
   }
 
   // On the executor thread.

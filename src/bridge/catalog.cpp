@@ -47,6 +47,17 @@ void checkSameLength(const std::string& a, std::size_t na, const std::string& b,
 
 }  // namespace
 
+std::string foxgloveRos2msgSchema(const msgs::TypeRegistry& types, const std::string& type_name) {
+  std::string text = types.message(type_name).text;
+  for (const std::string& dependency : types.referencedTypes(type_name)) {
+    const msgs::MsgSpec& spec = types.message(dependency);
+    if (!text.empty() && text.back() != '\n') text += '\n';
+    text += std::string(80, '=') + "\nMSG: " + spec.package() + "/" + spec.shortName() + "\n" +
+            spec.text;
+  }
+  return text;
+}
+
 TopicQos topicQosFromString(const std::string& name) {
   if (name == "best_effort") return TopicQos::kBestEffort;
   if (name == "reliable") return TopicQos::kReliable;
@@ -95,7 +106,7 @@ Catalog::Catalog(const BridgeParameters& p, const msgs::TypeRegistry& types)
   p.validate(types);
   for (std::size_t i = 0; i < p.topics.size(); ++i) {
     ChannelInfo c{static_cast<std::uint32_t>(i + 1), p.topics[i], p.topic_types[i],
-                  types.ros2msgDefinition(p.topic_types[i])};
+                  foxgloveRos2msgSchema(types, p.topic_types[i])};
     topics_.push_back({c, topicQosFromString(p.topic_qos[i])});
   }
   for (std::size_t i = 0; i < p.client_publish_topics.size(); ++i) {
@@ -103,8 +114,8 @@ Catalog::Catalog(const BridgeParameters& p, const msgs::TypeRegistry& types)
   }
   for (std::size_t i = 0; i < p.trigger_services.size(); ++i) {
     services_.push_back({static_cast<std::uint32_t>(i + 1), p.trigger_services[i], kTrigger,
-                         types.ros2msgDefinition(std::string(kTrigger) + "_Request"),
-                         types.ros2msgDefinition(std::string(kTrigger) + "_Response")});
+                         foxgloveRos2msgSchema(types, std::string(kTrigger) + "_Request"),
+                         foxgloveRos2msgSchema(types, std::string(kTrigger) + "_Response")});
   }
 }
 

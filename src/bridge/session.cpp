@@ -30,6 +30,7 @@ void ClientSession::start(const std::string& server_name, const std::string& ses
 
 void ClientSession::refuse(const std::string& why) {
   ++refused_;
+  last_refusal_ = why;
   actions_.sendText(statusJson(StatusLevel::kError, why));
 }
 
@@ -166,8 +167,8 @@ void ClientSession::handle(const ServiceCallRequest& m) {
     return;
   }
   if (m.encoding != "cdr") {
-    actions_.sendText(serviceCallFailureJson(
-        m.service_id, m.call_id, "encoding '" + m.encoding + "' is not supported (expected cdr)"));
+    last_refusal_ = "encoding '" + m.encoding + "' is not supported (expected cdr)";
+    actions_.sendText(serviceCallFailureJson(m.service_id, m.call_id, last_refusal_));
     ++refused_;
     return;
   }

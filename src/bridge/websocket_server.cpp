@@ -238,8 +238,10 @@ struct WebSocketServer::Impl {
       session.onBinary(reinterpret_cast<const std::uint8_t*>(payload.data()), payload.size());
     }
     if (session.refusedMessages() != refused_before) {
-      backend.log(true, "client " + it->second->peer + ": refused a message (" +
-                            std::to_string(session.refusedMessages()) + " so far)");
+      backend.log(true,
+                  "client " + it->second->peer + ": refused a message: " + session.lastRefusal() +
+                      " (" + std::to_string(session.refusedMessages()) + " so far)",
+                  "refused " + it->second->peer);
     }
   }
 

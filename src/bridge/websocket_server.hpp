@@ -42,8 +42,9 @@ class Backend {
       std::function<void(std::optional<std::vector<std::uint8_t>>, const std::string& error)>;
   virtual void callService(std::size_t service_index, const std::vector<std::uint8_t>& request,
                            ServiceDone done) = 0;
-  /// A line for the node's log (connections, refused messages, dropped data).
-  virtual void log(bool warning, const std::string& line) = 0;
+  /// A line for the node's log (connections, refused messages, dropped data); with a
+  /// `throttle_key`, at most one line per key and second.
+  virtual void log(bool warning, const std::string& line, const std::string& throttle_key = "") = 0;
 };
 
 class WebSocketServer {

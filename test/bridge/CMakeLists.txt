@@ -10,3 +10,34 @@ foreach(topic protocol session catalog)
                                                      nlohmann_json::nlohmann_json GTest::gtest_main)
   gtest_discover_tests(test_bridge_${topic} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS bridge)
 endforeach()
+
+# ---- against real clients (node); needs the npm packages of js/package-lock.json ----
+find_program(ORCHARD_NAV_NODE_EXECUTABLE NAMES node nodejs)
+find_program(ORCHARD_NAV_NPM_EXECUTABLE NAMES npm)
+if(NOT ORCHARD_NAV_NODE_EXECUTABLE)
+  message(WARNING "node not found: the bridge client and browser tests are skipped "
+                  "(install the Debian packages nodejs npm chromium)")
+  return()
+endif()
+set(bridge_js_dir ${CMAKE_CURRENT_BINARY_DIR}/js)
+file(GLOB bridge_js_files RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/js CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/js/*.mjs ${CMAKE_CURRENT_SOURCE_DIR}/js/*.json)
+foreach(f IN LISTS bridge_js_files)
+  configure_file(js/${f} ${bridge_js_dir}/${f} COPYONLY)
+endforeach()
+add_test(NAME bridge_js_npm_ci
+         COMMAND ${CMAKE_COMMAND} -DJS_DIR=${bridge_js_dir} -DNPM=${ORCHARD_NAV_NPM_EXECUTABLE}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/ensure_node_modules.cmake)
+set_tests_properties(bridge_js_npm_ci PROPERTIES FIXTURES_SETUP bridge_js LABELS bridge TIMEOUT 300)
+
+add_executable(test_bridge_foxglove_client test_bridge_foxglove_client.cpp)
+target_link_libraries(test_bridge_foxglove_client PRIVATE orchard_nav_ros orchard_nav_warnings
+                                                          nlohmann_json::nlohmann_json GTest::gtest_main)
+target_include_directories(test_bridge_foxglove_client PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_compile_definitions(test_bridge_foxglove_client PRIVATE
+  BRIDGE_PATH="$<TARGET_FILE:orchard_nav_bridge>"
+  NODE_PATH="${ORCHARD_NAV_NODE_EXECUTABLE}"
+  BRIDGE_JS_DIR="${bridge_js_dir}")
+add_dependencies(test_bridge_foxglove_client orchard_nav_bridge)
+gtest_discover_tests(test_bridge_foxglove_client DISCOVERY_TIMEOUT 120
+                     PROPERTIES LABELS bridge FIXTURES_REQUIRED bridge_js TIMEOUT 90)

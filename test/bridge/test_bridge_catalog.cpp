@@ -33,10 +33,13 @@ TEST(BridgeCatalog, IdsFollowParameterOrderAndSchemasComeFromTheRegistry) {
   EXPECT_EQ(c.topics()[0].channel.id, 1u);
   EXPECT_EQ(c.topics()[1].channel.id, 2u);
   EXPECT_EQ(c.topics()[1].qos, TopicQos::kReliable);
-  // The ros2msg text of Odometry names its nested types after '=' separator lines.
+  // The ros2msg text of Odometry names its nested types after '=' separator lines, as
+  // written in the fields (std_msgs/Header, not std_msgs/msg/Header).
   const std::string& schema = c.topics()[0].channel.schema;
   EXPECT_NE(schema.find("geometry_msgs/PoseWithCovariance pose"), std::string::npos);
-  EXPECT_NE(schema.find("MSG: geometry_msgs/msg/Pose\n"), std::string::npos);
+  EXPECT_NE(schema.find(std::string(80, '=') + "\nMSG: std_msgs/Header\n"), std::string::npos);
+  EXPECT_NE(schema.find("\nMSG: geometry_msgs/Pose\n"), std::string::npos);
+  EXPECT_EQ(schema.find("/msg/"), std::string::npos);
   EXPECT_EQ(c.topicByChannel(2)->channel.topic, "/local_plan");
   EXPECT_EQ(c.topicByChannel(0), nullptr);
   EXPECT_EQ(c.topicByChannel(3), nullptr);

@@ -51,6 +51,8 @@ class ClientSession {
   std::optional<std::uint32_t> subscriptionFor(std::uint32_t channel_id) const;
   /// Client messages refused so far (each answered with an error status).
   std::uint64_t refusedMessages() const { return refused_; }
+  /// Why the last refused message was refused.
+  const std::string& lastRefusal() const { return last_refusal_; }
 
  private:
   void refuse(const std::string& why);
@@ -73,6 +75,7 @@ class ClientSession {
   std::map<std::uint32_t, std::uint32_t> by_channel_;     ///< channel id → subscription id
   std::map<std::uint32_t, ClientChannel> client_channels_;
   std::uint64_t refused_ = 0;
+  std::string last_refusal_;
 };
 
 }  // namespace orchard_nav::bridge
