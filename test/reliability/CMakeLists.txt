@@ -1,0 +1,42 @@
+# Reliability tests (issue 8): faults over DDS with the simulator, bad input from a foreign
+# (Cyclone DDS) publisher, and the replay of the fuzz corpora. Every test carries LABELS
+# reliability; the DDS ones claim their ROS domain with domain_lease.hpp.
+set(reliability_nodes orchard_nav_sim_node orchard_nav_perception_node orchard_nav_planner_node
+                      orchard_nav_track_controller)
+set(reliability_have_nodes TRUE)
+foreach(node IN LISTS reliability_nodes)
+  if(NOT TARGET ${node})
+    set(reliability_have_nodes FALSE)
+  endif()
+endforeach()
+
+# Paths of the node executables and the shipped parameter files, for the process tests.
+function(reliability_node_paths target)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/test/ros
+                                               ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${target} PRIVATE
+    SIM_PATH="$<TARGET_FILE:orchard_nav_sim_node>"
+    PERCEPTION_PATH="$<TARGET_FILE:orchard_nav_perception_node>"
+    PLANNER_PATH="$<TARGET_FILE:orchard_nav_planner_node>"
+    TRACK_CONTROLLER_PATH="$<TARGET_FILE:orchard_nav_track_controller>"
+    ODOM_RELAY_PATH="$<TARGET_FILE:orchard_nav_test_odom_relay>"
+    PARAMS_DIR="${PROJECT_SOURCE_DIR}/params")
+  add_dependencies(${target} ${reliability_nodes} orchard_nav_test_odom_relay)
+endfunction()
+
+if(reliability_have_nodes)
+  add_executable(orchard_nav_test_odom_relay odom_relay.cpp)
+  target_link_libraries(orchard_nav_test_odom_relay PRIVATE orchard_nav_ros orchard_nav_warnings)
+
+  add_executable(test_reliability_faults fault_test.cpp)
+  reliability_node_paths(test_reliability_faults)
+  target_link_libraries(test_reliability_faults
+    PRIVATE orchard_nav_ros orchard_nav_warnings GTest::gtest_main)
+  gtest_discover_tests(test_reliability_faults DISCOVERY_TIMEOUT 120
+                       PROPERTIES TIMEOUT 90 LABELS "reliability;dds")
+endif()
+
+file(GLOB reliability_parts CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
+foreach(part IN LISTS reliability_parts)
+  include(${part})
+endforeach()
