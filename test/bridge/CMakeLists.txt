@@ -41,3 +41,28 @@ target_compile_definitions(test_bridge_foxglove_client PRIVATE
 add_dependencies(test_bridge_foxglove_client orchard_nav_bridge)
 gtest_discover_tests(test_bridge_foxglove_client DISCOVERY_TIMEOUT 120
                      PROPERTIES LABELS bridge FIXTURES_REQUIRED bridge_js TIMEOUT 90)
+
+# The mission page in Debian's chromium, with the sim and the track controller.
+find_program(ORCHARD_NAV_CHROMIUM_EXECUTABLE NAMES chromium chromium-browser)
+if(NOT ORCHARD_NAV_CHROMIUM_EXECUTABLE)
+  message(WARNING "chromium not found: the mission page browser test is skipped")
+  return()
+endif()
+if(NOT TARGET orchard_nav_sim_node OR NOT TARGET orchard_nav_track_controller)
+  return()
+endif()
+add_executable(test_bridge_mission_page test_bridge_mission_page.cpp)
+target_link_libraries(test_bridge_mission_page PRIVATE orchard_nav_ros orchard_nav_warnings
+                                                       nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(test_bridge_mission_page PRIVATE
+  BRIDGE_PATH="$<TARGET_FILE:orchard_nav_bridge>"
+  SIM_PATH="$<TARGET_FILE:orchard_nav_sim_node>"
+  TRACK_CONTROLLER_PATH="$<TARGET_FILE:orchard_nav_track_controller>"
+  PARAMS_DIR="${PROJECT_SOURCE_DIR}/params"
+  NODE_PATH="${ORCHARD_NAV_NODE_EXECUTABLE}"
+  CHROMIUM_PATH="${ORCHARD_NAV_CHROMIUM_EXECUTABLE}"
+  BRIDGE_JS_DIR="${bridge_js_dir}")
+add_dependencies(test_bridge_mission_page orchard_nav_bridge orchard_nav_sim_node
+                 orchard_nav_track_controller)
+gtest_discover_tests(test_bridge_mission_page DISCOVERY_TIMEOUT 120
+                     PROPERTIES LABELS bridge FIXTURES_REQUIRED bridge_js TIMEOUT 120)

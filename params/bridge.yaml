@@ -1,0 +1,27 @@
+# Parameters of the bridge node (orchard_nav_bridge), with their defaults: a Foxglove WebSocket
+# server (subprotocols foxglove.websocket.v1 and foxglove.sdk.v1) that relays ROS topics as
+# CDR, lets clients publish the mission and call the track controller's services, and serves
+# the mission page (web/mission/) over HTTP on the same port. Usage: docs/bridge.md.
+# Topic and service names are ROS names; --ros-args remaps (-r /odom:=/robot/odom) apply to them.
+bridge:
+  ros__parameters:
+    port: 8765                 # TCP port of the WebSocket and HTTP server; 0 = any free port (logged) [-], [0, 65535]
+    address: 0.0.0.0           # interface address to listen on: 0.0.0.0 all IPv4, 127.0.0.1 this host only, :: all IPv6
+    # Relayed topics: a DDS reader per topic exists only while at least one client subscribes.
+    # topic_types[i] (pkg/msg/Name) and topic_qos[i] belong to topics[i]; the three lists have
+    # the same length. QoS: best_effort (keep last 5; reads reliable and best-effort writers),
+    # reliable (keep last 10; reliable writers only), latched (reliable, transient local, depth 1:
+    # gets the last sample published before the client subscribed).
+    topics:      [/odom,                 /sim/ground_truth,     /tf,                    /obstacle_points,            /ouster/points,              /local_plan,       /guide_path,       /plan,             /waypoints,                  /waypoint_speeds,               /cmd_vel]
+    topic_types: [nav_msgs/msg/Odometry, nav_msgs/msg/Odometry, tf2_msgs/msg/TFMessage, sensor_msgs/msg/PointCloud2, sensor_msgs/msg/PointCloud2, nav_msgs/msg/Path, nav_msgs/msg/Path, nav_msgs/msg/Path, geometry_msgs/msg/PoseArray, std_msgs/msg/Float32MultiArray, geometry_msgs/msg/Twist]
+    topic_qos:   [best_effort,           best_effort,           best_effort,            best_effort,                 best_effort,                 reliable,          reliable,          latched,           latched,                     latched,                        best_effort]
+    # Topics clients may publish through clientPublish (anything else is refused with a status);
+    # their writers are latched (reliable, transient local, depth 1), as DESIGN.md gives the mission.
+    client_publish_topics: [/waypoints,                  /waypoint_speeds]
+    client_publish_types:  [geometry_msgs/msg/PoseArray, std_msgs/msg/Float32MultiArray]
+    # std_srvs/srv/Trigger services clients may call.
+    trigger_services: [/track_controller/start, /track_controller/stop, /track_controller/reset]
+    max_message_bytes: 4194304       # largest client message handled; a larger one gets an error status, one over twice this closes the connection (1009) [bytes], [1024, 268435456]
+    send_buffer_limit_bytes: 16777216  # per-client send backlog above which message data to that client is dropped (with a warning status) [bytes], [1024, 1073741824]
+    service_timeout: 5.0             # a service call without a reply after this gets a serviceCallFailure [s], [0.1, 600]
+    web_root: ""                     # folder the mission page is served from; "" = web/mission of the source tree

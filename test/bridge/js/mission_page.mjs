@@ -1,0 +1,76 @@
+// Browser side of the mission page test: Debian's chromium, headless, driven by
+// playwright-core. Opens the page the bridge serves, clicks three waypoints on the map, sets the
+// second one's speed to 0, publishes and presses Start, and reports what the page showed. The
+// C++ test that started it checks the mission on DDS and the simulated robot's motion.
+// Usage: node mission_page.mjs http://127.0.0.1:PORT/ RESULT.json CHROMIUM [SCREENSHOT.png]
+import fs from "node:fs";
+import { chromium } from "playwright-core";
+
+const [pageUrl, resultPath, chromiumPath, screenshotPath] = process.argv.slice(2);
+// World points [m, odom frame] the operator clicks; the C++ test expects the same ones.
+const CLICKS = [{ x: 1.5, y: 0.0 }, { x: 3.0, y: 0.5 }, { x: 4.5, y: 0.5 }];
+const result = { consoleErrors: [] };
+
+async function main() {
+  const browser = await chromium.launch({
+    executablePath: chromiumPath,
+    headless: true,
+    args: ["--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage"],
+  });
+  try {
+    const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+    page.on("console", (m) => { if (m.type() === "error") result.consoleErrors.push(m.text()); });
+    page.on("pageerror", (e) => result.consoleErrors.push(String(e)));
+    await page.goto(pageUrl);
+
+    // Connected, odometry arriving and the controller's services offered.
+    await page.waitForFunction(() => window.mission?.state.robot !== null &&
+      window.mission.bridge.services.has("/track_controller/start"), null, { timeout: 20000 });
+    result.connection = await page.textContent("#connection");
+
+    // Keep the view still while clicking (the robot is at rest anyway).
+    await page.uncheck("#follow");
+    const box = await page.locator("#map").boundingBox();
+    for (const c of CLICKS) {
+      const p = await page.evaluate(([x, y]) => window.mission.worldToCanvas(x, y), [c.x, c.y]);
+      await page.mouse.click(box.x + p.x, box.y + p.y);
+    }
+    await page.waitForFunction((n) => window.mission.state.waypoints.length === n, CLICKS.length);
+
+    const speed = page.locator("#waypoints tbody tr:nth-child(2) input.speed");
+    await speed.fill("0");
+    await speed.press("Tab"); // commits the value (change event)
+    await page.waitForFunction(() => window.mission.state.waypoints[1].speed === 0);
+    result.rowClasses = await page.$$eval("#waypoints tbody tr", (rows) => rows.map((r) => r.className));
+
+    await page.click("#publish");
+    // The bridge relays the latched /waypoint_speeds back: the page saw its mission published.
+    await page.waitForFunction(() => window.mission.state.published?.speeds?.length === 3, null, { timeout: 10000 });
+    result.dirtyHidden = await page.locator("#dirty").isHidden();
+
+    await page.click("#start");
+    await page.waitForFunction(() => window.mission.state.lastReply?.service === "start", null, { timeout: 10000 });
+    result.lastReply = await page.evaluate(() => window.mission.state.lastReply);
+    result.lastReplyText = await page.textContent("#last-reply");
+
+    // The page shows the robot moving.
+    await page.waitForFunction(() => Math.abs(window.mission.state.robot.v) > 0.05, null, { timeout: 15000 });
+    result.motionText = await page.textContent("#motion");
+    result.waypoints = await page.evaluate(() => window.mission.state.waypoints);
+    if (screenshotPath) await page.screenshot({ path: screenshotPath });
+  } finally {
+    await browser.close();
+  }
+}
+
+main()
+  .then(() => {
+    fs.writeFileSync(resultPath, JSON.stringify(result, null, 1));
+    process.exit(0);
+  })
+  .catch((e) => {
+    result.error = String(e?.stack ?? e);
+    fs.writeFileSync(resultPath, JSON.stringify(result, null, 1));
+    console.error(result.error);
+    process.exit(1);
+  });
