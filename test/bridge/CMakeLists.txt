@@ -42,6 +42,16 @@ add_dependencies(test_bridge_foxglove_client orchard_nav_bridge)
 gtest_discover_tests(test_bridge_foxglove_client DISCOVERY_TIMEOUT 120
                      PROPERTIES LABELS bridge FIXTURES_REQUIRED bridge_js TIMEOUT 90)
 
+add_executable(test_bridge_page_codec test_bridge_page_codec.cpp)
+target_link_libraries(test_bridge_page_codec PRIVATE orchard_nav_bridge_core orchard_nav_warnings
+                                                     nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(test_bridge_page_codec PRIVATE
+  NODE_PATH="${ORCHARD_NAV_NODE_EXECUTABLE}"
+  BRIDGE_JS_DIR="${bridge_js_dir}"
+  WEB_DIR="${PROJECT_SOURCE_DIR}/web/mission")
+gtest_discover_tests(test_bridge_page_codec DISCOVERY_TIMEOUT 120
+                     PROPERTIES LABELS bridge FIXTURES_REQUIRED bridge_js TIMEOUT 60)
+
 # The mission page in Debian's chromium, with the sim and the track controller.
 find_program(ORCHARD_NAV_CHROMIUM_EXECUTABLE NAMES chromium chromium-browser)
 if(NOT ORCHARD_NAV_CHROMIUM_EXECUTABLE)

@@ -65,6 +65,8 @@ class Robot {
     return context_.executor().spinUntil(done, timeout);
   }
 
+  int odomSubscribers() const { return odom_pub_->matchedSubscriptions(); }
+
   std::shared_ptr<const geometry_msgs::msg::PoseArray> waypoints;
   std::shared_ptr<const std_msgs::msg::Float32MultiArray> speeds;
   int start_calls = 0;
@@ -111,6 +113,8 @@ TEST(BridgeFoxgloveClient, SubscribesPublishesCallsAndSurvivesBadInput) {
     if (c["topic"] == "/odom") odom_advertised = c["schemaName"] == "nav_msgs/msg/Odometry";
   }
   EXPECT_TRUE(odom_advertised);
+  EXPECT_EQ(r["channels"].size(), 11u) << "every topic of params/bridge.yaml's defaults";
+  EXPECT_TRUE(r["unparsableSchemas"].empty()) << r["unparsableSchemas"].dump(1);
 
   // The Odometry this process published, decoded by the Foxglove CDR reader from the
   // advertised schema: XCDR1 little-endian header 00 01 00 00 and the values set above.
@@ -151,6 +155,11 @@ TEST(BridgeFoxgloveClient, SubscribesPublishesCallsAndSurvivesBadInput) {
   EXPECT_EQ(r["servedAfterBadInput"], true);
   EXPECT_EQ(r["hardLimitCloseCode"], 1009);
   EXPECT_EQ(r["plainClient"], "http 400");
+
+  // Lazy relays: the client received /odom, so the bridge had a reader; with no client left
+  // it deletes it and our writer loses its only subscriber.
+  EXPECT_TRUE(robot.spinUntil([&] { return robot.odomSubscribers() == 0; }, seconds(10)))
+      << "the bridge kept its /odom reader after the last client left";
 
   // The bridge is still running and exits cleanly on SIGTERM.
   EXPECT_EQ(bridge.wait(milliseconds(0)), -1);

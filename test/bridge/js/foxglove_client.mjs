@@ -56,6 +56,16 @@ async function main() {
     id, topic, encoding, schemaName, schemaEncoding,
   }));
   result.services = services.map(({ id, name, type }) => ({ id, name, type }));
+  // Every advertised schema must parse as the Foxglove app parses it, or it cannot show the topic.
+  result.unparsableSchemas = [];
+  for (const c of channels) {
+    try { new MessageReader(definitions(c.schema)); } catch (e) { result.unparsableSchemas.push(`${c.topic}: ${e.message}`); }
+  }
+  for (const s of services) {
+    for (const part of ["request", "response"]) {
+      try { new MessageReader(definitions(s[part].schema)); } catch (e) { result.unparsableSchemas.push(`${s.name} ${part}: ${e.message}`); }
+    }
+  }
   const channel = (topic) => channels.find((c) => c.topic === topic);
   const subscribe = (topic) => {
     const c = channel(topic);
