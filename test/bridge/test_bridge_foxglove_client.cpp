@@ -143,6 +143,10 @@ TEST(BridgeFoxgloveClient, SubscribesPublishesCallsAndSurvivesBadInput) {
   EXPECT_EQ(r["startReply"]["success"], true);
   EXPECT_EQ(r["startReply"]["message"], "started by the fake robot");
 
+  // A service nobody serves fails at once with the reason.
+  EXPECT_EQ(r["stopFailure"]["serviceId"], 2);
+  EXPECT_NE(r["stopFailure"]["message"].get<std::string>().find("no server"), std::string::npos);
+
   // Eight bad messages, eight error statuses, and the connection kept working.
   ASSERT_EQ(r["badInputStatuses"].size(), 8u) << r["badInputStatuses"].dump(1);
   for (const json& s : r["badInputStatuses"]) EXPECT_EQ(s["level"], 2) << s.dump();
@@ -155,6 +159,14 @@ TEST(BridgeFoxgloveClient, SubscribesPublishesCallsAndSurvivesBadInput) {
   EXPECT_EQ(r["servedAfterBadInput"], true);
   EXPECT_EQ(r["hardLimitCloseCode"], 1009);
   EXPECT_EQ(r["plainClient"], "http 400");
+
+  EXPECT_EQ(r["sdkProtocol"], "foxglove.sdk.v1");
+  EXPECT_EQ(r["sdkServerInfo"], "serverInfo");
+  EXPECT_EQ(r["httpIndex"]["status"], 200);
+  EXPECT_EQ(r["httpIndex"]["type"], "text/html; charset=utf-8");
+  EXPECT_EQ(r["httpIndex"]["hasTitle"], true);
+  EXPECT_EQ(r["httpMissing"], 404);
+  EXPECT_EQ(r["httpTraversal"], 404);
 
   // Lazy relays: the client received /odom, so the bridge had a reader; with no client left
   // it deletes it and our writer loses its only subscriber.

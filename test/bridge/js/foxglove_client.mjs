@@ -120,6 +120,12 @@ async function main() {
     };
   }
 
+  // 3b. A service without a server fails with the reason instead of hanging.
+  const stop = services.find((s) => s.name === "/track_controller/stop");
+  client.sendServiceCallRequest({ serviceId: stop.id, callId: 42, encoding: "cdr", data: new Uint8Array([0, 1, 0, 0, 0]) });
+  await waitFor(() => result.failures.some((f) => f.callId === 42), 10000, "the stop failure");
+  result.stopFailure = result.failures.find((f) => f.callId === 42);
+
   // 4. Bad input on the same connection: each must get an error status, none may close it.
   const before = result.statuses.length;
   ws.send("{this is not json");
@@ -153,6 +159,21 @@ async function main() {
     plain.on("unexpected-response", (_, res) => resolve(`http ${res.statusCode}`));
     plain.on("error", (e) => resolve(`error ${e.message}`));
   });
+  // 8. The newer subprotocol name is accepted too.
+  const sdk = new WebSocket(url, ["foxglove.sdk.v1"]);
+  result.sdkServerInfo = await Promise.race([
+    new Promise((resolve) => sdk.on("message", (data) => resolve(JSON.parse(data.toString()).op))),
+    deadline(10000, "serverInfo on foxglove.sdk.v1"),
+  ]);
+  result.sdkProtocol = sdk.protocol;
+  sdk.close();
+
+  // 9. The mission page over HTTP on the same port; nothing outside the web root.
+  const http = url.replace("ws://", "http://");
+  const index = await fetch(`${http}/`);
+  result.httpIndex = { status: index.status, type: index.headers.get("content-type"), hasTitle: (await index.text()).includes("orchard_nav mission") };
+  result.httpMissing = (await fetch(`${http}/no_such_file.js`)).status;
+  result.httpTraversal = (await fetch(`${http}/%2e%2e/%2e%2e/etc/passwd`)).status;
   client.close();
 }
 
