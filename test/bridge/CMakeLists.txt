@@ -8,7 +8,7 @@ foreach(topic protocol session catalog)
   add_executable(test_bridge_${topic} test_bridge_${topic}.cpp)
   target_link_libraries(test_bridge_${topic} PRIVATE orchard_nav_bridge_core orchard_nav_warnings
                                                      nlohmann_json::nlohmann_json GTest::gtest_main)
-  gtest_discover_tests(test_bridge_${topic} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS bridge)
+  gtest_discover_tests(test_bridge_${topic} DISCOVERY_TIMEOUT 120 TEST_PREFIX bridge. PROPERTIES LABELS bridge)
 endforeach()
 
 # ---- against real clients (node); needs the npm packages of js/package-lock.json ----
@@ -39,7 +39,7 @@ target_compile_definitions(test_bridge_foxglove_client PRIVATE
   NODE_PATH="${ORCHARD_NAV_NODE_EXECUTABLE}"
   BRIDGE_JS_DIR="${bridge_js_dir}")
 add_dependencies(test_bridge_foxglove_client orchard_nav_bridge)
-gtest_discover_tests(test_bridge_foxglove_client DISCOVERY_TIMEOUT 120
+gtest_discover_tests(test_bridge_foxglove_client DISCOVERY_TIMEOUT 120 TEST_PREFIX bridge.
                      PROPERTIES LABELS bridge FIXTURES_REQUIRED bridge_js TIMEOUT 90)
 
 add_executable(test_bridge_page_codec test_bridge_page_codec.cpp)
@@ -49,7 +49,7 @@ target_compile_definitions(test_bridge_page_codec PRIVATE
   NODE_PATH="${ORCHARD_NAV_NODE_EXECUTABLE}"
   BRIDGE_JS_DIR="${bridge_js_dir}"
   WEB_DIR="${PROJECT_SOURCE_DIR}/web/mission")
-gtest_discover_tests(test_bridge_page_codec DISCOVERY_TIMEOUT 120
+gtest_discover_tests(test_bridge_page_codec DISCOVERY_TIMEOUT 120 TEST_PREFIX bridge.
                      PROPERTIES LABELS bridge FIXTURES_REQUIRED bridge_js TIMEOUT 60)
 
 # The mission page in Debian's chromium, with the sim and the track controller.
@@ -74,5 +74,5 @@ target_compile_definitions(test_bridge_mission_page PRIVATE
   BRIDGE_JS_DIR="${bridge_js_dir}")
 add_dependencies(test_bridge_mission_page orchard_nav_bridge orchard_nav_sim_node
                  orchard_nav_track_controller)
-gtest_discover_tests(test_bridge_mission_page DISCOVERY_TIMEOUT 120
+gtest_discover_tests(test_bridge_mission_page DISCOVERY_TIMEOUT 120 TEST_PREFIX bridge.
                      PROPERTIES LABELS bridge FIXTURES_REQUIRED bridge_js TIMEOUT 120)
