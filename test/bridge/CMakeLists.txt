@@ -11,6 +11,13 @@ foreach(topic protocol session catalog)
   gtest_discover_tests(test_bridge_${topic} DISCOVERY_TIMEOUT 120 TEST_PREFIX bridge. PROPERTIES LABELS bridge)
 endforeach()
 
+# The type-erased CDR endpoints of the ROS-style layer the bridge relays with.
+add_executable(test_bridge_raw_endpoint test_bridge_raw_endpoint.cpp)
+target_link_libraries(test_bridge_raw_endpoint PRIVATE orchard_nav_ros orchard_nav_warnings
+                                                       GTest::gtest_main)
+gtest_discover_tests(test_bridge_raw_endpoint DISCOVERY_TIMEOUT 120 TEST_PREFIX bridge.
+                     PROPERTIES LABELS bridge TIMEOUT 60)
+
 # ---- against real clients (node); needs the npm packages of js/package-lock.json ----
 find_program(ORCHARD_NAV_NODE_EXECUTABLE NAMES node nodejs)
 find_program(ORCHARD_NAV_NPM_EXECUTABLE NAMES npm)

@@ -50,6 +50,8 @@ class Observer {
           track.push_back({t, m->pose().pose().position().x(), m->pose().pose().position().y(),
                            m->twist().twist().linear().x()});
         });
+    // Conditions on child processes and sockets do not wake the executor: re-check every 20 ms.
+    tick_ = node_.createTimer(milliseconds(20), [] {});
   }
   bool spinUntil(const std::function<bool()>& done, milliseconds timeout) {
     return context_.executor().spinUntil(done, timeout);
@@ -66,6 +68,7 @@ class Observer {
   std::shared_ptr<ros::Subscription<geometry_msgs::msg::PoseArray>> waypoints_sub_;
   std::shared_ptr<ros::Subscription<std_msgs::msg::Float32MultiArray>> speeds_sub_;
   std::shared_ptr<ros::Subscription<nav_msgs::msg::Odometry>> truth_sub_;
+  std::unique_ptr<ros::Timer> tick_;
 };
 
 double distance(const Sample& s, const Point& p) { return std::hypot(s.x - p.x, s.y - p.y); }

@@ -35,7 +35,7 @@ struct ChannelInfo {
   std::uint32_t id = 0;
   std::string topic;        ///< ROS name, e.g. `/odom`
   std::string schema_name;  ///< ROS type, e.g. `nav_msgs/msg/Odometry`
-  std::string schema;       ///< TypeRegistry::ros2msgDefinition() of the type
+  std::string schema;       ///< foxgloveRos2msgSchema() of the type
 };
 
 /// A service clients may call, with the ros2msg schemas of its request and response.
