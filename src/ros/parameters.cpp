@@ -218,9 +218,14 @@ ParameterStore::ParameterStore(const std::string& fq, const RosArgs& args) : nod
       throw ParameterError(file + ": expected a map of node names to 'ros__parameters'");
     }
     for (const auto& entry : root) {
+      if (!entry.first.IsScalar()) {
+        throw ParameterError(file + ": expected node names (strings) as top-level keys");
+      }
       const std::string key = entry.first.as<std::string>();
       if (!parameterKeyMatches(key, fq)) continue;
-      const YAML::Node params = entry.second["ros__parameters"];
+      // IsMap() first: operator[] on a scalar or sequence throws a YAML exception.
+      const YAML::Node params =
+          entry.second.IsMap() ? entry.second["ros__parameters"] : YAML::Node();
       if (!entry.second.IsMap() || !params || !params.IsMap() || entry.second.size() != 1) {
         throw ParameterError(file + ": node '" + key +
                              "' must hold exactly one map 'ros__parameters'");
