@@ -116,7 +116,8 @@ std::string serverInfoJson(const std::string& name, const std::string& session_i
               {"name", name},
               {"capabilities", {"clientPublish", "services"}},
               {"supportedEncodings", {"cdr"}},
-              {"metadata", json::object()},
+              // ros-foxglove-bridge sends this; the Foxglove app then offers ROS 2 types.
+              {"metadata", {{"ROS_DISTRO", "jazzy"}}},
               {"sessionId", session_id}}
       .dump();
 }

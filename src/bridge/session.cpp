@@ -17,6 +17,13 @@ std::string cdrHeaderProblem(const std::vector<std::uint8_t>& bytes) {
   return {};
 }
 
+/// `pkg/Name` (ROS 1 style, as some clients name ROS 2 types) → `pkg/msg/Name`.
+std::string withMsgNamespace(const std::string& type) {
+  const auto first = type.find('/');
+  if (first == std::string::npos || type.find('/', first + 1) != std::string::npos) return type;
+  return type.substr(0, first) + "/msg" + type.substr(first);
+}
+
 }  // namespace
 
 ClientSession::ClientSession(const Catalog& catalog, SessionActions& actions)
@@ -118,7 +125,7 @@ void ClientSession::handle(const ClientAdvertise& m) {
       throw ProtocolError("advertise: " + c.topic + ": encoding '" + c.encoding +
                           "' is not supported (expected cdr)");
     }
-    if (c.schema_name != allowed.type) {
+    if (withMsgNamespace(c.schema_name) != allowed.type) {
       throw ProtocolError("advertise: " + c.topic + " has type " + allowed.type + ", not '" +
                           c.schema_name + "'");
     }

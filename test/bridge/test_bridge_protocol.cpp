@@ -42,6 +42,7 @@ TEST(BridgeProtocol, ServerInfoAnnouncesClientPublishServicesAndCdr) {
   EXPECT_EQ(info["sessionId"], "42");
   EXPECT_EQ(info["capabilities"], json({"clientPublish", "services"}));
   EXPECT_EQ(info["supportedEncodings"], json({"cdr"}));
+  EXPECT_EQ(info["metadata"]["ROS_DISTRO"], "jazzy");
 }
 
 TEST(BridgeProtocol, AdvertiseCarriesCdrAndRos2msg) {

@@ -64,7 +64,8 @@ class BridgeSession : public ::testing::Test {
   }
   static Bytes messageData(std::uint32_t channel, const Bytes& payload) {
     Bytes f = {0x01, static_cast<std::uint8_t>(channel), 0, 0, 0};
-    f.insert(f.end(), payload.begin(), payload.end());
+    for (const std::uint8_t b : payload)
+      f.push_back(b);  // (insert() trips GCC 12's -Warray-bounds)
     return f;
   }
 
@@ -145,6 +146,15 @@ TEST_F(BridgeSession, ClientPublishReachesTheAllowedTopic) {
   ASSERT_EQ(actions.published.size(), 1u);
   EXPECT_EQ(actions.published[0].first, 0u);  // client_publish_topics[0] = /waypoints
   EXPECT_EQ(actions.published[0].second, cdr);
+}
+
+TEST_F(BridgeSession, ClientAdvertiseAcceptsTheTypeNameWithoutMsg) {
+  session.onText(
+      R"({"op":"advertise","channels":[{"id":3,"topic":"/waypoints","encoding":"cdr","schemaName":"geometry_msgs/PoseArray"}]})");
+  EXPECT_TRUE(actions.texts.empty());
+  const Bytes frame = messageData(3, {0, 1, 0, 0});
+  session.onBinary(frame.data(), frame.size());
+  EXPECT_EQ(actions.published.size(), 1u);
 }
 
 TEST_F(BridgeSession, ClientAdvertiseOfForbiddenTopicWrongTypeOrEncodingIsRefused) {
