@@ -24,4 +24,4 @@ bridge:
     max_message_bytes: 4194304       # largest client message handled; a larger one gets an error status, one over twice this closes the connection (1009) [bytes], [1024, 268435456]
     send_buffer_limit_bytes: 16777216  # per-client send backlog above which message data to that client is dropped (with a warning status) [bytes], [1024, 1073741824]
     service_timeout: 5.0             # a service call without a reply after this gets a serviceCallFailure [s], [0.1, 600]
-    web_root: ""                     # folder the mission page is served from; "" = web/mission of the source tree
+    web_root: ""                     # folder the mission page is served from (must hold index.html); "" = web/mission of the source tree, else <prefix>/share/orchard_nav/web/mission of an install

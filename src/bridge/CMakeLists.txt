@@ -30,3 +30,5 @@ add_executable(orchard_nav_bridge bridge_main.cpp)
 target_link_libraries(orchard_nav_bridge PRIVATE orchard_nav_bridge_server orchard_nav_components
                                                  orchard_nav_warnings)
 install(TARGETS orchard_nav_bridge RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# Found by the installed bridge as <prefix>/share/orchard_nav/web/mission (bin/../share/…).
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/web/mission DESTINATION ${CMAKE_INSTALL_DATADIR}/orchard_nav/web)

@@ -2,7 +2,10 @@
 
 #include <fastdds/rtps/common/SerializedPayload.h>
 
+#include <unistd.h>
+
 #include <chrono>
+#include <filesystem>
 #include <map>
 #include <stdexcept>
 
@@ -39,6 +42,24 @@ std::vector<std::uint8_t> serialize(const std_srvs::srv::Trigger_Response& respo
   eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(&r)());
   if (!type.serialize(&r, &payload)) throw std::runtime_error("Trigger response: CDR failed");
   return {payload.data, payload.data + payload.length};
+}
+
+/// The built-in mission page: the source tree's web/mission when it exists (a build tree), else
+/// <prefix>/share/orchard_nav/web/mission next to the installed executable; empty if neither.
+std::string defaultWebRoot() {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> candidates = {ORCHARD_NAV_WEB_ROOT};
+  char exe[4096];
+  const ssize_t n = readlink("/proc/self/exe", exe, sizeof(exe) - 1);
+  if (n > 0) {
+    candidates.push_back(fs::path(std::string(exe, static_cast<std::size_t>(n))).parent_path() /
+                         ".." / "share" / "orchard_nav" / "web" / "mission");
+  }
+  std::error_code ec;
+  for (const fs::path& c : candidates) {
+    if (!c.empty() && fs::exists(c / "index.html", ec)) return fs::weakly_canonical(c, ec).string();
+  }
+  return {};
 }
 
 std::uint64_t nowNs() {
@@ -167,7 +188,17 @@ void BridgeNode::Impl::declareParameters() {
                                  600.0));
   server_options.web_root =
       p.declare<std::string>("web_root", "", "folder of the mission page; empty: the built-in one");
-  if (server_options.web_root.empty()) server_options.web_root = ORCHARD_NAV_WEB_ROOT;
+  if (server_options.web_root.empty()) {
+    server_options.web_root = defaultWebRoot();
+    if (server_options.web_root.empty()) {
+      node.logger().warn(
+          "no mission page found (web/mission of the source tree or "
+          "share/orchard_nav/web/mission): set web_root; WebSocket clients work");
+    }
+  } else if (!std::filesystem::exists(server_options.web_root + "/index.html")) {
+    throw ros::ParameterError(node.fullyQualifiedName() + ": web_root: '" +
+                              server_options.web_root + "' has no index.html");
+  }
 
   // Names as the graph sees them (remaps applied), so -r /odom:=/robot/odom works.
   for (auto* list :
@@ -205,12 +236,12 @@ BridgeNode::BridgeNode(ros::Context& context, ros::NodeOptions options)
   impl_->node.finishParameters();
   impl_->createEndpoints();
   const auto& c = *impl_->catalog;
-  impl_->node.logger().info("Foxglove WebSocket server on ws://" + impl_->server_options.address +
-                            ":" + std::to_string(port()) +
-                            " (mission page http://<host>:" + std::to_string(port()) +
-                            "/): " + std::to_string(c.topics().size()) + " topics, " +
-                            std::to_string(c.publishable().size()) + " client-publish topics, " +
-                            std::to_string(c.services().size()) + " services");
+  impl_->node.logger().info(
+      "Foxglove WebSocket server on ws://" + impl_->server_options.address + ":" +
+      std::to_string(port()) + " (mission page http://<host>:" + std::to_string(port()) +
+      "/ from " + impl_->server_options.web_root + "): " + std::to_string(c.topics().size()) +
+      " topics, " + std::to_string(c.publishable().size()) + " client-publish topics, " +
+      std::to_string(c.services().size()) + " services");
 }
 
 BridgeNode::~BridgeNode() {

@@ -18,6 +18,16 @@ target_link_libraries(test_bridge_raw_endpoint PRIVATE orchard_nav_ros orchard_n
 gtest_discover_tests(test_bridge_raw_endpoint DISCOVERY_TIMEOUT 120 TEST_PREFIX bridge.
                      PROPERTIES LABELS bridge TIMEOUT 60)
 
+add_executable(test_bridge_process test_bridge_process.cpp)
+target_link_libraries(test_bridge_process PRIVATE orchard_nav_warnings GTest::gtest_main)
+target_include_directories(test_bridge_process PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_compile_definitions(test_bridge_process PRIVATE
+  BRIDGE_PATH="$<TARGET_FILE:orchard_nav_bridge>"
+  PARAMS_FILE="${PROJECT_SOURCE_DIR}/params/bridge.yaml")
+add_dependencies(test_bridge_process orchard_nav_bridge)
+gtest_discover_tests(test_bridge_process DISCOVERY_TIMEOUT 120 TEST_PREFIX bridge.
+                     PROPERTIES LABELS bridge TIMEOUT 90)
+
 # ---- against real clients (node); needs the npm packages of js/package-lock.json ----
 find_program(ORCHARD_NAV_NODE_EXECUTABLE NAMES node nodejs)
 find_program(ORCHARD_NAV_NPM_EXECUTABLE NAMES npm)

@@ -1,7 +1,7 @@
 // The mission page end to end: orchard_nav_sim (open field), orchard_nav_track_controller
 // (autostart off, so only Start moves the robot) and orchard_nav_bridge as processes, and the
-// page in headless chromium (playwright-core) clicking three waypoints, setting the second
-// speed to 0, publishing and pressing Start. This process checks on DDS that the mission arrived
+// page in headless chromium (playwright-core) clicking four waypoints, dragging the third,
+// removing the fourth, setting the second speed to 0, publishing and pressing Start. This process checks on DDS that the mission arrived
 // as clicked and that the simulated robot drives, pauses at the zero-speed waypoint and goes on.
 #include <gtest/gtest.h>
 
@@ -21,7 +21,7 @@ using std::chrono::seconds;
 struct Point {
   double x, y;
 };
-// The points mission_page.mjs clicks [m, odom].
+// The mission mission_page.mjs edits on the map [m, odom]: clicked, the third dragged there.
 const Point kClicked[3] = {{1.5, 0.0}, {3.0, 0.5}, {4.5, 0.5}};
 // One screen pixel at the page's default 60 px/m is 1.7 cm; a click lands within a pixel.
 constexpr double kClickTolerance = 0.04;
@@ -132,6 +132,9 @@ TEST(BridgeMissionPage, ClickedMissionDrivesTheSimulatedRobotAndPausesAtTheZeroS
 
   // What the page showed.
   EXPECT_EQ(r["rowClasses"], json({"", "stop", ""}));
+  ASSERT_EQ(r["afterEdit"].size(), 3u) << "the fourth waypoint should be removed";
+  EXPECT_NEAR(r["afterEdit"][2][0].get<double>(), kClicked[2].x, kClickTolerance) << "dragged";
+  EXPECT_NEAR(r["afterEdit"][2][1].get<double>(), kClicked[2].y, kClickTolerance) << "dragged";
   EXPECT_EQ(r["dirtyHidden"], true) << "the page should see its mission published";
   EXPECT_EQ(r["lastReply"]["success"], true) << r["lastReply"].dump();
   EXPECT_NE(r["motionText"].get<std::string>().find("moving"), std::string::npos);

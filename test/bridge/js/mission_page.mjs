@@ -1,14 +1,17 @@
 // Browser side of the mission page test: Debian's chromium, headless, driven by
-// playwright-core. Opens the page the bridge serves, clicks three waypoints on the map, sets the
-// second one's speed to 0, publishes and presses Start, and reports what the page showed. The
+// playwright-core. Opens the page the bridge serves, clicks four waypoints on the map, drags the
+// third, removes the fourth (right click), sets the second one's speed to 0, publishes and
+// presses Start, and reports what the page showed. The
 // C++ test that started it checks the mission on DDS and the simulated robot's motion.
 // Usage: node mission_page.mjs http://127.0.0.1:PORT/ RESULT.json CHROMIUM [SCREENSHOT.png]
 import fs from "node:fs";
 import { chromium } from "playwright-core";
 
 const [pageUrl, resultPath, chromiumPath, screenshotPath] = process.argv.slice(2);
-// World points [m, odom frame] the operator clicks; the C++ test expects the same ones.
-const CLICKS = [{ x: 1.5, y: 0.0 }, { x: 3.0, y: 0.5 }, { x: 4.5, y: 0.5 }];
+// World points [m, odom frame] the operator clicks; the third is then dragged to DRAG_TO and the
+// fourth removed, so the mission is (1.5, 0), (3.0, 0.5), (4.5, 0.5), as the C++ test expects.
+const CLICKS = [{ x: 1.5, y: 0.0 }, { x: 3.0, y: 0.5 }, { x: 4.0, y: 1.5 }, { x: 6.0, y: -1.0 }];
+const DRAG_TO = { x: 4.5, y: 0.5 };
 const result = { consoleErrors: [] };
 
 async function main() {
@@ -31,11 +34,26 @@ async function main() {
     // Keep the view still while clicking (the robot is at rest anyway).
     await page.uncheck("#follow");
     const box = await page.locator("#map").boundingBox();
-    for (const c of CLICKS) {
+    const onScreen = async (c) => {
       const p = await page.evaluate(([x, y]) => window.mission.worldToCanvas(x, y), [c.x, c.y]);
-      await page.mouse.click(box.x + p.x, box.y + p.y);
+      return { x: box.x + p.x, y: box.y + p.y };
+    };
+    for (const c of CLICKS) {
+      const p = await onScreen(c);
+      await page.mouse.click(p.x, p.y);
     }
     await page.waitForFunction((n) => window.mission.state.waypoints.length === n, CLICKS.length);
+
+    const from = await onScreen(CLICKS[2]);
+    const to = await onScreen(DRAG_TO);
+    await page.mouse.move(from.x, from.y);
+    await page.mouse.down();
+    await page.mouse.move(to.x, to.y, { steps: 8 });
+    await page.mouse.up();
+    const last = await onScreen(CLICKS[3]);
+    await page.mouse.click(last.x, last.y, { button: "right" });
+    await page.waitForFunction(() => window.mission.state.waypoints.length === 3);
+    result.afterEdit = await page.evaluate(() => window.mission.state.waypoints.map((w) => [w.x, w.y]));
 
     const speed = page.locator("#waypoints tbody tr:nth-child(2) input.speed");
     await speed.fill("0");
