@@ -135,6 +135,7 @@ TEST(BridgeFoxgloveClient, SubscribesPublishesCallsAndSurvivesBadInput) {
   EXPECT_DOUBLE_EQ(robot.waypoints->poses()[2].position().y(), -0.5);
   EXPECT_EQ(robot.speeds->data(), (std::vector<float>{0.5f, 0.0f, 0.25f}));
   EXPECT_EQ(r["speedsEcho"], json({0.5, 0.0, 0.25}));
+  EXPECT_EQ(r["secondClientSpeeds"], json({0.5, 0.0, 0.25}));
 
   // The Trigger call reached our server once and its CDR reply came back.
   EXPECT_EQ(robot.start_calls, 1);

@@ -1,8 +1,9 @@
 // The mission page end to end: orchard_nav_sim (open field), orchard_nav_track_controller
 // (autostart off, so only Start moves the robot) and orchard_nav_bridge as processes, and the
 // page in headless chromium (playwright-core) clicking four waypoints, dragging the third,
-// removing the fourth, setting the second speed to 0, publishing and pressing Start. This process checks on DDS that the mission arrived
-// as clicked and that the simulated robot drives, pauses at the zero-speed waypoint and goes on.
+// removing the fourth, setting the second speed to 0, publishing and pressing Start. This process
+// checks on DDS that the mission arrived as clicked and that the simulated robot drives, pauses at
+// the zero-speed waypoint and goes on.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <random>
 
 #include "orchard_nav/bridge/session.hpp"
 
@@ -227,6 +228,34 @@ TEST_F(BridgeSession, ServiceCallsGoToTheServerOrFailWithTheirIds) {
   EXPECT_EQ(actions.texts.back()["op"], "serviceCallFailure");
   EXPECT_EQ(actions.texts.back()["callId"], 11);
   EXPECT_EQ(actions.calls.size(), 1u);
+}
+
+TEST_F(BridgeSession, RandomInputNeverThrowsAndGetsAtMostOneReply) {
+  // Deterministic noise: random bytes, random JSON-ish text and mutated valid messages.
+  std::mt19937 rng(20261212);
+  const std::vector<std::string> valid = {
+      R"({"op":"subscribe","subscriptions":[{"id":1,"channelId":1}]})",
+      R"({"op":"unsubscribe","subscriptionIds":[1]})",
+      R"({"op":"advertise","channels":[{"id":2,"topic":"/waypoints","encoding":"cdr","schemaName":"geometry_msgs/msg/PoseArray"}]})",
+      R"({"op":"unadvertise","channelIds":[2]})"};
+  for (int i = 0; i < 5000; ++i) {
+    const std::size_t before = actions.texts.size() + actions.binaries.size();
+    if (i % 3 == 0) {
+      Bytes b(rng() % 40);
+      for (auto& x : b) x = static_cast<std::uint8_t>(rng() % 4 == 0 ? rng() % 3 : rng());
+      EXPECT_NO_THROW(session.onBinary(b.data(), b.size()));
+    } else {
+      std::string t = valid[rng() % valid.size()];
+      for (int k = 0, edits = static_cast<int>(rng() % 4); k < edits; ++k) {
+        t[rng() % t.size()] = static_cast<char>(rng() % 128);
+      }
+      EXPECT_NO_THROW(session.onText(t));
+    }
+    EXPECT_LE(actions.texts.size() + actions.binaries.size(), before + 1);
+  }
+  // Whatever happened, every subscription was balanced by the session's own bookkeeping.
+  session.close();
+  EXPECT_EQ(actions.wanted.size(), actions.released.size());
 }
 
 TEST_F(BridgeSession, CloseReleasesEverySubscription) {

@@ -169,7 +169,20 @@ function draw() {
   drawPublished();
   drawWaypoints();
   if (state.robot) drawRobot(state.robot);
+  showStaleness();
   requestAnimationFrame(draw);
+}
+
+/// Odometry older than this is flagged: the robot's localisation or the link is down.
+const STALE_ODOM_MS = 1000;
+function showStaleness() {
+  if (!state.robot) return;
+  const age = performance.now() - state.robot.receivedAt;
+  const readout = document.getElementById("robot-readout");
+  readout.classList.toggle("stale", age > STALE_ODOM_MS);
+  if (age > STALE_ODOM_MS) {
+    readout.textContent = `robot: no ${TOPICS.odom} for ${(age / 1000).toFixed(0)} s (last at x ${state.robot.x.toFixed(2)}, y ${state.robot.y.toFixed(2)})`;
+  }
 }
 
 // ---- editing ----
@@ -318,7 +331,8 @@ const safely = (name, f) => (bytes) => {
 bridge.subscribe(TOPICS.odom, safely(TOPICS.odom, (bytes) => {
   const m = cdr.decodeOdometry(bytes);
   const p = m.pose.position;
-  state.robot = { x: p.x, y: p.y, yaw: cdr.yawOf(m.pose.orientation), v: m.twist.linear.x, omega: m.twist.angular.z };
+  state.robot = { x: p.x, y: p.y, yaw: cdr.yawOf(m.pose.orientation), v: m.twist.linear.x, omega: m.twist.angular.z,
+    receivedAt: performance.now() };
   state.counts.odom++;
   const last = state.trail[state.trail.length - 1];
   if (!last || Math.hypot(last.x - p.x, last.y - p.y) > 0.05) {
@@ -394,6 +408,7 @@ function publishMission() {
 
 async function callTrigger(name) {
   const service = SERVICES[name];
+  if (name === "start" && state.dirty) log("the map has edits that are not published: the robot drives the last published mission", "warning");
   const reply = document.getElementById("last-reply");
   try {
     const r = cdr.decodeTriggerResponse(await bridge.call(service, cdr.encodeTriggerRequest()));

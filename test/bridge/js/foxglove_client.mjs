@@ -107,6 +107,24 @@ async function main() {
   await waitFor(() => messages.get(echoSub)?.length > 0, 10000, "the /waypoint_speeds echo");
   result.speedsEcho = Array.from(messages.get(echoSub)[0].msg.data);
 
+  // 2b. A second client subscribing to the latched topic while the first still holds it gets
+  // the last sample at once (the bridge's reader exists already, so DDS would not resend it).
+  const second = new FoxgloveClient({ ws: new WebSocket(url, [FoxgloveClient.SUPPORTED_SUBPROTOCOL]) });
+  let secondChannels = [];
+  const secondData = [];
+  second.on("advertise", (c) => (secondChannels = secondChannels.concat(c)));
+  await waitFor(() => secondChannels.length > 0, 10000, "the second client's advertisements");
+  const speedsChannelInfo = secondChannels.find((c) => c.topic === "/waypoint_speeds");
+  const secondSub = second.subscribe(speedsChannelInfo.id);
+  second.on("message", ({ subscriptionId, data }) => {
+    if (subscriptionId !== secondSub) return;
+    const reader = new MessageReader(definitions(speedsChannelInfo.schema));
+    secondData.push(Array.from(reader.readMessage(new Uint8Array(data.buffer, data.byteOffset, data.byteLength)).data));
+  });
+  await waitFor(() => secondData.length > 0, 10000, "the latched sample on the second client");
+  result.secondClientSpeeds = secondData[0];
+  second.close();
+
   // 3. Call /track_controller/start (std_srvs/Trigger) and decode the CDR response.
   const start = services.find((s) => s.name === "/track_controller/start");
   const responseReader = new MessageReader(definitions(start.response?.schema ?? start.responseSchema));
