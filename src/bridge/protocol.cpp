@@ -55,6 +55,13 @@ class Reader {
   std::size_t at_ = 1;  // after the opcode
 };
 
+/// A client value for an error message: numbers as written, anything else by its type (dumping
+/// a client's deeply nested array could recurse without bound).
+std::string describe(const json& v) {
+  if (v.is_number()) return v.dump();
+  return v.type_name();
+}
+
 const json& field(const json& object, const char* name, const std::string& where) {
   const auto it = object.find(name);
   if (it == object.end()) throw ProtocolError(where + ": missing field '" + name + "'");
@@ -66,7 +73,7 @@ std::uint32_t idField(const json& object, const char* name, const std::string& w
   if (!v.is_number_integer() || v.get<std::int64_t>() < 0 ||
       v.get<std::int64_t>() > std::numeric_limits<std::uint32_t>::max()) {
     throw ProtocolError(where + ": '" + name + "' must be an integer in [0, 2^32), got " +
-                        v.dump());
+                        describe(v));
   }
   return v.get<std::uint32_t>();
 }
@@ -89,7 +96,7 @@ std::vector<std::uint32_t> idArray(const json& object, const char* name, const s
     if (!v.is_number_integer() || v.get<std::int64_t>() < 0 ||
         v.get<std::int64_t>() > std::numeric_limits<std::uint32_t>::max()) {
       throw ProtocolError(op + ": every entry of '" + name +
-                          "' must be an integer in [0, 2^32), got " + v.dump());
+                          "' must be an integer in [0, 2^32), got " + describe(v));
     }
     ids.push_back(v.get<std::uint32_t>());
   }

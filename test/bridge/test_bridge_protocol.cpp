@@ -118,6 +118,20 @@ TEST(BridgeProtocol, MalformedTextThrowsProtocolError) {
   }
 }
 
+TEST(BridgeProtocol, DeeplyNestedJsonIsRefusedWithoutRecursing) {
+  // 200000 levels: a recursive parser, printer or destructor would overflow the stack.
+  const std::size_t depth = 200000;
+  const std::string nested = std::string(depth, '[') + std::string(depth, ']');
+  EXPECT_THROW(parseClientText(nested), ProtocolError);
+  try {
+    parseClientText(R"({"op":"subscribe","subscriptions":[{"id":)" + nested +
+                    R"(,"channelId":1}]})");
+    ADD_FAILURE() << "expected a ProtocolError";
+  } catch (const ProtocolError& e) {
+    EXPECT_NE(std::string(e.what()).find("got array"), std::string::npos) << e.what();
+  }
+}
+
 TEST(BridgeProtocol, ParsesClientMessageData) {
   const Bytes frame = {0x01, 0x02, 0x00, 0x00, 0x00, 0x00, 0x01, 0x00, 0x00, 0x7F};
   const auto m = std::get<ClientMessageData>(parseClientBinary(frame.data(), frame.size()));
