@@ -107,8 +107,8 @@ ClosedLoopResult runClosedLoop(const ClosedLoopConfig& config, const ProgressCal
 
   auto record = [&]() {
     const Pose2D& p = simulator.truePose();
-    result.ground_truth.push_back({simulator.time(), p.x, p.y, p.theta,
-                                   simulator.trueTwist().vx, simulator.trueTwist().wz});
+    result.ground_truth.push_back(
+        {simulator.time(), p.x, p.y, p.theta, simulator.trueTwist().vx, simulator.trueTwist().wz});
   };
   record();
 

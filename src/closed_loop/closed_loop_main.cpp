@@ -90,22 +90,21 @@ int main(int argc, char** argv) {
     for (const auto& f : r.planner_failures) std::cout << "    " << f << "\n";
     const std::string who = "trial " + std::to_string(k + 1) + ": ";
     checks.check(r.end == cl::TrialEnd::kGoal, who + "reached the goal");
-    checks.check(!m.full_rate.collision && r.end != cl::TrialEnd::kCollision,
-                 who + "no collision");
+    checks.check(!m.full_rate.collision && r.end != cl::TrialEnd::kCollision, who + "no collision");
     checks.check(m.logged.paper_safety_margin >= scenario.checks.min_safety_margin,
                  who + "min safety margin >= " + fixed(scenario.checks.min_safety_margin, 2));
-    checks.check(m.logged.avoidance_detected && m.logged.post_avoidance_max_abs_lateral_deviation <=
-                                                    scenario.checks.return_tolerance,
-                 who + "back within " + fixed(scenario.checks.return_tolerance, 2) +
-                     " m of the path");
+    checks.check(
+        m.logged.avoidance_detected &&
+            m.logged.post_avoidance_max_abs_lateral_deviation <= scenario.checks.return_tolerance,
+        who + "back within " + fixed(scenario.checks.return_tolerance, 2) + " m of the path");
     if (!csv_dir.empty()) {
       char name[32];
       std::snprintf(name, sizeof name, "/trial_%02d.csv", k + 1);
       ev::writeTrajectoryCsv(csv_dir + name, r.ground_truth, *scene.task_path);
     }
   }
-  std::cout << (checks.failed == 0 ? "all checks passed" : std::to_string(checks.failed) +
-                                                              " checks failed")
+  std::cout << (checks.failed == 0 ? "all checks passed"
+                                   : std::to_string(checks.failed) + " checks failed")
             << "\n";
   return checks.failed == 0 ? 0 : 1;
 }

@@ -70,13 +70,12 @@ const std::map<std::string, std::map<std::string, Setter>>& knownOverrides() {
         {"lambda_collision", planner(&planner::Parameters::lambda_collision)},
         {"lambda_feasibility", planner(&planner::Parameters::lambda_feasibility)},
         {"lambda_path", planner(&planner::Parameters::lambda_path)},
+        {"lambda_clearance", planner(&planner::Parameters::lambda_clearance)},
         {"clearance_margin", planner(&planner::Parameters::clearance_margin)},
         {"astar_resolution", planner(&planner::Parameters::astar_resolution)}}},
       {"track_controller",
-       {{"mode",
-         [](ClosedLoopConfig& c, const std::string&, const std::string& v) {
-           c.controller.mode = controller::modeFromString(v);
-         }},
+       {{"mode", [](ClosedLoopConfig& c, const std::string&,
+                    const std::string& v) { c.controller.mode = controller::modeFromString(v); }},
         {"lookahead_distance", controllerNumber(&controller::Parameters::lookahead_distance)},
         {"tangent_blending_radius",
          controllerNumber(&controller::Parameters::tangent_blending_radius)},

@@ -322,6 +322,10 @@ void PlannerComponent::declareParameters() {
   c.lambda_path =
       real("lambda_path", d.lambda_path,
            "extension: pull of free control points to the task path, 0 = paper, >= 0", 0.0, 1e9);
+  c.lambda_clearance = real(
+      "lambda_clearance", d.lambda_clearance,
+      "extension: one-sided penalty on the curve within d_safe + clearance_margin, 0 = paper, >= 0",
+      0.0, 1e9);
   c.curvature_max = real("curvature_max", d.curvature_max,
                          "kappa_max of the curvature extension [1/m], > 0", 0.0, 1e6);
   c.max_speed = real("max_speed", d.max_speed, "v_max, soft speed limit [m/s], > 0", 0.0, 100.0);

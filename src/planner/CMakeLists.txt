@@ -4,6 +4,7 @@ find_package(octomap REQUIRED)
 
 add_library(orchard_nav_planner STATIC
   bspline_fit.cpp
+  clearance_cost.cpp
   collision_check.cpp
   cost_terms.cpp
   front_end.cpp

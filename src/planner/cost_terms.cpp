@@ -173,13 +173,15 @@ double PathAttractionCost::evaluate(const Eigen::Matrix2Xd& q, Eigen::Matrix2Xd*
 
 TrajectoryCost::TrajectoryCost(SmoothnessCost smoothness, CollisionCost collision,
                                FeasibilityCost feasibility, CurvatureCost curvature,
-                               CostWeights weights, PathAttractionCost path)
+                               CostWeights weights, PathAttractionCost path,
+                               const ClearanceCost* clearance)
     : smoothness_(smoothness),
       collision_(std::move(collision)),
       feasibility_(feasibility),
       curvature_(curvature),
       w_(weights),
-      path_(std::move(path)) {}
+      path_(std::move(path)),
+      clearance_(clearance) {}
 
 double TrajectoryCost::evaluate(const Eigen::Matrix2Xd& q, Eigen::Matrix2Xd* grad) const {
   Eigen::Matrix2Xd* g = nullptr;
@@ -200,6 +202,9 @@ double TrajectoryCost::evaluate(const Eigen::Matrix2Xd& q, Eigen::Matrix2Xd* gra
   term(w_.feasibility, [&](Eigen::Matrix2Xd* gg) { return feasibility_.evaluate(q, gg); });
   term(w_.curvature, [&](Eigen::Matrix2Xd* gg) { return curvature_.evaluate(q, gg); });
   term(w_.path, [&](Eigen::Matrix2Xd* gg) { return path_.evaluate(q, gg); });
+  if (clearance_ != nullptr) {
+    term(w_.clearance, [&](Eigen::Matrix2Xd* gg) { return clearance_->evaluate(q, gg); });
+  }
   return total;
 }
 

@@ -284,11 +284,12 @@ PlanningResult LocalPlanner::planValidated(const PlanningRequest& request) {
 
   // Optimise, check, retry.
   CostWeights weights{P.lambda_smoothness, P.lambda_collision, P.lambda_feasibility,
-                      P.lambda_curvature, P.lambda_path};
+                      P.lambda_curvature,  P.lambda_path,      P.lambda_clearance};
   const SmoothnessCost smoothness(P.knot_interval);
   const FeasibilityCost feasibility(P.knot_interval, P.max_speed, P.max_acceleration,
                                     P.lambda_velocity, P.lambda_acceleration);
   const CurvatureCost curvature(P.curvature_max);
+  const ClearanceCost clearance(obstacles_, p, d_safe + P.clearance_margin);
   const Eigen::VectorXd accel_weights = startAccelerationWeights(p, P.knot_interval);
   double budget = P.max_solve_time;
   // Escaping (step 0) the curve must bend away within the first segments, which takes a few
@@ -298,7 +299,7 @@ PlanningResult LocalPlanner::planValidated(const PlanningRequest& request) {
     std::vector<bool> attracted(n);
     for (int i = 0; i < n; ++i) attracted[i] = !anchored[i];
     const TrajectoryCost cost(smoothness, CollisionCost(anchors), feasibility, curvature, weights,
-                              PathAttractionCost(q_ref, std::move(attracted)));
+                              PathAttractionCost(q_ref, std::move(attracted)), &clearance);
     const auto t_opt = Clock::now();
     const OptimizerReport rep =
         optimizeControlPoints(cost, q, p, p,

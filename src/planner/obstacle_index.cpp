@@ -48,6 +48,10 @@ bool ObstacleIndex::empty() const { return impl_->data.points.empty(); }
 const std::vector<Eigen::Vector2d>& ObstacleIndex::points() const { return impl_->data.points; }
 
 double ObstacleIndex::nearestDistance(const Eigen::Vector2d& q) const {
+  return nearestDistance(q, nullptr);
+}
+
+double ObstacleIndex::nearestDistance(const Eigen::Vector2d& q, Eigen::Vector2d* nearest) const {
   if (!impl_->tree) return std::numeric_limits<double>::infinity();
   std::uint32_t index = 0;
   double dist2 = 0.0;
@@ -55,6 +59,7 @@ double ObstacleIndex::nearestDistance(const Eigen::Vector2d& q) const {
   result.init(&index, &dist2);
   const double query[2] = {q.x(), q.y()};
   impl_->tree->findNeighbors(result, query, nanoflann::SearchParams());
+  if (nearest != nullptr) *nearest = impl_->data.points[index];
   return std::sqrt(dist2);
 }
 

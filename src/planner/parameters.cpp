@@ -55,6 +55,7 @@ void Parameters::validate() const {
   requireNonNegative(lambda_acceleration, "lambda_acceleration");
   requireNonNegative(lambda_curvature, "lambda_curvature");
   requireNonNegative(lambda_path, "lambda_path");
+  requireNonNegative(lambda_clearance, "lambda_clearance");
   requirePositive(curvature_max, "curvature_max");
   requirePositive(max_acceleration, "max_acceleration");
   requireRange(astar_resolution, "astar_resolution", 0.02, 1.0, false);

@@ -15,6 +15,17 @@ constexpr double kTargetSpacing = 0.1;
 constexpr double kEndBackoff = 0.5;
 /// Fraction of max_acceleration used to brake towards the end of the task path.
 constexpr double kBrakingFraction = 0.5;
+/// A robot off the task path (after a detour, or a tracking error) rejoins it over
+/// max(kMinRejoinLength, kRejoinLengthPerOffset * offset) of path length.
+constexpr double kMinRejoinLength = 1.0;
+constexpr double kRejoinLengthPerOffset = 3.0;
+
+/// Weight of the robot's offset from the path at arc length s of a rejoin over `length`: 1 at
+/// s = 0, falling to 0 at s = length with zero slope at both ends (half a cosine).
+double rejoinWeight(double s, double length) {
+  if (s >= length) return 0.0;
+  return 0.5 * (1.0 + std::cos(M_PI * s / length));
+}
 
 struct PathPointAt {
   Eigen::Vector2d position;
@@ -123,19 +134,27 @@ std::optional<ReferenceTrajectory> buildReference(
       return std::max(v, kMinPathSpeed);
     };
 
-    // Timed samples along the path: t(s) = integral ds / v(s) (trapezoidal rule).
+    // Timed samples along the path: t(s) = integral ds / v(s) (trapezoidal rule). Where the
+    // robot is off the path the samples start at the robot and blend into the path (a fit to
+    // samples starting on the path would have to jump sideways at once and overshoot past it, so
+    // Phi_0 and its control points would lie on the far side of the path).
+    const Eigen::Vector2d offset = start.position - window.points.front();
+    const double rejoin = std::max(kMinRejoinLength, kRejoinLengthPerOffset * offset.norm());
+    auto sampleAt = [&](double s) {
+      return Eigen::Vector2d(interpolate(window, s).position + rejoinWeight(s, rejoin) * offset);
+    };
     const int steps = std::max(4, static_cast<int>(std::ceil(s_end / kTargetSpacing)));
     std::vector<FitTarget> targets;
     targets.reserve(steps + 1);
     double t = 0.0;
     double v_prev = speedAt(0.0);
-    targets.push_back({0.0, interpolate(window, 0.0).position});
+    targets.push_back({0.0, sampleAt(0.0)});
     for (int k = 1; k <= steps; ++k) {
       const double s = s_end * k / steps;
       const double v = speedAt(s);
       t += (s_end / steps) * 0.5 * (1.0 / v_prev + 1.0 / v);
       v_prev = v;
-      targets.push_back({t, interpolate(window, s).position});
+      targets.push_back({t, sampleAt(s)});
     }
 
     // Uniform knots: stretch the timing to a whole number of intervals.

@@ -12,7 +12,6 @@
 
 namespace orchard_nav::runner {
 
-
 /// Computes the trial's metrics (record.evaluated = false when too few samples) and writes
 /// out_dir/record.folder/trajectory.csv (full rate) and trajectory_0.2s.csv.
 void evaluateTrial(const Scenario& scenario, const SceneGeometry& scene, const std::string& out_dir,

@@ -124,6 +124,52 @@ TEST(CostGradients, PathAttractionMatchesFiniteDifferences) {
   }
 }
 
+/// Obstacle points every 0.5 m along both sides of the random trajectories' corridor (control
+/// points in |y| <= 0.4), 0.7 m from its centre line: the penalty at d_c = 0.8 m is active.
+ObstacleIndex clearanceTestObstacles() {
+  std::vector<Eigen::Vector2d> points;
+  for (int k = 0; k <= 10; ++k) points.emplace_back(0.5 * k, k % 2 == 0 ? 0.7 : -0.7);
+  ObstacleIndex obstacles;
+  obstacles.build(std::move(points));
+  return obstacles;
+}
+
+TEST(CostGradients, ClearanceMatchesFiniteDifferences) {
+  const ObstacleIndex obstacles = clearanceTestObstacles();
+  const ClearanceCost term(obstacles, 3, 0.8, 4);
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    const Eigen::Matrix2Xd q = randomControlPoints(seed);
+    ASSERT_GT(term.evaluate(q, nullptr), 0.0) << "seed " << seed << ": no active penalty";
+    EXPECT_LT(gradientRelativeError([&](auto& qq, auto* g) { return term.evaluate(qq, g); }, q),
+              1e-5);
+  }
+}
+
+TEST(ClearanceCost, IsTheCubedLackOfClearanceAveragedPerSegment) {
+  // All control points at (0, 0): the curve is that point; one obstacle 0.5 m away, d_c = 0.8.
+  // Each of the N - p = 2 segments contributes S samples of (0.8 - 0.5)^3 / S = 0.027.
+  ObstacleIndex obstacles;
+  obstacles.build({{0.0, 0.5}});
+  const ClearanceCost term(obstacles, 3, 0.8, 5);
+  const Eigen::Matrix2Xd q = Eigen::Matrix2Xd::Zero(2, 5);
+  Eigen::Matrix2Xd grad = Eigen::Matrix2Xd::Zero(2, 5);
+  EXPECT_NEAR(term.evaluate(q, &grad), 2 * 0.027, 1e-12);
+  // Pushed away from the obstacle (-y): the gradient of J points towards it, +y, on every point.
+  for (int i = 0; i < 5; ++i) EXPECT_GT(grad(1, i), 0.0) << "control point " << i;
+  EXPECT_NEAR(grad.row(0).norm(), 0.0, 1e-12);
+}
+
+TEST(ClearanceCost, IsZeroBeyondTheClearanceAndWithoutObstacles) {
+  ObstacleIndex obstacles;
+  obstacles.build({{0.0, 0.81}});
+  const Eigen::Matrix2Xd q = Eigen::Matrix2Xd::Zero(2, 5);
+  EXPECT_EQ(ClearanceCost(obstacles, 3, 0.8).evaluate(q, nullptr), 0.0);
+  const ObstacleIndex none;
+  EXPECT_EQ(ClearanceCost(none, 3, 0.8).evaluate(q, nullptr), 0.0);
+  EXPECT_THROW(ClearanceCost(none, 3, 0.0), std::invalid_argument);
+  EXPECT_THROW(ClearanceCost(none, 0, 0.8), std::invalid_argument);
+}
+
 TEST(PathAttractionCost, IsTheSquaredDistanceOfAttractedPoints) {
   Eigen::Matrix2Xd ref = Eigen::Matrix2Xd::Zero(2, 3);
   Eigen::Matrix2Xd q(2, 3);

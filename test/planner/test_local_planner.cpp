@@ -143,6 +143,48 @@ TEST(LocalPlanner, ClosedLoopPassesABoxBesideATrunkWithTheRealSafeDistance) {
   EXPECT_LT(max_lateral, scenes::kRowHalfWidth - scenes::kTrunkRadius - d_safe);
 }
 
+TEST(LocalPlanner, RobotOffThePathRejoinsItWithoutCrossingIt) {
+  // After a detour the robot is 1.2 m left of the path in an open row, heading along it. The plan
+  // must come back to the path without swinging past it to the right (a Phi_0 fitted to samples
+  // that start on the path jumps sideways and overshoots, and its control points then decide the
+  // side of any detour), and be back on it within the horizon.
+  LocalPlanner planner{Parameters{}};
+  const auto scene = scenes::openRow();
+  const PlanningResult r = planner.plan(scenes::makeRequest(scene, 3.0, 1.2, 0.0, 0.6, 0.0));
+  ASSERT_TRUE(r.ok()) << r.reason;
+  double min_y = INFINITY;
+  for (const auto& q : r.samples) min_y = std::min(min_y, q.y);
+  EXPECT_GT(min_y, -0.05);
+  EXPECT_LT(std::abs(r.samples.back().y), 0.05);
+  for (const auto& g : r.guide_path) EXPECT_GT(g.y(), -0.05) << "guide point at x = " << g.x();
+}
+
+TEST(LocalPlanner, RobotBesideABoxSeenFromOneSideKeepsToThatSide) {
+  // Recorded in the closed loop (orchard_nav_closed_loop, ci_smoke with a 0.6 m box): beside the
+  // box, the LiDAR sees only the box's near side (its front is behind the sensor, its far sides
+  // hidden), i.e. a 0.6 m line of points at y = -0.33. The robot at (4.48, -1.26), heading -0.14
+  // rad at 0.58 m/s, must keep passing on its side with d_safe, not turn back across the box.
+  Parameters params;
+  params.clearance_margin = 0.3;
+  LocalPlanner planner{params};
+  scenes::Scene scene;
+  scene.path = scenes::straightPath(0.0, 20.0);
+  scenes::appendTreeRows(scene.cloud, -4.0, 23.0);
+  for (double x = 4.7; x <= 5.3 + 1e-9; x += 0.05) {
+    for (int h = 1; h <= 5; ++h) {
+      scene.cloud.emplace_back(static_cast<float>(x), -0.33f, static_cast<float>(0.2 * h));
+    }
+  }
+  const PlanningResult r = planner.plan(scenes::makeRequest(scene, 4.48, -1.26, -0.14, 0.58, 0.0));
+  ASSERT_TRUE(r.ok()) << r.reason;
+  for (const auto& q : r.samples) {
+    if (q.x < 5.3 + params.safeDistance()) {
+      EXPECT_LT(q.y, -0.9) << "at x = " << q.x;
+    }
+    EXPECT_GE(clearance({q.x, q.y}, scene.cloud), params.safeDistance() - 1e-6) << "at x = " << q.x;
+  }
+}
+
 TEST(LocalPlanner, BlockedRowGivesAStoppingPlanWithItsReason) {
   Parameters params;
   LocalPlanner planner{params};

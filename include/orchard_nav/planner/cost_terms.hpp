@@ -14,6 +14,8 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "orchard_nav/planner/clearance_cost.hpp"
+
 namespace orchard_nav::planner {
 
 /// g(x, l) of eq. 9; if grad is not null it receives dg/dx = 4 (||x||^2 - l^2) x (or 0).
@@ -98,14 +100,17 @@ struct CostWeights {
   double feasibility = 1.0;  ///< lambda_k
   double curvature = 0.0;    ///< extension weight; 0 = off (the paper's form)
   double path = 0.0;         ///< extension weight of J_path; 0 = off (the paper's form)
+  double clearance = 0.0;    ///< extension weight of J_o (clearance_cost.hpp); 0 = off
 };
 
-/// J = lambda_s J_s + lambda_c J_c + lambda_k J_k (+ lambda_kappa J_kappa + lambda_p J_path).
+/// J = lambda_s J_s + lambda_c J_c + lambda_k J_k (+ lambda_kappa J_kappa + lambda_p J_path
+///     + lambda_o J_o).
 class TrajectoryCost {
  public:
   TrajectoryCost(SmoothnessCost smoothness, CollisionCost collision, FeasibilityCost feasibility,
                  CurvatureCost curvature, CostWeights weights,
-                 PathAttractionCost path = PathAttractionCost(Eigen::Matrix2Xd(), {}));
+                 PathAttractionCost path = PathAttractionCost(Eigen::Matrix2Xd(), {}),
+                 const ClearanceCost* clearance = nullptr);
   /// @pre grad, if given, has the shape of q; it is overwritten (not added to).
   double evaluate(const Eigen::Matrix2Xd& q, Eigen::Matrix2Xd* grad) const;
 
@@ -116,6 +121,7 @@ class TrajectoryCost {
   CurvatureCost curvature_;
   CostWeights w_;
   PathAttractionCost path_;
+  const ClearanceCost* clearance_;  // not owned; null: J_o off whatever the weight
   mutable Eigen::Matrix2Xd scratch_;
 };
 

@@ -26,6 +26,9 @@ class ObstacleIndex {
   /// min_k ||q - o_k||, or +infinity when there are no points.
   double nearestDistance(const Eigen::Vector2d& q) const;
 
+  /// The same, and the nearest point o_k in *nearest (left unchanged when there are no points).
+  double nearestDistance(const Eigen::Vector2d& q, Eigen::Vector2d* nearest) const;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

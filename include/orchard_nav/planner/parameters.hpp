@@ -46,6 +46,11 @@ struct Parameters {
   /// an obstacle within a few metres instead of over the whole horizon. 0 gives the paper's cost.
   /// Default 0.5. >= 0.
   double lambda_path = 0.5;
+  /// Extension (clearance_cost.hpp): weight of J_o, the one-sided penalty on the curve coming
+  /// closer than d_safe + clearance_margin to the obstacle cloud. It keeps the margin where the
+  /// anchors of J_c alone let the curve cut an obstacle's corner. 0 gives the paper's cost.
+  /// Default 1000. >= 0.
+  double lambda_clearance = 1000.0;
   /// kappa_max of the curvature extension [1/m]; use the track controller's 1/R_min. Default 10
   /// (controller paper: R_min = 0.10 m). > 0.
   double curvature_max = 10.0;
