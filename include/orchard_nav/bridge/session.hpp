@@ -41,7 +41,9 @@ class ClientSession {
   /// Sends serverInfo, advertise (every relayed topic) and advertiseServices.
   void start(const std::string& server_name, const std::string& session_id);
   /// Handles one client message. Never throws for bad client input: it replies with a status
-  /// (level error) naming what was wrong and leaves the session's state unchanged.
+  /// (level error) naming what was wrong. A refused subscribe or advertise changes nothing (all
+  /// entries or none); an unsubscribe or unadvertise applies its known ids and reports the first
+  /// unknown one. A bad service call gets a serviceCallFailure with its ids instead.
   void onText(const std::string& text);
   void onBinary(const std::uint8_t* data, std::size_t size);
   /// Releases every channel this session holds (the connection closed).
