@@ -83,6 +83,12 @@ Parsed yamlValue(const YAML::Node& node, const std::string& where) {
 void flatten(const YAML::Node& map, const std::string& prefix, const std::string& origin,
              std::map<std::string, Parsed>& out) {
   for (const auto& entry : map) {
+    if (!entry.first.IsScalar()) {
+      throw ParameterError(
+          origin + ": expected parameter names (strings) as keys under '" +
+          (prefix.empty() ? std::string("ros__parameters") : prefix.substr(0, prefix.size() - 1)) +
+          "'");
+    }
     const std::string key = prefix + entry.first.as<std::string>();
     if (entry.second.IsMap()) {
       flatten(entry.second, key + ".", origin, out);
