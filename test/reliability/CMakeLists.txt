@@ -1,6 +1,8 @@
 # Reliability tests (issue 8): faults over DDS with the simulator, bad input from a foreign
 # (Cyclone DDS) publisher, and the replay of the fuzz corpora. Every test carries LABELS
-# reliability; the DDS ones claim their ROS domain with domain_lease.hpp.
+# reliability; the DDS ones claim their ROS domain with domain_lease.hpp and are RUN_SERIAL
+# (each starts up to five nodes and asserts wire timings such as "zero Twist within 0.3 s",
+# which must not compete with another test's stack under ctest -j).
 set(reliability_nodes orchard_nav_sim_node orchard_nav_perception_node orchard_nav_planner_node
                       orchard_nav_track_controller)
 set(reliability_have_nodes TRUE)
@@ -33,7 +35,7 @@ if(reliability_have_nodes)
   target_link_libraries(test_reliability_faults
     PRIVATE orchard_nav_ros orchard_nav_warnings GTest::gtest_main)
   gtest_discover_tests(test_reliability_faults DISCOVERY_TIMEOUT 120
-                       PROPERTIES TIMEOUT 90 LABELS "reliability;dds")
+                       PROPERTIES TIMEOUT 90 LABELS "reliability;dds" RUN_SERIAL TRUE)
 endif()
 
 file(GLOB reliability_parts CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)

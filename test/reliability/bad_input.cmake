@@ -34,4 +34,4 @@ add_dependencies(test_reliability_bad_input orchard_nav_test_bad_publisher)
 target_link_libraries(test_reliability_bad_input
   PRIVATE orchard_nav_ros orchard_nav_warnings GTest::gtest_main)
 gtest_discover_tests(test_reliability_bad_input DISCOVERY_TIMEOUT 120
-                     PROPERTIES TIMEOUT 90 LABELS "reliability;dds")
+                     PROPERTIES TIMEOUT 90 LABELS "reliability;dds" RUN_SERIAL TRUE)

@@ -251,6 +251,7 @@ int main(int argc, char** argv) {
       {"not_a_map", "- 1\n- 2\n"},
       {"scalar_node", "planner: 5\n"},  // was a yaml-cpp exception instead of ParameterError
       {"sequence_key", "[planner]:\n  ros__parameters: {}\n"},
+      {"sequence_parameter_key", "planner:\n  ros__parameters:\n    mounting:\n      [x]: 1\n"},
       {"no_ros_parameters", "planner:\n  rate_hz: 1.0\n"},
       {"bad_yaml", "planner:\n  ros__parameters: {rate_hz: [1, \n"},
       {"nan", "planner:\n  ros__parameters:\n    rate_hz: .nan\n"},
