@@ -102,7 +102,7 @@ void BridgeParameters::validate(const msgs::TypeRegistry& types) const {
 }
 
 Catalog::Catalog(const BridgeParameters& p, const msgs::TypeRegistry& types)
-    : max_message_bytes_(p.max_message_bytes) {
+    : max_message_bytes_(p.max_message_bytes), types_(&types) {
   p.validate(types);
   for (std::size_t i = 0; i < p.topics.size(); ++i) {
     ChannelInfo c{static_cast<std::uint32_t>(i + 1), p.topics[i], p.topic_types[i],

@@ -2,20 +2,11 @@
 
 #include <set>
 
+#include "orchard_nav/bridge/cdr_check.hpp"
+
 namespace orchard_nav::bridge {
 
 namespace {
-
-std::string cdrHeaderProblem(const std::vector<std::uint8_t>& bytes) {
-  if (bytes.size() < 4) {
-    return "a CDR payload starts with a 4-byte encapsulation header, got " +
-           std::to_string(bytes.size()) + " bytes";
-  }
-  if (bytes[0] != 0 || bytes[1] > 1) {
-    return "payload does not start with a CDR encapsulation header (00 00 or 00 01)";
-  }
-  return {};
-}
 
 /// `pkg/Name` (ROS 1 style, as some clients name ROS 2 types) → `pkg/msg/Name`.
 std::string withMsgNamespace(const std::string& type) {
@@ -157,8 +148,12 @@ void ClientSession::handle(const ClientMessageData& m) {
     throw ProtocolError("message data on client channel " + std::to_string(m.channel_id) +
                         ", which was not advertised");
   }
-  if (const std::string problem = cdrHeaderProblem(m.payload); !problem.empty()) {
-    throw ProtocolError("message data for " + it->second.topic + ": " + problem);
+  const std::string& type = catalog_.publishable()[it->second.publishable_index].type;
+  if (const std::string problem =
+          cdrProblem(catalog_.types(), type, m.payload.data(), m.payload.size());
+      !problem.empty()) {
+    throw ProtocolError("message data for " + it->second.topic + " is not a valid " + type + ": " +
+                        problem);
   }
   if (!actions_.publish(it->second.publishable_index, m.payload)) {
     actions_.sendText(

@@ -4,7 +4,7 @@
 # test/mcap does; package.json and package-lock.json are committed, node_modules is not).
 find_package(nlohmann_json REQUIRED)
 
-foreach(topic protocol session catalog)
+foreach(topic protocol session catalog cdr_check)
   add_executable(test_bridge_${topic} test_bridge_${topic}.cpp)
   target_link_libraries(test_bridge_${topic} PRIVATE orchard_nav_bridge_core orchard_nav_warnings
                                                      nlohmann_json::nlohmann_json GTest::gtest_main)
@@ -13,8 +13,8 @@ endforeach()
 
 # The type-erased CDR endpoints of the ROS-style layer the bridge relays with.
 add_executable(test_bridge_raw_endpoint test_bridge_raw_endpoint.cpp)
-target_link_libraries(test_bridge_raw_endpoint PRIVATE orchard_nav_ros orchard_nav_warnings
-                                                       GTest::gtest_main)
+target_link_libraries(test_bridge_raw_endpoint PRIVATE orchard_nav_ros orchard_nav_bridge_core
+                                                       orchard_nav_warnings GTest::gtest_main)
 gtest_discover_tests(test_bridge_raw_endpoint DISCOVERY_TIMEOUT 120 TEST_PREFIX bridge.
                      PROPERTIES LABELS bridge TIMEOUT 60)
 

@@ -1,11 +1,13 @@
 // ros::RawPublisher / ros::RawSubscription (the bridge's pass-through endpoints) against the
 // typed ones, over DDS between two participants of this process: bytes written raw arrive as the
-// typed message, a typed message arrives raw as exactly its CDR serialization.
+// typed message, a typed message arrives raw as exactly its CDR serialization. Also
+// bridge::cdrProblem() against Fast CDR's own serialization of the generated types.
 #include <gtest/gtest.h>
 
 #include <fastdds/rtps/common/SerializedPayload.h>
 
 #include "../ros/child_process.hpp"
+#include "orchard_nav/bridge/cdr_check.hpp"
 #include "orchard_nav/ros/node.hpp"
 #include "orchard_nav/ros/raw_endpoint.hpp"
 
@@ -14,12 +16,71 @@ namespace {
 
 using std::chrono::seconds;
 
-std::vector<std::uint8_t> serialize(const geometry_msgs::msg::Twist& twist) {
-  geometry_msgs::msg::TwistPubSubType type;
-  auto& t = const_cast<geometry_msgs::msg::Twist&>(twist);
-  eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(&t)());
-  EXPECT_TRUE(type.serialize(&t, &payload));
+template <typename Message>
+std::vector<std::uint8_t> serialize(const Message& message) {
+  typename ros::MessageTraits<Message>::PubSubType type;
+  auto& m = const_cast<Message&>(message);
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(&m)());
+  EXPECT_TRUE(type.serialize(&m, &payload));
   return {payload.data, payload.data + payload.length};
+}
+
+template <typename Message>
+std::string cdrProblemOf(const Message& message) {
+  const auto bytes = serialize(message);
+  return bridge::cdrProblem(msgs::builtinTypes(), ros::MessageTraits<Message>::kName, bytes.data(),
+                            bytes.size());
+}
+
+TEST(BridgeRawEndpoint, CdrCheckAcceptsWhatFastCdrWrites) {
+  nav_msgs::msg::Odometry odom;
+  odom.header().frame_id("odo");  // odd lengths move every later alignment
+  odom.child_frame_id("base_link_x");
+  odom.pose().covariance()[35] = 1.0;
+  EXPECT_EQ(cdrProblemOf(odom), "");
+
+  sensor_msgs::msg::PointCloud2 cloud;
+  cloud.header().frame_id("os_sensor");
+  for (const char* name : {"x", "y", "z", "intensity"}) {
+    sensor_msgs::msg::PointField f;
+    f.name(name);
+    f.datatype(7);
+    f.count(1);
+    cloud.fields().push_back(f);
+  }
+  cloud.data(std::vector<std::uint8_t>(13 * 16, 1));  // 13 points, not a multiple of 4 or 8
+  EXPECT_EQ(cdrProblemOf(cloud), "");
+
+  nav_msgs::msg::Path path;
+  path.poses().resize(3);
+  path.poses()[1].header().frame_id("a");
+  EXPECT_EQ(cdrProblemOf(path), "");
+
+  tf2_msgs::msg::TFMessage tf;
+  tf.transforms().resize(2);
+  tf.transforms()[0].child_frame_id("base_link");
+  EXPECT_EQ(cdrProblemOf(tf), "");
+
+  std_msgs::msg::Float32MultiArray empty, speeds;
+  speeds.data({0.5f, 0.0f, 0.25f});
+  std_msgs::msg::MultiArrayDimension dim;
+  dim.label("wp");
+  speeds.layout().dim().push_back(dim);
+  EXPECT_EQ(cdrProblemOf(empty), "");
+  EXPECT_EQ(cdrProblemOf(speeds), "");
+
+  std_srvs::srv::Trigger_Response reply;
+  reply.success(true);
+  reply.message("started");
+  EXPECT_EQ(cdrProblemOf(reply), "");
+
+  // Cut anywhere inside, Fast CDR's bytes are refused.
+  const auto bytes = serialize(odom);
+  for (std::size_t n = 4; n + 4 <= bytes.size(); n += 7) {
+    EXPECT_NE(bridge::cdrProblem(msgs::builtinTypes(), "nav_msgs/msg/Odometry", bytes.data(), n),
+              "")
+        << n;
+  }
 }
 
 geometry_msgs::msg::Twist sampleTwist() {

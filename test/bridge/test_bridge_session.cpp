@@ -33,6 +33,12 @@ struct Recorder : SessionActions {
   bool publish_ok = true;
 };
 
+/// geometry_msgs/PoseArray with stamp 0, frame_id "" and no poses, in XCDR1 little endian:
+/// header 00 01 00 00; body: sec, nanosec, string length 1 and its NUL at 12, padding to 16,
+/// pose count 0 at 16.
+const Bytes kEmptyPoseArray = {0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,
+                               1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
+
 BridgeParameters parameters() {
   BridgeParameters p;
   p.topics = {"/odom", "/waypoints"};
@@ -141,19 +147,18 @@ TEST_F(BridgeSession, OversizedMessagesAreRefusedBeforeParsing) {
 TEST_F(BridgeSession, ClientPublishReachesTheAllowedTopic) {
   advertiseWaypoints(5);
   EXPECT_TRUE(actions.texts.empty());
-  const Bytes cdr = {0x00, 0x01, 0x00, 0x00, 1, 2, 3, 4};
-  const Bytes frame = messageData(5, cdr);
+  const Bytes frame = messageData(5, kEmptyPoseArray);
   session.onBinary(frame.data(), frame.size());
   ASSERT_EQ(actions.published.size(), 1u);
   EXPECT_EQ(actions.published[0].first, 0u);  // client_publish_topics[0] = /waypoints
-  EXPECT_EQ(actions.published[0].second, cdr);
+  EXPECT_EQ(actions.published[0].second, kEmptyPoseArray);
 }
 
 TEST_F(BridgeSession, ClientAdvertiseAcceptsTheTypeNameWithoutMsg) {
   session.onText(
       R"({"op":"advertise","channels":[{"id":3,"topic":"/waypoints","encoding":"cdr","schemaName":"geometry_msgs/PoseArray"}]})");
   EXPECT_TRUE(actions.texts.empty());
-  const Bytes frame = messageData(3, {0, 1, 0, 0});
+  const Bytes frame = messageData(3, kEmptyPoseArray);
   session.onBinary(frame.data(), frame.size());
   EXPECT_EQ(actions.published.size(), 1u);
 }
@@ -185,6 +190,18 @@ TEST_F(BridgeSession, DataWithoutCdrHeaderIsRefused) {
   EXPECT_TRUE(actions.published.empty());
 }
 
+TEST_F(BridgeSession, DataThatIsNotTheAdvertisedTypeIsRefusedWithTheReason) {
+  advertiseWaypoints(2);
+  Bytes truncated = kEmptyPoseArray;
+  truncated.resize(20);  // the pose count is cut off
+  const Bytes frame = messageData(2, truncated);
+  session.onBinary(frame.data(), frame.size());
+  const std::string error = lastError();
+  EXPECT_NE(error.find("is not a valid geometry_msgs/msg/PoseArray"), std::string::npos) << error;
+  EXPECT_NE(error.find("poses"), std::string::npos) << error;
+  EXPECT_TRUE(actions.published.empty());
+}
+
 TEST_F(BridgeSession, UnadvertisedChannelNoLongerPublishes) {
   advertiseWaypoints(2);
   session.onText(R"({"op":"unadvertise","channelIds":[2]})");
@@ -204,7 +221,7 @@ TEST_F(BridgeSession, ReadvertisingAnActiveClientChannelIsRefused) {
 TEST_F(BridgeSession, FailedDdsPublishGivesAWarning) {
   actions.publish_ok = false;
   advertiseWaypoints(2);
-  const Bytes frame = messageData(2, {0, 1, 0, 0});
+  const Bytes frame = messageData(2, kEmptyPoseArray);
   session.onBinary(frame.data(), frame.size());
   ASSERT_FALSE(actions.texts.empty());
   EXPECT_EQ(actions.texts.back()["level"], 1);

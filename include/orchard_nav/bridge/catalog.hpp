@@ -67,8 +67,12 @@ struct PublishableTopic {
 class Catalog {
  public:
   /// Channel ids are 1…N and service ids 1…M, in parameter order.
+  /// @pre `types` outlives the catalog.
   /// @throws std::invalid_argument as BridgeParameters::validate().
   Catalog(const BridgeParameters& parameters, const msgs::TypeRegistry& types);
+
+  /// The message definitions the catalog was built from.
+  const msgs::TypeRegistry& types() const { return *types_; }
 
   const std::vector<RelayedTopic>& topics() const { return topics_; }
   const std::vector<PublishableTopic>& publishable() const { return publishable_; }
@@ -88,6 +92,7 @@ class Catalog {
   std::vector<PublishableTopic> publishable_;
   std::vector<ServiceInfo> services_;
   std::size_t max_message_bytes_;
+  const msgs::TypeRegistry* types_;
 };
 
 }  // namespace orchard_nav::bridge
