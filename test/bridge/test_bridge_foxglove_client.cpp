@@ -148,8 +148,8 @@ TEST(BridgeFoxgloveClient, SubscribesPublishesCallsAndSurvivesBadInput) {
   EXPECT_EQ(r["stopFailure"]["serviceId"], 2);
   EXPECT_NE(r["stopFailure"]["message"].get<std::string>().find("no server"), std::string::npos);
 
-  // Eight bad messages, eight error statuses, and the connection kept working.
-  ASSERT_EQ(r["badInputStatuses"].size(), 8u) << r["badInputStatuses"].dump(1);
+  // Nine bad messages, nine error statuses, and the connection kept working.
+  ASSERT_EQ(r["badInputStatuses"].size(), 9u) << r["badInputStatuses"].dump(1);
   for (const json& s : r["badInputStatuses"]) EXPECT_EQ(s["level"], 2) << s.dump();
   const std::string all = r["badInputStatuses"].dump();
   for (const char* expected :

@@ -154,7 +154,8 @@ async function main() {
   ws.send(Buffer.from([0x01, 77, 0, 0, 0, 0, 1, 0, 0]));
   ws.send(Buffer.from([0x02, 1, 0]));
   ws.send("x".repeat(maxMessageBytes + 1));
-  await waitFor(() => result.statuses.length >= before + 8, 10000, "eight error statuses");
+  client.sendMessage(waypointsChannel, new Uint8Array([0, 1, 0, 0, 1, 2])); // not a PoseArray
+  await waitFor(() => result.statuses.length >= before + 9, 10000, "nine error statuses");
   result.badInputStatuses = result.statuses.slice(before).map((s) => ({ level: s.level, message: s.message }));
 
   // 5. Still served: a fresh subscription on the same connection delivers again.
