@@ -92,4 +92,4 @@ target_compile_definitions(test_bridge_mission_page PRIVATE
 add_dependencies(test_bridge_mission_page orchard_nav_bridge orchard_nav_sim_node
                  orchard_nav_track_controller)
 gtest_discover_tests(test_bridge_mission_page DISCOVERY_TIMEOUT 120 TEST_PREFIX bridge.
-                     PROPERTIES LABELS bridge FIXTURES_REQUIRED bridge_js TIMEOUT 120)
+                     PROPERTIES LABELS bridge FIXTURES_REQUIRED bridge_js TIMEOUT 120 RUN_SERIAL TRUE)
