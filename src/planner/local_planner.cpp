@@ -39,6 +39,9 @@ constexpr double kStandstillSpeed = 0.05;
 /// Escaping from rest: share of the away-from-obstacle direction added to the leaving direction.
 constexpr double kEscapeAwayShare = 0.3;
 
+/// A collision left on the curve far ahead: the plan brakes to rest this much before it [m].
+constexpr double kStopBeforeCollision = 0.3;
+
 /// Escaping: retries allowed beyond Parameters::max_retries.
 constexpr int kEscapeExtraRetries = 4;
 
@@ -54,6 +57,8 @@ const char* toString(PlanStatus status) {
       return "blocked";
     case PlanStatus::kCollisionUnresolved:
       return "collision_unresolved";
+    case PlanStatus::kCollisionAhead:
+      return "collision_ahead";
     case PlanStatus::kStartInCollision:
       return "start_in_collision";
     case PlanStatus::kInvalidInput:
@@ -132,7 +137,7 @@ PlanningResult LocalPlanner::plan(const PlanningRequest& request) {
         stoppingTrajectory(request.pose, std::max(0.0, request.speed), params_.max_acceleration,
                            params_.output_spacing, request.time);
   }
-  if (!result.ok()) previous_.reset();
+  if (!result.ok() && result.status != PlanStatus::kCollisionAhead) previous_.reset();
   result.stats.total_time = secondsSince(t0);
   result.stats.front_end_time = result.stats.total_time - result.stats.optimization_time;
   return result;
@@ -331,6 +336,25 @@ PlanningResult LocalPlanner::planValidated(const PlanningRequest& request) {
       const Eigen::Vector2d at = spline.value(*hit) + origin;
       os << "trajectory still within d_safe of an obstacle at t = " << *hit << " s (x = " << at.x()
          << ", y = " << at.y() << ") after " << attempt << " retries";
+      // A collision farther ahead than the robot needs to brake does not stop it now: it follows
+      // the clear part and brakes before the collision unless a later cycle resolves it.
+      std::vector<TrajectorySample> clear =
+          sampleTrajectory(spline, origin, request.time, P.output_spacing, request.pose.theta);
+      double s_hit = 0.0;
+      for (std::size_t k = 1; k < clear.size() && clear[k].t - request.time < *hit; ++k) {
+        s_hit += std::hypot(clear[k].x - clear[k - 1].x, clear[k].y - clear[k - 1].y);
+      }
+      const double s_stop = s_hit - kStopBeforeCollision;
+      if (s_stop > v0 * v0 / (2.0 * P.max_acceleration) + kStopBeforeCollision) {
+        result.status = PlanStatus::kCollisionAhead;
+        result.reason = os.str() + "; braking to rest " + std::to_string(s_stop) + " m ahead";
+        result.samples = brakeToStopAt(clear, s_stop, P.max_acceleration);
+        Eigen::Matrix2Xd world = q;
+        world.colwise() += origin;
+        result.trajectory = UniformBSpline(world, p, P.knot_interval);
+        previous_ = PreviousSolution{*result.trajectory, request.time};
+        return result;
+      }
       return stop(PlanStatus::kCollisionUnresolved, os.str());
     }
     // Retry: the control points supporting the colliding segment join the collision set, and

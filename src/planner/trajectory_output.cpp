@@ -21,6 +21,42 @@ std::vector<TrajectorySample> sampleTrajectory(const UniformBSpline& curve,
   return out;
 }
 
+std::vector<TrajectorySample> brakeToStopAt(const std::vector<TrajectorySample>& samples,
+                                            double stop_distance, double deceleration) {
+  if (samples.empty() || !(stop_distance >= 0.0) || !(deceleration > 0.0)) {
+    throw std::invalid_argument(
+        "brakeToStopAt: needs samples, stop_distance >= 0 and deceleration > 0");
+  }
+  constexpr double kMinMeanSpeed = 0.01;
+  std::vector<TrajectorySample> out{samples.front()};
+  auto speedAt = [&](double s, double v) {
+    return std::min(v, std::sqrt(2.0 * deceleration * std::max(0.0, stop_distance - s)));
+  };
+  out.front().v = speedAt(0.0, samples.front().v);
+  double s = 0.0;
+  for (std::size_t k = 1; k < samples.size() && s < stop_distance; ++k) {
+    const TrajectorySample& a = samples[k - 1];
+    TrajectorySample b = samples[k];
+    const double ds = std::hypot(b.x - a.x, b.y - a.y);
+    if (s + ds >= stop_distance) {  // the stop falls inside this step: end there
+      const double f = ds > 0.0 ? (stop_distance - s) / ds : 0.0;
+      b.x = a.x + f * (b.x - a.x);
+      b.y = a.y + f * (b.y - a.y);
+      b.v = 0.0;
+      const double step = stop_distance - s;
+      b.t = out.back().t + step / std::max(0.5 * out.back().v, kMinMeanSpeed);
+      out.push_back(b);
+      return out;
+    }
+    s += ds;
+    b.v = speedAt(s, b.v);
+    b.t = out.back().t + ds / std::max(0.5 * (out.back().v + b.v), kMinMeanSpeed);
+    out.push_back(b);
+  }
+  out.back().v = 0.0;
+  return out;
+}
+
 std::vector<TrajectorySample> stoppingTrajectory(const Pose2D& pose, double speed,
                                                  double deceleration, double spacing,
                                                  double start_time) {

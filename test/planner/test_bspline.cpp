@@ -6,6 +6,7 @@
 #include <random>
 
 #include "orchard_nav/planner/bspline_fit.hpp"
+#include "orchard_nav/planner/trajectory_output.hpp"
 #include "orchard_nav/planner/uniform_bspline.hpp"
 
 namespace orchard_nav::planner {
@@ -207,6 +208,34 @@ TEST(Fit, CircularArcIsFittedWithinAMillimetre) {
 TEST(Fit, RejectsTargetsOutsideTheDuration) {
   std::vector<FitTarget> targets{{100.0, {0, 0}}};
   EXPECT_THROW(fitUniformBSpline(targets, 10, 3, 0.5, {}, std::nullopt), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace orchard_nav::planner
+
+namespace orchard_nav::planner {
+namespace {
+
+TEST(BrakeToStopAt, BrakesToRestAtTheStopDistanceWithinTheDeceleration) {
+  // Straight samples every 0.1 m at 0.6 m/s; stop at 0.95 m with a = 0.5 m/s^2. By hand: the
+  // braking curve sqrt(2 a (0.95 - s)) falls below 0.6 m/s for s > 0.95 - 0.36 = 0.59 m.
+  std::vector<TrajectorySample> samples;
+  for (int k = 0; k <= 30; ++k) samples.push_back({0.1 * k, 0.0, 0.0, k * 0.1 / 0.6, 0.6});
+  const auto out = brakeToStopAt(samples, 0.95, 0.5);
+  ASSERT_GE(out.size(), 2u);
+  EXPECT_NEAR(out.back().x, 0.95, 1e-9);
+  EXPECT_EQ(out.back().v, 0.0);
+  EXPECT_NEAR(out.front().v, 0.6, 1e-12);
+  for (std::size_t k = 1; k < out.size(); ++k) {
+    EXPECT_GT(out[k].t, out[k - 1].t);
+    EXPECT_LE(out[k].v, out[k - 1].v + 1e-12);
+    const double s = out[k].x;
+    EXPECT_NEAR(out[k].v, std::min(0.6, std::sqrt(2 * 0.5 * std::max(0.0, 0.95 - s))), 1e-9);
+  }
+  // Unchanged timing before the braking starts (0.5 m at 0.6 m/s).
+  EXPECT_NEAR(out[5].t, 0.5 / 0.6, 1e-9);
+  EXPECT_THROW(brakeToStopAt({}, 1.0, 0.5), std::invalid_argument);
+  EXPECT_THROW(brakeToStopAt(samples, 1.0, 0.0), std::invalid_argument);
 }
 
 }  // namespace

@@ -36,6 +36,10 @@ enum class PlanStatus {
   kGoalReached,          ///< the end of the task path is reached: stopping trajectory
   kBlocked,              ///< no collision-free guiding path: stopping trajectory
   kCollisionUnresolved,  ///< still colliding after the retries: stopping trajectory
+  kCollisionAhead,       ///< still colliding after the retries, but farther than the robot needs
+                         ///< to brake: the collision-free part of the curve, braking to rest
+                         ///< before the collision (the next cycles usually resolve it, with the
+                         ///< obstacle closer and better seen)
   kStartInCollision,     ///< the robot is within the circumscribed radius r (+ tolerance) of an
                          ///< obstacle, i.e. it may touch it: stopping trajectory (between r
                          ///< and d_safe the planner escapes instead, LocalPlanner step 0)
