@@ -42,3 +42,14 @@ file(GLOB reliability_parts CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmak
 foreach(part IN LISTS reliability_parts)
   include(${part})
 endforeach()
+
+# The soak program's statistics (src/reliability/soak_stats.cpp), without DDS.
+if(EXISTS ${PROJECT_SOURCE_DIR}/src/reliability/soak_stats.cpp)
+  add_executable(test_reliability_soak_stats soak_stats_test.cpp
+                 ${PROJECT_SOURCE_DIR}/src/reliability/soak_stats.cpp)
+  target_include_directories(test_reliability_soak_stats PRIVATE
+    ${PROJECT_SOURCE_DIR}/src/reliability)
+  target_link_libraries(test_reliability_soak_stats PRIVATE orchard_nav_warnings GTest::gtest_main)
+  gtest_discover_tests(test_reliability_soak_stats DISCOVERY_TIMEOUT 120
+                       PROPERTIES LABELS reliability)
+endif()

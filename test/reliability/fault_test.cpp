@@ -144,10 +144,13 @@ TEST_F(FaultTest, ANodeWithABadParameterFileExitsNamingFileKeyAndExpectationWhil
     std::string node, key, text, expected;
   };
   const std::vector<Case> cases = {
-      {"planner", "rate_hz", "    rate_hz: \"fast\"\n", "double"},
-      {"perception", "voxel_size", "    voxel_size: 50.0\n", "2"},
-      {"track_controller", "plan_timeout", "    plan_timeout: [1, 2]\n", "double"},
-      {"sim", "lidar_columns", "    lidar_columns: true\n", "integer"},
+      {"planner", "rate_hz", "    rate_hz: \"fast\"\n", "expected double in [0, 100], got string"},
+      {"perception", "voxel_size", "    voxel_size: 50.0\n",
+       "expected double in [0.02, 2], got 50"},
+      {"track_controller", "plan_timeout", "    plan_timeout: [1, 2]\n",
+       "expected double in [0.001, 60], got integer array"},
+      {"sim", "lidar_columns", "    lidar_columns: true\n",
+       "expected integer in [1024, 2048], got bool"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.node);
