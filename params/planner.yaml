@@ -20,7 +20,7 @@ planner:
     lambda_acceleration: 10.0      # lambda_a, weight of the acceleration penalties inside J_k, >= 0
     lambda_curvature: 0.0          # extension: control-polygon curvature penalty weight, 0 off, >= 0
     lambda_path: 0.5               # extension: pull of free control points to the task path, 0 = paper's cost, >= 0
-    lambda_clearance: 1000.0       # extension: one-sided penalty (d_safe + clearance_margin - d)^3 on the curve near obstacles, 0 = paper's cost, >= 0
+    lambda_clearance: 0.0          # extension: one-sided penalty (d_safe + clearance_margin - d)^3 on the curve near obstacles (e.g. 1000), 0 = paper's cost, >= 0
     curvature_max: 10.0            # kappa_max of the curvature extension (controller's 1/R_min) [1/m], > 0
     # --- Kinematic limits (soft, through J_k) ---
     max_speed: 1.0                 # v_max [m/s] [paper: < 1 m/s], > 0

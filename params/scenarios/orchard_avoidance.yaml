@@ -23,9 +23,10 @@ task:                          # straight task path along +x, published latched 
   spacing: 0.5                 # pose spacing of /plan [m]
 # The obstacle (paper 000 gives no size): avoidance runs from x = 4.35 to 8.32 m with the peak
 # lateral deviation of 1.32 m in between, so the obstacle sits at x ~ 8 m on the path (the
-# 8 m planning horizon sees it from x ~ 0); 1.0 m across (y) and 0.6 m deep, a box of
-# the size of a bin or a person. With the planner's d_safe = 0.725 m the centre must pass at
-# >= 0.5 + 0.725 = 1.23 m, close to the paper's 1.32 m.
+# 8 m planning horizon sees it from x ~ 0); 0.8 m across (y) and 0.6 m deep, a bin-sized box.
+# With the planner's d_safe = 0.725 m the centre must pass at >= 0.4 + 0.725 = 1.13 m (1.16 m
+# with the LiDAR's range noise on the box face) and, for the paper's 0.9 m margin, at most
+# 1.35 m: a 1.0 m wide box would need >= 1.28 m and leaves no room for tracking error.
 world:                         # the sim's world (sim/sim_yaml.hpp; test/sim/data/world_defaults.yaml)
   rows:
     count: 2                   # the two rows bounding the alley, at y = -2.25 and +2.25
@@ -38,7 +39,7 @@ world:                         # the sim's world (sim/sim_yaml.hpp; test/sim/dat
     trunk_height: 1.3          # passable for machines; the default 0.7 m bottom hangs into the
     trunk_height_jitter: 0.1   # alley below the 0.9 m LiDAR [m]
   boxes:
-    - {name: obstacle, x: 8.0, y: 0.0, yaw: 0.0, length: 0.6, width: 1.0, height: 1.0}
+    - {name: obstacle, x: 8.0, y: 0.0, yaw: 0.0, length: 0.6, width: 0.8, height: 1.0}
 sim: {}                        # the sim's vehicle / lidar / localisation models (defaults)
 evaluation:
   deviation_threshold: 0.05    # |e| above which the robot is avoiding [m]
@@ -51,4 +52,8 @@ nodes:                         # parameter overrides per node (over params/<node
     crop.max_z: 1.1            # obstacles up to robot height + margin [m in base_link]: below
                                # the canopies (>= 1.2 m), above the 1.0 m box
   planner: {}
-  track_controller: {}
+  track_controller:            # the planner's trajectory is followed by Pure Pursuit: the P2P law
+    mode: pure_pursuit         # (kappa = dtheta / max(d, eps)) on a 0.1 m dense plan commands about
+    lookahead_distance: 0.8    # half its curvature and lags the detour (docs/scenarios.md) [m]
+recording:
+  lidar_every: 10              # record /ouster/points at 1 Hz (3 MB per scan); all else in full

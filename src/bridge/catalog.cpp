@@ -48,14 +48,7 @@ void checkSameLength(const std::string& a, std::size_t na, const std::string& b,
 }  // namespace
 
 std::string foxgloveRos2msgSchema(const msgs::TypeRegistry& types, const std::string& type_name) {
-  std::string text = types.message(type_name).text;
-  for (const std::string& dependency : types.referencedTypes(type_name)) {
-    const msgs::MsgSpec& spec = types.message(dependency);
-    if (!text.empty() && text.back() != '\n') text += '\n';
-    text += std::string(80, '=') + "\nMSG: " + spec.package() + "/" + spec.shortName() + "\n" +
-            spec.text;
-  }
-  return text;
+  return types.ros2msgDefinition(type_name);
 }
 
 TopicQos topicQosFromString(const std::string& name) {

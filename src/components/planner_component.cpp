@@ -235,8 +235,10 @@ void PlannerComponent::planCycle() {
   } else if (!result.ok()) {
     const std::string key = planner::toString(result.status);
     const auto count = ++stops_[key];
-    warnThrottled("stop " + key, std::string("stopping plan: ") + key + ": " + result.reason +
-                                     " (" + std::to_string(count) + " such stops so far)");
+    const char* what =
+        result.status == PlanStatus::kCollisionAhead ? "plan braking ahead: " : "stopping plan: ";
+    warnThrottled("stop " + key, what + key + ": " + result.reason + " (" + std::to_string(count) +
+                                     " such plans so far)");
   }
   if (last_status_ != result.status) {
     if (last_status_) {

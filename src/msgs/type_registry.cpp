@@ -175,7 +175,11 @@ std::string TypeRegistry::ros2msgDefinition(const std::string& type_name) const 
   std::string text = message(type_name).text;
   for (const std::string& dependency : referencedTypes(type_name)) {
     if (!text.empty() && text.back() != '\n') text += '\n';
-    text += std::string(80, '=') + "\nMSG: " + dependency + "\n" + message(dependency).text;
+    // rosbag2 names a dependency pkg/Name, as the fields refer to it; Foxglove's parser
+    // (@foxglove/rosmsg) rejects pkg/msg/Name there.
+    const MsgSpec& spec = message(dependency);
+    text += std::string(80, '=') + "\nMSG: " + spec.package() + "/" + spec.shortName() + "\n" +
+            spec.text;
   }
   return text;
 }

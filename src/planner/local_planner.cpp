@@ -39,6 +39,11 @@ constexpr double kStandstillSpeed = 0.05;
 /// Escaping from rest: share of the away-from-obstacle direction added to the leaving direction.
 constexpr double kEscapeAwayShare = 0.3;
 
+/// The start's tangential acceleration closes the gap to the path speed in this time [s], at
+/// most this share of a_max.
+constexpr double kSpeedRecoveryTime = 1.0;
+constexpr double kSpeedRecoveryShare = 0.5;
+
 /// A collision left on the curve far ahead: the plan brakes to rest this much before it [m].
 constexpr double kStopBeforeCollision = 0.3;
 
@@ -206,24 +211,34 @@ PlanningResult LocalPlanner::planValidated(const PlanningRequest& request) {
 
   const Eigen::Vector2d heading(std::cos(request.pose.theta), std::sin(request.pose.theta));
   BoundaryState start;
-  start.velocity = v0 * heading;
   // The normal acceleration (hence the curvature) the previous plan has now, so that consecutive
   // plans join with continuous curvature: with a = 0 every plan would leave straight along the
   // heading and a tracker that follows only the first decimetres of each plan would never start
   // turning (EGO-Planner likewise starts from the previous trajectory's state). The tangential
-  // part stays 0 (the speed comes from odometry). Clamped to a_max.
+  // part steers the speed back to the task path's: with 0 every plan would start at the measured
+  // speed with zero slope, the tracker would follow that, and a robot slowed down once (by a
+  // detour) would never speed up again. Clamped to a_max.
   const bool previous_usable =
       P.hot_start && previous_ && request.time >= previous_->start_time &&
       request.time - previous_->start_time < previous_->spline.duration() &&
       (previous_->spline.value(request.time - previous_->start_time) - origin).norm() <=
           P.hot_start_max_deviation;
+  // The start speed, likewise, is the previous plan's while the robot follows it: taken from
+  // odometry, a tracker that lags (actuator lag) would make each plan start slower than the last.
+  double v_start = v0;
+  Eigen::Vector2d a = Eigen::Vector2d::Zero();
   if (previous_usable) {
+    const double elapsed = request.time - previous_->start_time;
     const Eigen::Vector2d normal(-heading.y(), heading.x());
-    Eigen::Vector2d a =
-        normal.dot(previous_->spline.derivative(request.time - previous_->start_time, 2)) * normal;
-    if (a.norm() > P.max_acceleration) a *= P.max_acceleration / a.norm();
-    start.acceleration = a;
+    v_start = previous_->spline.derivative(elapsed, 1).norm();
+    a = normal.dot(previous_->spline.derivative(elapsed, 2)) * normal;
   }
+  a += std::clamp((window.speeds.front() - v_start) / kSpeedRecoveryTime, -kSpeedRecoveryShare,
+                  kSpeedRecoveryShare) *
+       P.max_acceleration * heading;
+  start.velocity = v_start * heading;
+  if (a.norm() > P.max_acceleration) a *= P.max_acceleration / a.norm();
+  start.acceleration = a;
   if (v0 < kStandstillSpeed) {
     // From rest the curve leaves along this acceleration. Escaping (step 0), a heading towards
     // the obstacle is bent onto its tangent and a little away (the tracker turns in place first),

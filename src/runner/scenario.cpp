@@ -312,6 +312,12 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& file) {
     s.checks.kappa_max = ev.number("kappa_max", s.checks.kappa_max, 0.0, 1000.0, true);
     ev.finish();
   }
+  {
+    MapReader recording(top.raw("recording"), file, "recording");
+    s.lidar_record_every =
+        static_cast<int>(recording.integer("lidar_every", s.lidar_record_every, 1, 1000000));
+    recording.finish();
+  }
   if (s.kind == ScenarioKind::kOrchardAvoidance) {
     readAvoidance(top, s);
     if (top.has("patterns")) top.fail("patterns", "only for kind waypoint_patterns");

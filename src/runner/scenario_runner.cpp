@@ -6,8 +6,8 @@
 #include <stdexcept>
 
 #include "orchard_nav/controller/patterns.hpp"
-#include "report.hpp"
 #include "orchard_nav/runner/scene.hpp"
+#include "report.hpp"
 
 namespace fs = std::filesystem;
 
@@ -51,6 +51,7 @@ TrialConfig baseConfig(const Scenario& s, const RunOptions& o, const std::string
   c.bin_dir = o.bin_dir;
   c.log_dir = folder;
   c.mcap_path = folder + "/trial.mcap";
+  c.lidar_record_every = s.lidar_record_every;
   c.domain_id = o.domain_id;
   c.goal_tolerance = s.goal_tolerance;
   c.timeout = s.timeout;

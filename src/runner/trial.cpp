@@ -72,14 +72,15 @@ std::vector<std::string> commandLine(const std::string& bin_dir, const NodeLaunc
   return argv;
 }
 
-void recordEveryTopic(TopicRecorder& recorder) {
+void recordEveryTopic(TopicRecorder& recorder, int lidar_every) {
   using ros::Qos;
   // Best effort subscriptions match reliable publishers too; latched topics are read with a
   // transient local subscription so samples published before the recorder joined are kept.
   recorder.record<rosgraph_msgs::msg::Clock>("/clock", Qos::sensorData());
   recorder.record<nav_msgs::msg::Odometry>("/odom", Qos::sensorData());
   recorder.record<tf2_msgs::msg::TFMessage>("/tf", Qos::sensorData(100));
-  recorder.record<sensor_msgs::msg::PointCloud2>("/ouster/points", Qos::sensorData());
+  recorder.record<sensor_msgs::msg::PointCloud2>("/ouster/points", Qos::sensorData(),
+                                                 static_cast<std::uint32_t>(lidar_every));
   recorder.record<nav_msgs::msg::Odometry>("/sim/ground_truth", Qos::sensorData());
   recorder.record<geometry_msgs::msg::PoseStamped>("/sim/collision", Qos::latched());
   recorder.record<geometry_msgs::msg::Twist>("/cmd_vel", Qos::sensorData());
@@ -114,7 +115,7 @@ TrialResult runTrial(const TrialConfig& config, const ProgressCallback& progress
   std::unique_ptr<TopicRecorder> recorder;
   if (!config.mcap_path.empty()) {
     recorder = std::make_unique<TopicRecorder>(node, config.mcap_path);
-    recordEveryTopic(*recorder);
+    recordEveryTopic(*recorder, config.lidar_record_every);
   }
 
   std::shared_ptr<const nav_msgs::msg::Odometry> latest;

@@ -106,9 +106,10 @@ TEST(MsgParser, RejectsMalformedLinesWithTheirLocation) {
 TEST(Ros2MsgDefinition, ConcatenatesDependenciesAsRosbag2Does) {
   const std::string def = builtinTypes().ros2msgDefinition("geometry_msgs/msg/Twist");
   EXPECT_EQ(def.rfind("Vector3 linear\nVector3 angular\n", 0), 0u) << def;
-  EXPECT_NE(def.find(std::string(80, '=') + "\nMSG: geometry_msgs/msg/Vector3\nfloat64 x"),
+  EXPECT_NE(def.find(std::string(80, '=') + "\nMSG: geometry_msgs/Vector3\nfloat64 x"),
             std::string::npos)
       << def;
+  EXPECT_EQ(def.find("/msg/"), std::string::npos) << def;
 }
 
 TEST(Idl, EmitsRosidlLayout) {

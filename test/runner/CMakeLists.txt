@@ -7,11 +7,9 @@ target_compile_definitions(test_runner_scenario
                            PRIVATE ORCHARD_NAV_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/params/scenarios")
 gtest_discover_tests(test_runner_scenario DISCOVERY_TIMEOUT 120)
 
-# End to end: needs orchard_nav and the node executables of src/apps built. Off by default
-# for now: the planner stops in front of the ci_smoke obstacle ("no collision-free guiding
-# path"), so the trial times out instead of reaching the goal. Turn on with
-# -DORCHARD_NAV_RUNNER_E2E=ON once the planner passes it.
-option(ORCHARD_NAV_RUNNER_E2E "Register the ci_smoke end-to-end runner test" OFF)
+# End to end: needs orchard_nav and the node executables of src/apps built (-DORCHARD_NAV_RUNNER_E2E
+# =OFF leaves it out, e.g. for a partial build).
+option(ORCHARD_NAV_RUNNER_E2E "Register the ci_smoke end-to-end runner test" ON)
 if(TARGET orchard_nav AND ORCHARD_NAV_RUNNER_E2E)
   add_test(NAME runner_ci_smoke_end_to_end
            COMMAND ${CMAKE_COMMAND} -DORCHARD_NAV=$<TARGET_FILE:orchard_nav>

@@ -16,10 +16,10 @@ namespace orchard_nav::bridge {
 
 /// The complete `ros2msg` definition of a message as rosbag2 and ros-foxglove-bridge write it:
 /// the type's .msg text, then for each referenced type a line of 80 '=', `MSG: pkg/Name` and its
-/// text. Dependencies are named `pkg/Name` (no `/msg/`), as they are written in .msg fields,
-/// because @foxglove/rosmsg (the Foxglove app's parser) resolves a field type `std_msgs/Header`
-/// only against `MSG: std_msgs/Header`; TypeRegistry::ros2msgDefinition() names them
-/// `pkg/msg/Name`, which that parser rejects.
+/// text (TypeRegistry::ros2msgDefinition(), the text the MCAP recordings carry too). Dependencies
+/// are named `pkg/Name` (no `/msg/`), as they are written in .msg fields, because
+/// @foxglove/rosmsg (the Foxglove app's parser) resolves a field type `std_msgs/Header` only
+/// against `MSG: std_msgs/Header`.
 /// @throws std::out_of_range for an unknown type.
 std::string foxgloveRos2msgSchema(const msgs::TypeRegistry& types, const std::string& type_name);
 

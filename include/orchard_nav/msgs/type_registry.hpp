@@ -36,8 +36,8 @@ class TypeRegistry {
   std::string typeHash(const std::string& type_name) const;
 
   /// The message definition as ROS 2 tools store it in MCAP (`ros2msg` schema encoding):
-  /// the type's own text, then for each referenced type a line of 80 '=', `MSG: pkg/msg/Name`
-  /// and its text.
+  /// the type's own text, then for each referenced type a line of 80 '=', `MSG: pkg/Name` (as
+  /// rosbag2 writes it and Foxglove parses it; the fields say `pkg/Name` too) and its text.
   std::string ros2msgDefinition(const std::string& type_name) const;
 
   /// OMG IDL for one message in rosidl's layout (`module pkg { module msg { struct Name`),

@@ -49,8 +49,9 @@ struct Parameters {
   /// Extension (clearance_cost.hpp): weight of J_o, the one-sided penalty on the curve coming
   /// closer than d_safe + clearance_margin to the obstacle cloud. It keeps the margin where the
   /// anchors of J_c alone let the curve cut an obstacle's corner. 0 gives the paper's cost.
-  /// Default 1000. >= 0.
-  double lambda_clearance = 1000.0;
+  /// Default 0: in the closed loop (orchard_nav_closed_loop, ci_smoke) 1000 pushed the detour
+  /// 0.02-0.04 m wider with no clearance gain once Phi_0 rejoins the path properly. >= 0.
+  double lambda_clearance = 0.0;
   /// kappa_max of the curvature extension [1/m]; use the track controller's 1/R_min. Default 10
   /// (controller paper: R_min = 0.10 m). > 0.
   double curvature_max = 10.0;

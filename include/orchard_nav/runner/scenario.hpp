@@ -75,6 +75,9 @@ struct Scenario {
   YAML::Node world_yaml;
   YAML::Node sim_yaml;
   sim::WorldDescription world;
+  /// Every how many /ouster/points clouds one is recorded (`recording.lidar_every`, >= 1; 1 keeps
+  /// all). A 64 x 1024 scan is 3 MB, 1.2 GB per 40 s trial at 10 Hz; the scenarios keep 1 Hz.
+  int lidar_record_every = 1;
   /// `nodes.<name>.<parameter>: value` overrides, in file order, as ROS argument strings.
   std::map<std::string, std::vector<std::pair<std::string, std::string>>> node_parameters;
 };

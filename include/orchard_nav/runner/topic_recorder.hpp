@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -22,9 +23,12 @@ class TopicRecorder {
   TopicRecorder(ros::Node& node, const std::string& mcap_path) : node_(node), writer_(mcap_path) {}
 
   /// Subscribes `topic` with `qos` (best effort matches every publisher; use reliable
-  /// transient local for latched topics so the last sample is recorded too).
+  /// transient local for latched topics so the last sample is recorded too) and writes every
+  /// `keep_every`-th message received (the first one included).
+  /// @pre keep_every >= 1 (throws std::invalid_argument).
   template <typename Message>
-  void record(const std::string& topic, const ros::Qos& qos) {
+  void record(const std::string& topic, const ros::Qos& qos, std::uint32_t keep_every = 1) {
+    if (keep_every < 1) throw std::invalid_argument("TopicRecorder: keep_every must be >= 1");
     const std::string type = ros::MessageTraits<Message>::kName;
     auto schema = schemas_.find(type);
     if (schema == schemas_.end()) {
@@ -37,8 +41,11 @@ class TopicRecorder {
         writer_.addChannel(node_.resolve(topic), schema->second, mcap::kCdrMessageEncoding,
                            {{mcap::kOfferedQosProfilesKey, ""}});
     auto sequence = std::make_shared<std::uint32_t>(0);
+    auto received = std::make_shared<std::uint64_t>(0);
     subscriptions_.push_back(node_.createSubscription<Message>(
-        topic, qos, [this, channel, sequence](const std::shared_ptr<const Message>& msg) {
+        topic, qos,
+        [this, channel, sequence, received, keep_every](const std::shared_ptr<const Message>& msg) {
+          if ((*received)++ % keep_every != 0) return;
           typename ros::MessageTraits<Message>::PubSubType type_support;
           auto* sample = const_cast<Message*>(msg.get());
           eprosima::fastrtps::rtps::SerializedPayload_t payload(

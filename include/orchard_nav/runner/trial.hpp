@@ -51,6 +51,7 @@ struct TrialConfig {
   std::vector<NodeLaunch> nodes;  ///< started in this order, stopped in reverse
   std::string log_dir;            ///< node logs; empty: /dev/null
   std::string mcap_path;          ///< recording of every topic; empty: none
+  int lidar_record_every = 1;     ///< record every n-th /ouster/points cloud, >= 1
   int domain_id = 0;
   TrialMission mission;
   /// Goal reached: within goal_tolerance [m] of the last mission pose and |v| < 0.05 m/s for
