@@ -12,9 +12,9 @@ bridge:
     # the same length. QoS: best_effort (keep last 5; reads reliable and best-effort writers),
     # reliable (keep last 10; reliable writers only), latched (reliable, transient local, depth 1:
     # gets the last sample published before the client subscribed).
-    topics:      [/odom,                 /sim/ground_truth,     /tf,                    /obstacle_points,            /ouster/points,              /local_plan,       /guide_path,       /plan,             /waypoints,                  /waypoint_speeds,               /cmd_vel]
-    topic_types: [nav_msgs/msg/Odometry, nav_msgs/msg/Odometry, tf2_msgs/msg/TFMessage, sensor_msgs/msg/PointCloud2, sensor_msgs/msg/PointCloud2, nav_msgs/msg/Path, nav_msgs/msg/Path, nav_msgs/msg/Path, geometry_msgs/msg/PoseArray, std_msgs/msg/Float32MultiArray, geometry_msgs/msg/Twist]
-    topic_qos:   [best_effort,           best_effort,           best_effort,            best_effort,                 best_effort,                 reliable,          reliable,          latched,           latched,                     latched,                        best_effort]
+    topics:      [/odom,                 /sim/ground_truth,     /tf,                    /obstacle_points,            /ouster/points,              /local_plan,       /guide_path,       /plan,             /waypoints,                  /waypoint_speeds,               /cmd_vel,                /track_controller/status]
+    topic_types: [nav_msgs/msg/Odometry, nav_msgs/msg/Odometry, tf2_msgs/msg/TFMessage, sensor_msgs/msg/PointCloud2, sensor_msgs/msg/PointCloud2, nav_msgs/msg/Path, nav_msgs/msg/Path, nav_msgs/msg/Path, geometry_msgs/msg/PoseArray, std_msgs/msg/Float32MultiArray, geometry_msgs/msg/Twist, std_msgs/msg/String]
+    topic_qos:   [best_effort,           best_effort,           best_effort,            best_effort,                 best_effort,                 reliable,          reliable,          latched,           latched,                     latched,                        best_effort,             latched]
     # Topics clients may publish through clientPublish (anything else is refused with a status);
     # their writers are latched (reliable, transient local, depth 1), as DESIGN.md gives the mission.
     client_publish_topics: [/waypoints,                  /waypoint_speeds]

@@ -82,7 +82,9 @@ int main(int argc, char** argv) {
               << fixed(m.logged.paper_safety_margin) << " m, clearance "
               << fixed(m.full_rate.min_footprint_clearance) << " m ("
               << m.full_rate.nearest_obstacle << "), after "
-              << fixed(m.logged.post_avoidance_max_abs_lateral_deviation) << " m; planner";
+              << fixed(m.logged.post_avoidance_max_abs_lateral_deviation) << " m, manoeuvre "
+              << fixed(m.logged.avoidance_duration, 1) << " s / "
+              << fixed(m.logged.avoidance_path_length, 2) << " m; planner";
     for (const auto& [status, count] : r.planner_status_counts) {
       std::cout << " " << status << " " << count;
     }

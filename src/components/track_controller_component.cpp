@@ -17,6 +17,9 @@ using std::chrono::milliseconds;
 using text_format::fixed;
 
 constexpr milliseconds kWarnPeriod{1000};
+/// ~/status changes other than of the state or the hold are published at most this often.
+constexpr std::chrono::milliseconds kStatusMinPeriod(500);
+
 /// Issues of one mission listed in the log; the rest are counted.
 constexpr std::size_t kMaxListedIssues = 20;
 
@@ -27,6 +30,7 @@ std::string sourceName(bool local_plan) { return local_plan ? "/local_plan" : "/
 struct TrackControllerComponent::Endpoints {
   std::shared_ptr<ros::Publisher<geometry_msgs::msg::Twist>> twist;
   std::shared_ptr<ros::Publisher<geometry_msgs::msg::TwistStamped>> twist_stamped;
+  std::shared_ptr<ros::Publisher<std_msgs::msg::String>> status;
   std::shared_ptr<ros::Subscription<nav_msgs::msg::Odometry>> odom;
   std::shared_ptr<ros::Subscription<nav_msgs::msg::Path>> local_plan;
   std::shared_ptr<ros::Subscription<geometry_msgs::msg::PoseArray>> waypoints;
@@ -132,6 +136,7 @@ void TrackControllerComponent::createEndpoints() {
   } else {
     e.twist = node_.createPublisher<geometry_msgs::msg::Twist>("cmd_vel", ros::Qos::defaults(10));
   }
+  e.status = node_.createPublisher<std_msgs::msg::String>("~/status", ros::Qos::latched());
   e.odom = node_.createSubscription<nav_msgs::msg::Odometry>(
       "odom", ros::Qos::bestEffortLatest(),
       [this](const std::shared_ptr<const nav_msgs::msg::Odometry>& m) { onOdometry(*m); });
@@ -263,6 +268,7 @@ void TrackControllerComponent::followMission(const controller::Mission& mission,
                                     : controller_->setMission(mission, *pose_, now());
   source_ = source;
   pending_mission_.reset();
+  last_report_ = report;
 
   // A local plan arrives every planner cycle: its summary is throttled, a waypoint mission's
   // is logged each time.
@@ -355,6 +361,7 @@ void TrackControllerComponent::onTimer() {
     return;
   }
   publishCommand(command.v, command.omega);
+  publishStatus(command.state, command.target_index);
 
   if (last_state_ != command.state) {
     node_.logger().info("state " + (last_state_ ? controller::toString(*last_state_) : "none") +
@@ -381,6 +388,29 @@ void TrackControllerComponent::onTimer() {
             (controller_->isHeld() ? ", held (call ~/start)" : "");
     node_.logger().info(line);
   }
+}
+
+void TrackControllerComponent::publishStatus(controller::State state, std::size_t target) {
+  conv::ControllerStatus status;
+  status.state = state;
+  status.held = controller_->isHeld();
+  if (controller_->hasMission()) {
+    status.target = target;
+    status.waypoints = controller_->mission().size();
+    status.report = last_report_;
+    status.source = sourceName(source_ == Source::kLocalPlan);
+  }
+  std::string json = conv::statusJson(status);
+  if (json == last_status_json_) return;
+  const auto wall = std::chrono::steady_clock::now();
+  const std::pair<controller::State, bool> key{state, status.held};
+  if (last_published_state_ == key && wall - last_status_publish_ < kStatusMinPeriod) return;
+  std_msgs::msg::String message;
+  message.data(json);
+  endpoints_->status->publish(message);
+  last_status_json_ = std::move(json);
+  last_published_state_ = key;
+  last_status_publish_ = wall;
 }
 
 void TrackControllerComponent::publishCommand(double v, double omega) {

@@ -2,6 +2,8 @@
 
 #include "message_conversions.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <stdexcept>
 #include <string>
 
@@ -74,6 +76,25 @@ controller::Mission missionFromPath(const nav_msgs::msg::Path& path, std::size_t
     }
   }
   return controller::missionFromTimedPath(timed);
+}
+
+std::string statusJson(const ControllerStatus& status, std::size_t max_issues) {
+  nlohmann::json issues = nlohmann::json::array();
+  for (std::size_t i = 0; i < status.report.issues.size() && i < max_issues; ++i) {
+    const auto& issue = status.report.issues[i];
+    issues.push_back({{"index", issue.index},
+                      {"reason", controller::toString(issue.reason)},
+                      {"message", issue.message}});
+  }
+  const nlohmann::json out{{"state", controller::toString(status.state)},
+                           {"target", status.target},
+                           {"waypoints", status.waypoints},
+                           {"held", status.held},
+                           {"source", status.source},
+                           {"feasible", status.report.feasible()},
+                           {"issues", issues},
+                           {"issues_total", status.report.issues.size()}};
+  return out.dump();
 }
 
 geometry_msgs::msg::Twist twistFromCommand(double v, double omega) {

@@ -8,7 +8,9 @@
 #include <cstddef>
 #include <vector>
 
+#include "orchard_nav/controller/feasibility.hpp"
 #include "orchard_nav/controller/mission.hpp"
+#include "orchard_nav/controller/track_controller.hpp"
 #include "orchard_nav/geometry/pose2d.hpp"
 #include "orchard_nav/ros/messages.hpp"
 
@@ -44,6 +46,22 @@ controller::Mission missionFromWaypoints(const geometry_msgs::msg::PoseArray& po
 ///         stamp is bad (msg_conv::toPose2D, msg_conv::toSeconds, prefixed "poses[i]: "), or
 ///         the stamps are not strictly increasing.
 controller::Mission missionFromPath(const nav_msgs::msg::Path& path, std::size_t max_poses);
+
+/// What ~/status reports: the controller's state and the feasibility of the mission it holds.
+struct ControllerStatus {
+  controller::State state = controller::State::kIdle;
+  std::size_t target = 0;                ///< waypoint being driven to (0 without a mission)
+  std::size_t waypoints = 0;             ///< waypoints of the mission as driven (0 without one)
+  bool held = false;                     ///< stopped by ~/stop (or autostart off) until ~/start
+  std::string source;                    ///< "/local_plan", "/waypoints" or "" (none)
+  controller::FeasibilityReport report;  ///< of the latest mission (empty: feasible)
+};
+
+/// The status as one JSON object, the text of the latched std_msgs/String ~/status:
+/// {"state": "goto", "target": 3, "waypoints": 12, "held": false, "source": "/waypoints",
+///  "feasible": false, "issues": [{"index": 5, "reason": "turn_too_tight", "message": "…"}]}
+/// (issues capped at max_issues; "issues_total" gives the full count).
+std::string statusJson(const ControllerStatus& status, std::size_t max_issues = 50);
 
 /// geometry_msgs/Twist with linear.x = v and angular.z = omega, every other field 0.
 geometry_msgs::msg::Twist twistFromCommand(double v, double omega);

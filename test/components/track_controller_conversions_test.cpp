@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 
+#include <nlohmann/json.hpp>
+
 #include "conversion_test_support.hpp"
 #include "track_controller_conversions.hpp"
 
@@ -100,6 +102,39 @@ TEST(TrackControllerConversions, BadPathsAreRefused) {
   expectRejected([&] { missionFromPath(path, 100); }, "poses[1]: stamp nanosec");
   path.poses()[1] = stamped(1, 0, 11, 0);
   expectRejected([&] { missionFromPath(path, 1); }, "more than max_waypoints = 1");
+}
+
+TEST(TrackControllerConversions, StatusJsonCarriesStateHoldAndFeasibility) {
+  ControllerStatus status;
+  status.state = controller::State::kGoto;
+  status.target = 3;
+  status.waypoints = 12;
+  status.held = false;
+  status.source = "/waypoints";
+  for (std::size_t i : {5u, 7u, 9u}) {
+    controller::FeasibilityIssue issue;
+    issue.index = i;
+    issue.reason = controller::FeasibilityReason::kTurnTooTight;
+    issue.message = "R = 0.05 m";
+    status.report.issues.push_back(issue);
+  }
+  const auto j = nlohmann::json::parse(statusJson(status, 2));
+  EXPECT_EQ(j.at("state"), "goto");
+  EXPECT_EQ(j.at("target"), 3);
+  EXPECT_EQ(j.at("waypoints"), 12);
+  EXPECT_EQ(j.at("held"), false);
+  EXPECT_EQ(j.at("source"), "/waypoints");
+  EXPECT_EQ(j.at("feasible"), false);
+  ASSERT_EQ(j.at("issues").size(), 2u);  // capped
+  EXPECT_EQ(j.at("issues_total"), 3);
+  EXPECT_EQ(j.at("issues")[1].at("index"), 7);
+  EXPECT_EQ(j.at("issues")[1].at("reason"), "turn_too_tight");
+  EXPECT_EQ(j.at("issues")[1].at("message"), "R = 0.05 m");
+
+  const auto idle = nlohmann::json::parse(statusJson(ControllerStatus{}));
+  EXPECT_EQ(idle.at("state"), "idle");
+  EXPECT_EQ(idle.at("feasible"), true);
+  EXPECT_TRUE(idle.at("issues").empty());
 }
 
 TEST(TrackControllerConversions, TwistCarriesVAndOmegaOnly) {

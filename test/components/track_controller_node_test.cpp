@@ -3,6 +3,8 @@
 // per-run test domain, so everything crosses the wire as between two processes).
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 #include <limits>
 #include <thread>
@@ -143,6 +145,28 @@ TEST_F(TrackControllerNodeTest, FollowsTheLatestTrajectoryAndStopsOnAStalePlan) 
   const auto later = tester_->nextTwists(3);
   ASSERT_EQ(later.size(), 3u);
   for (const auto& t : later) EXPECT_TRUE(Tester::moving(t));
+}
+
+TEST_F(TrackControllerNodeTest, StatusIsLatchedWithTheStateAndTheHold) {
+  start(36);
+  tester_->sendWaypoints(5, 0.5f);
+  ASSERT_TRUE(tester_->waitForMotion(milliseconds(5000)));
+  const auto stopped = tester_->call(kStop);
+  ASSERT_TRUE(stopped.has_value() && stopped->success());
+  // A subscriber that joins after the stop still gets the latest status (transient local).
+  std::optional<nlohmann::json> status;
+  auto sub = tester_->node().createSubscription<std_msgs::msg::String>(
+      "/track_controller/status", ros::Qos::latched(),
+      [&status](const std::shared_ptr<const std_msgs::msg::String>& m) {
+        status = nlohmann::json::parse(m->data());
+      });
+  ASSERT_TRUE(tester_->waitFor([&] { return status && status->at("state") == "stopped"; },
+                               milliseconds(5000)))
+      << (status ? status->dump() : "no status");
+  EXPECT_EQ(status->at("held"), true);
+  EXPECT_EQ(status->at("waypoints"), 5);
+  EXPECT_EQ(status->at("source"), "/waypoints");
+  EXPECT_EQ(status->at("feasible"), true);
 }
 
 }  // namespace

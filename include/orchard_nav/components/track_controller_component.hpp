@@ -9,6 +9,9 @@
 //   times /waypoints        geometry_msgs/PoseArray      sub, reliable transient local depth 1
 //   /waypoint_speeds  std_msgs/Float32MultiArray   sub, reliable transient local depth 1
 //   /cmd_vel          geometry_msgs/Twist (TwistStamped if publish_stamped) pub, reliable 10
+//   ~/status          std_msgs/String (JSON: state, target, held, feasibility; see
+//                     track_controller_conversions.hpp) pub, reliable transient local depth 1,
+//                     on every change of state or hold at once, other changes at most 2 Hz
 // Services: ~/start, ~/stop, ~/reset (std_srvs/Trigger), i.e. /track_controller/start, ….
 //
 // Input rule: the trajectory that arrived last is followed. A /waypoints mission is formed when
@@ -82,6 +85,9 @@ class TrackControllerComponent {
   /// Throttled warning, one key per cause.
   void warnThrottled(const std::string& key, const std::string& message);
   void publishCommand(double v, double omega);
+  /// Publishes ~/status if it changed: at once when the state or the hold changed, else at
+  /// most every kStatusMinPeriod.
+  void publishStatus(controller::State state, std::size_t target);
   double now() const;
 
   ros::Node node_;
@@ -101,6 +107,10 @@ class TrackControllerComponent {
   std::optional<controller::State> last_state_;
   std::map<std::string, std::uint64_t> rejected_;  ///< rejected inputs per topic
   std::chrono::steady_clock::time_point last_status_{};
+  controller::FeasibilityReport last_report_;  ///< of the latest mission
+  std::string last_status_json_;
+  std::optional<std::pair<controller::State, bool>> last_published_state_;
+  std::chrono::steady_clock::time_point last_status_publish_{};
 };
 
 }  // namespace orchard_nav::components

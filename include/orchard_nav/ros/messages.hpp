@@ -27,6 +27,7 @@
 #include "std_msgs/msg/HeaderPubSubTypes.h"
 #include "std_msgs/msg/MultiArrayDimensionPubSubTypes.h"
 #include "std_msgs/msg/MultiArrayLayoutPubSubTypes.h"
+#include "std_msgs/msg/StringPubSubTypes.h"
 #include "std_srvs/srv/Trigger_RequestPubSubTypes.h"
 #include "std_srvs/srv/Trigger_ResponsePubSubTypes.h"
 #include "tf2_msgs/msg/TFMessagePubSubTypes.h"
@@ -50,6 +51,7 @@ ORCHARD_NAV_MESSAGE(std_msgs, msg, Header)
 ORCHARD_NAV_MESSAGE(std_msgs, msg, MultiArrayDimension)
 ORCHARD_NAV_MESSAGE(std_msgs, msg, MultiArrayLayout)
 ORCHARD_NAV_MESSAGE(std_msgs, msg, Float32MultiArray)
+ORCHARD_NAV_MESSAGE(std_msgs, msg, String)
 ORCHARD_NAV_MESSAGE(geometry_msgs, msg, Point)
 ORCHARD_NAV_MESSAGE(geometry_msgs, msg, Quaternion)
 ORCHARD_NAV_MESSAGE(geometry_msgs, msg, Vector3)
