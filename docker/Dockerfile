@@ -26,7 +26,10 @@ RUN apt-get update \
 
 COPY --from=build /build/src/apps/orchard_nav_perception /build/src/apps/orchard_nav_planner \
                   /build/src/apps/orchard_nav_track_controller /build/src/apps/orchard_nav_sim \
-                  /build/src/apps/orchard_nav_container /opt/orchard_nav/bin/
+                  /build/src/apps/orchard_nav_container /build/src/bridge/orchard_nav_bridge \
+                  /opt/orchard_nav/bin/
+# The bridge finds its mission page at <bin>/../share/orchard_nav/web/mission.
+COPY web/mission/ /opt/orchard_nav/share/orchard_nav/web/mission/
 COPY params/ /opt/orchard_nav/params/
 COPY docker/fastdds_udp.xml docker/fastdds_shm.xml /opt/orchard_nav/dds/
 COPY docker/entrypoint.sh /opt/orchard_nav/bin/entrypoint.sh
@@ -38,6 +41,8 @@ RUN chmod 0755 /opt/orchard_nav/bin/* \
 ENV PATH=/opt/orchard_nav/bin:$PATH \
     ORCHARD_NAV_PARAMS_DIR=/opt/orchard_nav/params \
     FASTRTPS_DEFAULT_PROFILES_FILE=/opt/orchard_nav/dds/fastdds_udp.xml
+# orchard_nav_bridge: Foxglove WebSocket protocol and the mission page (docs/bridge.md).
+EXPOSE 8765
 USER orchard
 WORKDIR /tmp
 ENTRYPOINT ["/opt/orchard_nav/bin/entrypoint.sh"]

@@ -18,3 +18,4 @@ services:
   planner: *shm
   track_controller: *shm
   sim: *shm
+  bridge: *shm

@@ -72,3 +72,14 @@ services:
       <<: *environment
       ORCHARD_NAV_PARAMS_FILE: /opt/orchard_nav/params/sim.yaml
       ORCHARD_NAV_ROS_ARGS: ${ORCHARD_NAV_SIM_ROS_ARGS:-}
+
+  # The operator's HMI (docs/bridge.md): the Foxglove app connects to ws://<robot>:8765, the
+  # mission page is http://<robot>:8765/. Only with `--profile hmi`.
+  bridge:
+    <<: *node
+    profiles: ["hmi"]
+    command: ["bridge"]
+    environment:
+      <<: *environment
+      ORCHARD_NAV_PARAMS_FILE: /opt/orchard_nav/params/bridge.yaml
+      ORCHARD_NAV_ROS_ARGS: ${ORCHARD_NAV_BRIDGE_ROS_ARGS:-}

@@ -26,7 +26,7 @@ set -euo pipefail
 
 usage() {
   echo "usage: entrypoint.sh NODE [ARGS...] [--ros-args ...]" >&2
-  echo "  NODE: perception, planner, track_controller, sim, container (or orchard_nav_<NODE>)" >&2
+  echo "  NODE: perception, planner, track_controller, sim, container, bridge (or orchard_nav_<NODE>)" >&2
 }
 
 fail() {
@@ -42,7 +42,7 @@ fi
 node=${1#orchard_nav_}
 shift
 case "$node" in
-  perception | planner | track_controller | sim | container) ;;
+  perception | planner | track_controller | sim | container | bridge) ;;
   *)
     usage
     fail "unknown node '${node}'"

@@ -26,19 +26,23 @@ demo=$(config ROS_DOMAIN_ID=7 ORCHARD_NAV_USE_SIM_TIME=true \
   docker-compose -f "$root/docker/compose.yaml" --profile demo config) || fail "demo: $demo"
 
 count() { grep -c -- "$2" <<<"$1"; }
-for service in perception planner track_controller sim; do
+# docker-compose 1.29 `config` lists the services of every profile.
+services="perception planner track_controller sim bridge"
+n=5
+for service in $services; do
   grep -q "^  ${service}:$" <<<"$udp" || fail "no service $service"
 done
-[ "$(count "$udp" 'network_mode: host')" -eq 4 ] || fail "every service must use host networking"
-[ "$(count "$udp" 'fastdds_udp.xml')" -eq 4 ] || fail "UDP profile must be the default"
-[ "$(count "$udp" "ORCHARD_NAV_SHM: '0'")" -eq 4 ] || fail "SHM must be off by default"
+[ "$(count "$udp" 'network_mode: host')" -eq $n ] || fail "every service must use host networking"
+[ "$(count "$udp" 'fastdds_udp.xml')" -eq $n ] || fail "UDP profile must be the default"
+[ "$(count "$udp" "ORCHARD_NAV_SHM: '0'")" -eq $n ] || fail "SHM must be off by default"
 grep -q 'ipc:' <<<"$udp" && fail "ipc must not be shared without compose.shm.yaml"
-[ "$(count "$udp" 'params:/opt/orchard_nav/params:ro')" -eq 4 ] || fail "params/ must be mounted"
+[ "$(count "$udp" 'params:/opt/orchard_nav/params:ro')" -eq $n ] || fail "params/ must be mounted"
 grep -A1 '^    profiles:' <<<"$udp" | grep -q -- '- demo' || fail "sim must be in profile demo"
-[ "$(count "$shm" 'ipc: host')" -eq 4 ] || fail "compose.shm.yaml: ipc: host on every service"
-[ "$(count "$shm" "ORCHARD_NAV_SHM: '1'")" -eq 4 ] || fail "compose.shm.yaml: ORCHARD_NAV_SHM=1"
-[ "$(count "$shm" 'fastdds_shm.xml')" -eq 4 ] || fail "compose.shm.yaml: the SHM profile"
-[ "$(count "$demo" "ROS_DOMAIN_ID: '7'")" -eq 4 ] || fail "ROS_DOMAIN_ID not passed to every node"
+grep -A1 '^    profiles:' <<<"$udp" | grep -q -- '- hmi' || fail "bridge must be in profile hmi"
+[ "$(count "$shm" 'ipc: host')" -eq $n ] || fail "compose.shm.yaml: ipc: host on every service"
+[ "$(count "$shm" "ORCHARD_NAV_SHM: '1'")" -eq $n ] || fail "compose.shm.yaml: ORCHARD_NAV_SHM=1"
+[ "$(count "$shm" 'fastdds_shm.xml')" -eq $n ] || fail "compose.shm.yaml: the SHM profile"
+[ "$(count "$demo" "ROS_DOMAIN_ID: '7'")" -eq $n ] || fail "ROS_DOMAIN_ID not passed to every node"
 grep -q 'ORCHARD_NAV_ROS_ARGS: -p use_sim_time:=true -r /odom:=/state' <<<"$demo" ||
   fail "planner's --ros-args from the environment"
 [ "$(count "$demo" 'use_sim_time:=true')" -eq 3 ] || fail "use_sim_time for the three nodes only"

@@ -41,6 +41,11 @@ for source in "$root"/src/apps/*_main.cpp; do
     fail "Dockerfile does not copy orchard_nav_${name}"
 done
 
+# The HMI bridge (src/bridge) and the mission page it serves from <bin>/../share.
+has '/build/src/bridge/orchard_nav_bridge' "the Dockerfile must copy orchard_nav_bridge"
+has '^COPY web/mission/ /opt/orchard_nav/share/orchard_nav/web/mission/$' \
+  "the Dockerfile must copy web/mission/ where the bridge looks for it"
+
 # Libraries → packages, on the executables that were built here.
 if [ -n "$apps_dir" ]; then
   installed=$(sed -n '/^FROM debian:bookworm AS runtime/,$p' "$dockerfile" |
