@@ -9,7 +9,8 @@ trials: 1                      # runs per combination (the paper reports one run
 seeds: 1
 world_seed: 1
 real_time_factor: 8.0          # no LiDAR: the sim runs far faster than real time
-timeout: 90.0                  # sim seconds per run
+timeout: 180.0                 # sim seconds per run (the P2P laws align at v_align = 0.25 m/s after each
+                               # zig-zag corner: 2.0 m spacing took 106 s in `orchard_nav demo`)
 goal_tolerance: 0.3            # [m]
 obstacle_source: oracle        # no perception runs in this experiment (nothing is published)
 robot: {length: 1.0, width: 0.75}
