@@ -230,14 +230,16 @@ TEST_F(BadInputTest, EveryMalformedMessageIsRejectedCountedAndNeverMovesTheRobot
     spinFor(milliseconds(1100));  // the next case's first warning is past the 1 s throttle
   }
 
-  // Counted, not only printed: one more bad odometry after the throttle period reports every
-  // rejection so far (2 x 20 from the two odometry cases, fewer only if best effort dropped some).
+  // Counted, not only printed: a few more bad odometry samples after the throttle period (more
+  // than one, as the best-effort, keep-last-1 /odom reader may let the test's own odometry
+  // replace one) report every rejection so far: 2 x 20 from the two odometry cases, fewer only
+  // if best effort dropped some, but more than the 20 of one case.
   const auto before = readFile(logPath("track_controller")).size();
-  publish("odom_nan", 1);
+  publish("odom_nan", 5);
   const auto counts =
       countsOfLines(readFile(logPath("track_controller")).substr(before), "ignoring /odom: ");
-  ASSERT_FALSE(counts.empty());
-  EXPECT_GT(counts.back(), kSamplesPerCase) << "the count does not include throttled warnings";
+  ASSERT_FALSE(counts.empty()) << "no warning for the last bad odometry" << logs();
+  EXPECT_GT(counts.front(), kSamplesPerCase) << "the count does not include throttled warnings";
 
   {
     std::lock_guard<std::mutex> lock(mutex_);

@@ -47,9 +47,14 @@ class FaultTest : public ::testing::Test {
   void expectRunCompletes() {
     ASSERT_TRUE(stack_.spinUntil([&] { return stack_.truthMovingFaster(0.2); }, seconds(30)))
         << "the robot did not resume" << stack_.logs();
-    ASSERT_TRUE(stack_.spinUntil([&] { return stack_.runComplete(); }, seconds(40)))
-        << "the run did not complete; at x " << (stack_.truth() ? stack_.truth()->x : -1.0)
-        << stack_.logs();
+    const bool complete = stack_.spinUntil([&] { return stack_.runComplete(); }, seconds(40));
+    if (const auto t = stack_.truth()) {
+      std::printf("run ended at x %.2f y %.2f (task end x %.1f y 0)\n", t->x, t->y, Stack::kGoalX);
+    }
+    ASSERT_TRUE(complete) << "the run did not complete; at x "
+                          << (stack_.truth() ? stack_.truth()->x : -1.0) << " y "
+                          << (stack_.truth() ? stack_.truth()->y : -1.0) << " speed "
+                          << (stack_.truth() ? stack_.truth()->speed : -1.0) << stack_.logs();
   }
 
   Stack stack_;
