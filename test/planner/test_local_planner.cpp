@@ -118,6 +118,7 @@ TEST(LocalPlanner, ClosedLoopPassesABoxBesideATrunkWithTheRealSafeDistance) {
   double speed = 0.6;
   double time = 0.0;
   double max_lateral = 0.0;
+  double max_lateral_at_trunks = 0.0;  // within 0.1 m of x = 5.0, level with the trunks
   while (pose.x < 9.0 && time < 30.0) {
     const PlanningResult r =
         planner.plan(scenes::makeRequest(scene, pose.x, pose.y, pose.theta, speed, time));
@@ -133,14 +134,19 @@ TEST(LocalPlanner, ClosedLoopPassesABoxBesideATrunkWithTheRealSafeDistance) {
     speed = v.norm();
     time += 0.1;
     max_lateral = std::max(max_lateral, std::abs(p.y()));
+    if (std::abs(p.x() - 5.0) < 0.1) {
+      max_lateral_at_trunks = std::max(max_lateral_at_trunks, std::abs(p.y()));
+    }
   }
   // Past the box (x > 5.3 + d_safe) well before the 30 s limit (9 m - 2 m at 0.6 m/s ~ 12 s).
   EXPECT_GE(pose.x, 9.0);
   EXPECT_LT(time, 20.0);
   // Beside the box: centre at least half the box width + d_safe off the path (0.5 + 0.725).
   EXPECT_GT(max_lateral, 0.5 + d_safe);
-  // ... and at least d_safe inside the tree line's trunks (2.25 - 0.10 - 0.725 = 1.425).
-  EXPECT_LT(max_lateral, scenes::kRowHalfWidth - scenes::kTrunkRadius - d_safe);
+  // ... and, level with the trunks, at least d_safe inside them (2.25 - 0.10 - 0.725 = 1.425;
+  // between trunks there is more room, which the clearance check above covers).
+  EXPECT_GT(max_lateral_at_trunks, 0.0) << "no sample level with the trunks";
+  EXPECT_LT(max_lateral_at_trunks, scenes::kRowHalfWidth - scenes::kTrunkRadius - d_safe);
 }
 
 TEST(LocalPlanner, RobotOffThePathRejoinsItWithoutCrossingIt) {
