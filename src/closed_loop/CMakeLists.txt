@@ -4,7 +4,7 @@ add_library(orchard_nav_closed_loop STATIC closed_loop.cpp scenario_config.cpp)
 target_include_directories(orchard_nav_closed_loop PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(orchard_nav_closed_loop
   PUBLIC orchard_nav_sim orchard_nav_perception orchard_nav_planner orchard_nav_controller
-         orchard_nav_runner
+         orchard_nav_scenario
   PRIVATE orchard_nav_warnings)
 
 # The library has the part's name, so the tool's target is orchard_nav_closed_loop_tool.

@@ -204,19 +204,6 @@ void patternsReport(const Scenario& s, const RunOptions& o, RunOutcome& outcome,
 
 }  // namespace
 
-SceneGeometry sceneGeometry(const Scenario& scenario, const sim::World& world) {
-  SceneGeometry scene;
-  scene.obstacles = obstaclesOf(world);
-  scene.footprint.length = scenario.robot_length;
-  scene.footprint.width = scenario.robot_width;
-  if (scenario.kind == ScenarioKind::kOrchardAvoidance) {
-    scene.task_path = evaluation::Polyline(
-        {{scenario.task.start_x, scenario.task.start_y},
-         {scenario.task.start_x + scenario.task.length, scenario.task.start_y}});
-  }
-  return scene;
-}
-
 void evaluateTrial(const Scenario& s, const SceneGeometry& scene, const std::string& out_dir,
                    TrialRecord& r) {
   const auto& trajectory = r.result.trajectory;

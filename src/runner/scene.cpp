@@ -66,4 +66,17 @@ std::vector<CloudPoint> oracleCloud(const sim::World& world, double step) {
   return points;
 }
 
+SceneGeometry sceneGeometry(const Scenario& scenario, const sim::World& world) {
+  SceneGeometry scene;
+  scene.obstacles = obstaclesOf(world);
+  scene.footprint.length = scenario.robot_length;
+  scene.footprint.width = scenario.robot_width;
+  if (scenario.kind == ScenarioKind::kOrchardAvoidance) {
+    scene.task_path = evaluation::Polyline(
+        {{scenario.task.start_x, scenario.task.start_y},
+         {scenario.task.start_x + scenario.task.length, scenario.task.start_y}});
+  }
+  return scene;
+}
+
 }  // namespace orchard_nav::runner
