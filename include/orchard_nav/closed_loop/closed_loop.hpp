@@ -4,7 +4,9 @@
 // `orchard_nav run` (which runs the same libraries as separate processes over Fast DDS):
 // deterministic, a few times faster than real time, so the avoidance experiment can be tested
 // in CI and debugged with a debugger, and a difference between the two points at the
-// middleware (latency, drops), not at the algorithms.
+// middleware (latency, drops), not at the algorithms. Deterministic for a scenario and seed as
+// long as the planner's wall-time cap (max_solve_time, 20 ms) does not bind: a replan takes
+// p50 0.33 ms, p99 0.52 ms here (bench_planner_replan).
 //
 // Timing, as the nodes do it (all in sim time):
 //   - physics in steps of sim.physics_dt;
