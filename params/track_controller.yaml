@@ -16,7 +16,9 @@ track_controller:
     goal_slowdown_distance: 1.0    # slow linearly to v_min over this path length before a stop, 0 off [m], [0, 100]
     pause_duration: 2.0            # time at rest at a zero-speed waypoint [s], [0, 3600]
     lookahead_distance: 1.0        # Pure Pursuit lookahead L, pure_pursuit mode only [m], (0, 100]
-    mode: clipped_p2p              # steering law: clipped_p2p | unclipped_p2p | pure_pursuit
+    mode: clipped_p2p              # steering law for /waypoints missions: clipped_p2p | unclipped_p2p | pure_pursuit
+    local_plan_mode: pure_pursuit  # steering law for /local_plan (P2P on a 0.1 m dense plan commands ~half its curvature): same choices
+    local_plan_lookahead: 0.8      # Pure Pursuit lookahead L for /local_plan [m], (0, 100]
     resample_spacing: 0.0          # densify every mission to this waypoint spacing, 0 off [m], 0 or [0.01, 100]
     autostart: true                # drive a new trajectory at once; false: wait for ~/start
     odom_timeout: 0.5              # /odom older than this (at reception) -> zero Twist [s], (0, 60]

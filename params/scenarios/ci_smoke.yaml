@@ -23,8 +23,7 @@ evaluation: {min_safety_margin: 0.9, return_tolerance: 0.1}
 # Obstacles are what the robot can hit: returns up to robot height + margin (1.1 m in base_link),
 # below the canopies (>= 1.2 m) and above the 1.0 m box.
 # The box sits level with a trunk of each row (trees every 1.5 m from x = -4): the tightest gap
-# of the manoeuvre. Pure Pursuit follows the plan, as in orchard_avoidance.yaml.
+# of the manoeuvre.
 nodes:
   perception: {crop.max_z: 1.1}
-  track_controller: {mode: pure_pursuit, lookahead_distance: 0.8}
 recording: {lidar_every: 10}

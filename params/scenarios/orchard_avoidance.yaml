@@ -52,8 +52,6 @@ nodes:                         # parameter overrides per node (over params/<node
     crop.max_z: 1.1            # obstacles up to robot height + margin [m in base_link]: below
                                # the canopies (>= 1.2 m), above the 1.0 m box
   planner: {}
-  track_controller:            # the planner's trajectory is followed by Pure Pursuit: the P2P law
-    mode: pure_pursuit         # (kappa = dtheta / max(d, eps)) on a 0.1 m dense plan commands about
-    lookahead_distance: 0.8    # half its curvature and lags the detour (docs/scenarios.md) [m]
+  track_controller: {}         # follows /local_plan with Pure Pursuit, L = 0.8 m (local_plan_mode)
 recording:
   lidar_every: 10              # record /ouster/points at 1 Hz (3 MB per scan); all else in full

@@ -74,9 +74,11 @@ const std::map<std::string, std::map<std::string, Setter>>& knownOverrides() {
         {"clearance_margin", planner(&planner::Parameters::clearance_margin)},
         {"astar_resolution", planner(&planner::Parameters::astar_resolution)}}},
       {"track_controller",
-       {{"mode", [](ClosedLoopConfig& c, const std::string&,
-                    const std::string& v) { c.controller.mode = controller::modeFromString(v); }},
-        {"lookahead_distance", controllerNumber(&controller::Parameters::lookahead_distance)},
+       {{"local_plan_mode",
+         [](ClosedLoopConfig& c, const std::string&, const std::string& v) {
+           c.controller.mode = controller::modeFromString(v);
+         }},
+        {"local_plan_lookahead", controllerNumber(&controller::Parameters::lookahead_distance)},
         {"tangent_blending_radius",
          controllerNumber(&controller::Parameters::tangent_blending_radius)},
         {"reach_radius", controllerNumber(&controller::Parameters::reach_radius)}}},
@@ -110,6 +112,10 @@ ClosedLoopConfig configFromScenario(const runner::Scenario& s, int trial) {
   c.planner.robot_length = s.robot_length;
   c.planner.robot_width = s.robot_width;
   c.planner.nominal_speed = s.task.speed;
+  // The closed loop follows only the planner's trajectory: the node's /local_plan steering
+  // (track_controller local_plan_mode / local_plan_lookahead defaults).
+  c.controller.mode = controller::Mode::kPurePursuit;
+  c.controller.lookahead_distance = 0.8;
   // As params/perception.yaml: the simulator's sensor frame and mounting (the core's defaults
   // are those of a generic robot).
   c.perception.sensor_frame = c.sim.lidar.frame_id;

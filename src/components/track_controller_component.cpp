@@ -96,6 +96,12 @@ void TrackControllerComponent::declareParameters() {
                         "densify missions to this waypoint spacing, 0 off [m]", 0.0, 100.0);
   params_.autostart = p.declare<bool>("autostart", d.autostart,
                                       "drive a new trajectory at once (else wait for ~/start)");
+  settings_.local_plan_mode = controller::modeFromString(p.declareChoice(
+      "local_plan_mode", controller::toString(settings_.local_plan_mode),
+      {"clipped_p2p", "unclipped_p2p", "pure_pursuit"}, "steering law for /local_plan"));
+  settings_.local_plan_lookahead =
+      p.declare<double>("local_plan_lookahead", settings_.local_plan_lookahead,
+                        "Pure Pursuit lookahead L for /local_plan [m]", 0.0, 100.0);
   settings_.odom_timeout =
       p.declare<double>("odom_timeout", settings_.odom_timeout,
                         "odometry older than this stops the robot [s]", 0.001, 60.0);
@@ -264,6 +270,11 @@ void TrackControllerComponent::followMission(const controller::Mission& mission,
   }
   const bool local = source == Source::kLocalPlan;
   const bool continue_plan = local && source_ == Source::kLocalPlan;
+  if (local) {
+    controller_->setSteering(settings_.local_plan_mode, settings_.local_plan_lookahead);
+  } else {
+    controller_->setSteering(params_.mode, params_.lookahead_distance);
+  }
   const auto report = continue_plan ? controller_->replaceMission(mission, *pose_, now())
                                     : controller_->setMission(mission, *pose_, now());
   source_ = source;

@@ -78,6 +78,14 @@ FeasibilityReport TrackController::replaceMission(const Mission& mission,
                           params_.reach_radius, params_.max_speed);
 }
 
+void TrackController::setSteering(Mode mode, double lookahead_distance) {
+  Parameters changed = params_;
+  changed.mode = mode;
+  changed.lookahead_distance = lookahead_distance;
+  changed.validate();
+  params_ = changed;
+}
+
 ServiceResult TrackController::start() { return request(Request::kStart); }
 ServiceResult TrackController::stop() { return request(Request::kStop); }
 ServiceResult TrackController::reset() { return request(Request::kReset); }

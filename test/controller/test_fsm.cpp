@@ -310,3 +310,32 @@ TEST(Fsm, UpdateIsDeterministic) {
 
 }  // namespace
 }  // namespace orchard_nav::controller
+
+namespace orchard_nav::controller {
+namespace {
+
+TEST(Fsm, SetSteeringSwitchesTheLawMidMission) {
+  // Robot at the origin heading +x, waypoints along y = 1 (a left turn ahead). By hand:
+  // clipped P2P towards W1 = (2, 1): dtheta = atan2(1, 2) = 0.4636 rad, d = sqrt(5) = 2.236 m,
+  // kappa = 0.4636 / 2.236 = 0.2073 rad/m. Pure Pursuit with L = 2: the lookahead point lies on
+  // the route 2 m from the robot, alpha > 0, kappa = 2 sin(alpha) / 2 = sin(alpha).
+  Parameters p;
+  p.tangent_blending_radius = 0.0;
+  TrackController c(p);
+  c.setMission(Mission::fromPosesAndSpeeds({{0, 0, 0}, {2, 1, 0}, {4, 1, 0}}, {0.5, 0.5, 0.5}),
+               {0, 0, 0}, 0.0);
+  const Command p2p = c.update({0, 0, 0}, 0.1);
+  EXPECT_NEAR(p2p.kappa, std::atan2(1.0, 2.0) / std::sqrt(5.0), 1e-9);
+  c.setSteering(Mode::kPurePursuit, 2.0);
+  EXPECT_EQ(c.parameters().mode, Mode::kPurePursuit);
+  EXPECT_EQ(c.parameters().lookahead_distance, 2.0);
+  const Command pp = c.update({0, 0, 0}, 0.2);
+  EXPECT_NEAR(pp.kappa, std::sin(pp.heading_error), 1e-9);
+  EXPECT_GT(pp.kappa, 0.0);
+  // A bad lookahead changes nothing.
+  EXPECT_THROW(c.setSteering(Mode::kClippedP2P, 0.0), std::invalid_argument);
+  EXPECT_EQ(c.parameters().mode, Mode::kPurePursuit);
+}
+
+}  // namespace
+}  // namespace orchard_nav::controller

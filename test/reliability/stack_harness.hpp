@@ -52,13 +52,13 @@ inline double secondsBetween(Clock::time_point from, Clock::time_point to) {
 class Stack {
  public:
   /// End of the task path, (kGoalX, 0). The run is complete when the robot rests within
-  /// kGoalTolerance of it along the path and within kLateralTolerance across: without any fault
-  /// the stack ends this open-field run up to 0.27 m beside the path (measured, 2 runs), after a
-  /// stop and restart up to 0.51 m (5 runs); the fault tests judge the stop and the resumption,
-  /// not the tracking accuracy.
+  /// kGoalTolerance of it along the path and within kLateralTolerance across. With /local_plan
+  /// followed by Pure Pursuit (the track controller's local_plan_mode) every run, with or
+  /// without a fault, ended within 0.01 m of the path (measured: 6 fault runs); with the P2P
+  /// law it had ended up to 0.51 m beside it.
   static constexpr double kGoalX = 6.0;
   static constexpr double kGoalTolerance = 0.35;
-  static constexpr double kLateralTolerance = 0.75;
+  static constexpr double kLateralTolerance = 0.1;
 
   Stack()
       : context_(ros::ContextOptions{lease_.id(), false, 8u << 20}),

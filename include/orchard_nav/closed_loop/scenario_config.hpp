@@ -13,9 +13,10 @@ namespace orchard_nav::closed_loop {
 
 /// The configuration of trial `trial` (0-based; its noise seed as the runner picks it).
 /// Node overrides are supported for the keys the closed loop maps onto core parameters
-/// (perception crop.*, planner cost weights, margins and horizon, the controller's mode and
-/// lookahead); any other override throws std::invalid_argument naming the key, so a scenario is
-/// never silently run with different parameters than the nodes would get.
+/// (perception crop.*, planner cost weights, margins and horizon, the controller's
+/// local_plan_mode and local_plan_lookahead); any other override throws std::invalid_argument
+/// naming the key, so a scenario is never silently run with different parameters than the nodes
+/// would get.
 /// @pre scenario.kind == kOrchardAvoidance (throws std::invalid_argument otherwise).
 ClosedLoopConfig configFromScenario(const runner::Scenario& scenario, int trial);
 

@@ -14,6 +14,9 @@
 //                     on every change of state or hold at once, other changes at most 2 Hz
 // Services: ~/start, ~/stop, ~/reset (std_srvs/Trigger), i.e. /track_controller/start, ….
 //
+// Steering: /waypoints missions with `mode` (the paper's clipped P2P by default), /local_plan with
+// `local_plan_mode` (Pure Pursuit, L = local_plan_lookahead, by default).
+//
 // Input rule: the trajectory that arrived last is followed. A /waypoints mission is formed when
 // a PoseArray and a speeds array of the same length have both arrived (the newest of each; a
 // pair is used once, so a new mission needs both messages again). A /local_plan replaces a
@@ -48,6 +51,11 @@ struct TrackControllerSettings {
   std::string robot_base_frame = "base_link";  ///< TwistStamped header.frame_id
   std::size_t max_waypoints = 10000;  ///< larger PoseArray / Path / speed arrays are rejected
   double status_period = 5.0;         ///< [s] period of the status log line, 0 disables, [0, 3600]
+  /// Steering law for /local_plan (`mode` applies to /waypoints missions). Pure Pursuit by
+  /// default: the paper's P2P law aims at the next plan point, 0.1-0.25 m ahead on a dense plan,
+  /// where it commands about half the plan's curvature (docs/scenarios.md).
+  controller::Mode local_plan_mode = controller::Mode::kPurePursuit;
+  double local_plan_lookahead = 0.8;  ///< [m] Pure Pursuit L for /local_plan, (0, 100]
 };
 
 class TrackControllerComponent {

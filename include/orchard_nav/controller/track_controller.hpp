@@ -83,6 +83,13 @@ class TrackController {
   /// @throws std::invalid_argument if current_pose or now is not finite.
   FeasibilityReport replaceMission(const Mission& mission, const Pose2D& current_pose, double now);
 
+  /// Changes the steering law and the Pure Pursuit lookahead L, from the next update() on (the
+  /// node follows /local_plan with Pure Pursuit and /waypoints with the paper's P2P law). The
+  /// route projection Pure Pursuit uses is kept up to date in every mode, so a switch mid-mission
+  /// is safe. @throws std::invalid_argument (nothing changes) if lookahead_distance is not in
+  /// (0, 100].
+  void setSteering(Mode mode, double lookahead_distance);
+
   /// Releases a hold set by stop() or autostart off and drives the held mission.
   /// success = false with the reason when there is no mission to drive (Idle, Finished).
   ServiceResult start();
