@@ -102,6 +102,9 @@ void TrackControllerComponent::declareParameters() {
   settings_.local_plan_lookahead =
       p.declare<double>("local_plan_lookahead", settings_.local_plan_lookahead,
                         "Pure Pursuit lookahead L for /local_plan [m]", 0.0, 100.0);
+  settings_.control_on_plan =
+      p.declare<bool>("control_on_plan", settings_.control_on_plan,
+                      "run a control cycle (and publish /cmd_vel) on each new /local_plan too");
   settings_.odom_timeout =
       p.declare<double>("odom_timeout", settings_.odom_timeout,
                         "odometry older than this stops the robot [s]", 0.001, 60.0);
@@ -207,7 +210,11 @@ void TrackControllerComponent::onLocalPlan(const nav_msgs::msg::Path& msg) {
     followMission(mission, Source::kLocalPlan);
   } catch (const std::invalid_argument& e) {
     reject("local_plan", e.what());
+    return;
   }
+  // A new plan is acted on at once rather than at the next tick (up to 1 / rate_hz later): the
+  // latency from a LiDAR scan to the command that reacts to it is then perception + planner.
+  if (settings_.control_on_plan) onTimer();
 }
 
 void TrackControllerComponent::onWaypoints(const geometry_msgs::msg::PoseArray& msg) {

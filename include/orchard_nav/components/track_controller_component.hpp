@@ -8,7 +8,8 @@
 //   /local_plan       nav_msgs/Path                sub, reliable keep last 1; stamps = planned
 //   times /waypoints        geometry_msgs/PoseArray      sub, reliable transient local depth 1
 //   /waypoint_speeds  std_msgs/Float32MultiArray   sub, reliable transient local depth 1
-//   /cmd_vel          geometry_msgs/Twist (TwistStamped if publish_stamped) pub, reliable 10
+//   /cmd_vel          geometry_msgs/Twist (TwistStamped if publish_stamped) pub, reliable 10,
+//                     every 1 / rate_hz and on each new /local_plan (control_on_plan)
 //   ~/status          std_msgs/String (JSON: state, target, held, feasibility; see
 //                     track_controller_conversions.hpp) pub, reliable transient local depth 1,
 //                     on every change of state or hold at once, other changes at most 2 Hz
@@ -56,6 +57,9 @@ struct TrackControllerSettings {
   /// where it commands about half the plan's curvature (docs/scenarios.md).
   controller::Mode local_plan_mode = controller::Mode::kPurePursuit;
   double local_plan_lookahead = 0.8;  ///< [m] Pure Pursuit L for /local_plan, (0, 100]
+  /// Also run a control cycle when a /local_plan arrives (so /cmd_vel reacts to a new plan at
+  /// once, not up to 1 / rate_hz later); /cmd_vel then comes at rate_hz plus the plan rate.
+  bool control_on_plan = true;
 };
 
 class TrackControllerComponent {
