@@ -103,6 +103,9 @@ ClosedLoopResult runClosedLoop(const ClosedLoopConfig& config, const ProgressCal
     for (const auto& s : r.samples) timed.push_back({Pose2D{s.x, s.y, s.theta}, s.t});
     if (timed.empty()) return;
     controller.replaceMission(controller::missionFromTimedPath(timed), odom->pose, now);
+    // As the node with control_on_plan: a new plan is acted on at once.
+    const controller::Command c = controller.update(odom->pose, now);
+    command = {c.v, c.omega};
   };
 
   auto record = [&]() {

@@ -15,8 +15,9 @@
 //     obstacle cloud triggers a planning cycle, as a new /obstacle_points does in the node;
 //   - the planner also runs every planner_period from the latest odometry and cloud;
 //   - each new plan becomes the controller's mission (missionFromTimedPath + replaceMission, as
-//     the track controller node does with /local_plan); the controller runs every
-//     controller_period and its command is held by the vehicle until the next one.
+//     the track controller node does with /local_plan) and is acted on at once (the node's
+//     control_on_plan); the controller also runs every controller_period, and the vehicle
+//     holds each command until the next one.
 // What it leaves out: transport latency and message loss, and the nodes' staleness timeouts.
 #pragma once
 
