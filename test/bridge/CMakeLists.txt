@@ -44,7 +44,8 @@ foreach(f IN LISTS bridge_js_files)
 endforeach()
 add_test(NAME bridge_js_npm_ci
          COMMAND ${CMAKE_COMMAND} -DJS_DIR=${bridge_js_dir} -DNPM=${ORCHARD_NAV_NPM_EXECUTABLE}
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/ensure_node_modules.cmake)
+                 "-DPACKAGES=ws;@foxglove/ws-protocol;@foxglove/rosmsg2-serialization;@foxglove/rosmsg;playwright-core"
+                 -P ${PROJECT_SOURCE_DIR}/cmake/ensure_node_modules.cmake)
 set_tests_properties(bridge_js_npm_ci PROPERTIES FIXTURES_SETUP bridge_js LABELS bridge TIMEOUT 300)
 
 add_executable(test_bridge_foxglove_client test_bridge_foxglove_client.cpp)

@@ -22,7 +22,7 @@ endforeach()
 
 add_test(NAME mcap_js_npm_ci
          COMMAND ${CMAKE_COMMAND} -DJS_DIR=${mcap_js_dir} -DNPM=${ORCHARD_NAV_NPM_EXECUTABLE}
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/ensure_node_modules.cmake)
+                 -DPACKAGES=@mcap/core -P ${PROJECT_SOURCE_DIR}/cmake/ensure_node_modules.cmake)
 set_tests_properties(mcap_js_npm_ci PROPERTIES FIXTURES_SETUP mcap_js LABELS mcap TIMEOUT 300)
 
 add_executable(test_mcap_js_reader test_mcap_js_reader.cpp)
