@@ -15,7 +15,6 @@ using planner::PlanStatus;
 using std::chrono::milliseconds;
 using text_format::fixed;
 
-constexpr milliseconds kWarnPeriod{1000};
 constexpr milliseconds kStatusPeriod{10000};
 /// A cloud triggers a cycle unless the previous one is more recent than this many periods
 /// (so cloud-triggered and timer cycles together stay below 2 x rate_hz).
@@ -54,8 +53,7 @@ void PlannerComponent::onShutdown() {
 }
 
 std::uint64_t PlannerComponent::rejectedCount(const std::string& topic) const {
-  const auto it = rejected_.find(topic);
-  return it == rejected_.end() ? 0 : it->second;
+  return warnings_.count(topic);
 }
 
 void PlannerComponent::createEndpoints() {
@@ -91,16 +89,6 @@ void PlannerComponent::createEndpoints() {
 
 double PlannerComponent::now() const { return node_.clock().nowSeconds(); }
 
-void PlannerComponent::warnThrottled(const std::string& key, const std::string& message) {
-  node_.logger().logThrottled(ros::LogLevel::kWarn, key, kWarnPeriod, message);
-}
-
-void PlannerComponent::reject(const std::string& topic, const std::string& reason) {
-  const auto count = ++rejected_[topic];
-  warnThrottled("reject " + topic, "ignoring " + node_.resolve(topic) + ": " + reason + " (" +
-                                       std::to_string(count) + " rejected so far)");
-}
-
 void PlannerComponent::onOdometry(const nav_msgs::msg::Odometry& msg) {
   try {
     const auto state = conv::robotStateFromOdometry(msg);
@@ -108,7 +96,7 @@ void PlannerComponent::onOdometry(const nav_msgs::msg::Odometry& msg) {
     robot_speed_ = state.speed;
     odom_received_ = now();
   } catch (const std::invalid_argument& e) {
-    reject("odom", e.what());
+    warnings_.reject("odom", e.what());
   }
 }
 
@@ -117,14 +105,14 @@ void PlannerComponent::onCloud(const sensor_msgs::msg::PointCloud2& msg) {
   try {
     cloud = conv::decodeObstacleCloud(msg, settings_.max_cloud_points);
   } catch (const std::invalid_argument& e) {
-    reject("obstacle_points", e.what());
+    warnings_.reject("obstacle_points", e.what());
     return;
   }
   if (cloud.non_finite > 0) {
-    warnThrottled("non-finite points", node_.resolve("obstacle_points") + ": skipped " +
-                                           std::to_string(cloud.non_finite) + " of " +
-                                           std::to_string(cloud.non_finite + cloud.points.size()) +
-                                           " points with a non-finite coordinate");
+    warnings_.warn("non-finite points", node_.resolve("obstacle_points") + ": skipped " +
+                                            std::to_string(cloud.non_finite) + " of " +
+                                            std::to_string(cloud.non_finite + cloud.points.size()) +
+                                            " points with a non-finite coordinate");
   }
   request_.obstacle_points = std::move(cloud.points);
   const double t = now();
@@ -137,7 +125,7 @@ void PlannerComponent::onPlan(const nav_msgs::msg::Path& msg) {
     auto path = conv::taskPathFromPath(msg, settings_.max_path_poses);
     setTaskPath(std::move(path.points), {}, node_.resolve("plan"));
   } catch (const std::invalid_argument& e) {
-    reject("plan", e.what());
+    warnings_.reject("plan", e.what());
   }
 }
 
@@ -146,12 +134,7 @@ void PlannerComponent::tryFormWaypointPath() {
   const std::size_t n_poses = pending_poses_->poses().size();
   const std::size_t n_speeds = pending_speeds_->data().size();
   if (n_poses != n_speeds) {
-    const auto count = ++rejected_["waypoint_speeds"];
-    warnThrottled("pair waypoints", node_.resolve("waypoints") + " has " + std::to_string(n_poses) +
-                                        " poses but " + node_.resolve("waypoint_speeds") + " has " +
-                                        std::to_string(n_speeds) +
-                                        " speeds: waiting for a matching pair (" +
-                                        std::to_string(count) + " mismatches so far)");
+    warnings_.rejectWaypointPair(n_poses, n_speeds);
     return;
   }
   const auto poses = std::move(pending_poses_);
@@ -162,7 +145,7 @@ void PlannerComponent::tryFormWaypointPath() {
     auto path = conv::taskPathFromWaypoints(*poses, *speeds, settings_.max_path_poses);
     setTaskPath(std::move(path.points), std::move(path.speeds), node_.resolve("waypoints"));
   } catch (const std::invalid_argument& e) {
-    reject("waypoints", e.what());
+    warnings_.reject("waypoints", e.what());
   }
 }
 
@@ -186,14 +169,14 @@ void PlannerComponent::planCycle() {
   const double t = now();
   last_cycle_ = t;
   if (!odom_received_) {
-    warnThrottled("no odom", "no valid " + node_.resolve("odom") + " yet: no plan published");
+    warnings_.warn("no odom", "no valid " + node_.resolve("odom") + " yet: no plan published");
     return;
   }
   const double odom_age = t - *odom_received_;
   if (odom_age > settings_.odom_timeout) {
-    warnThrottled("stale odom", node_.resolve("odom") + " is " + fixed(odom_age) +
-                                    " s old (odom_timeout " + fixed(settings_.odom_timeout) +
-                                    " s): no plan published");
+    warnings_.warn("stale odom", node_.resolve("odom") + " is " + fixed(odom_age) +
+                                     " s old (odom_timeout " + fixed(settings_.odom_timeout) +
+                                     " s): no plan published");
     planner_->resetHotStart();
     return;
   }
@@ -237,8 +220,8 @@ void PlannerComponent::planCycle() {
     const auto count = ++stops_[key];
     const char* what =
         result.status == PlanStatus::kCollisionAhead ? "plan braking ahead: " : "stopping plan: ";
-    warnThrottled("stop " + key, what + key + ": " + result.reason + " (" + std::to_string(count) +
-                                     " such plans so far)");
+    warnings_.warn("stop " + key, what + key + ": " + result.reason + " (" + std::to_string(count) +
+                                      " such plans so far)");
   }
   if (last_status_ != result.status) {
     if (last_status_) {
@@ -261,8 +244,8 @@ void PlannerComponent::planCycle() {
 void PlannerComponent::publishStop(double t, const std::string& key, const std::string& reason) {
   planner_->resetHotStart();
   const auto count = ++stops_[key];
-  warnThrottled("stop " + key,
-                "stopping plan: " + reason + " (" + std::to_string(count) + " such stops so far)");
+  warnings_.warn("stop " + key,
+                 "stopping plan: " + reason + " (" + std::to_string(count) + " such stops so far)");
   last_status_.reset();
   publish(planner::stoppingTrajectory(robot_pose_, std::max(0.0, robot_speed_),
                                       params_.max_acceleration, params_.output_spacing, t),
@@ -275,7 +258,7 @@ void PlannerComponent::publish(const std::vector<planner::TrajectorySample>& sam
     endpoints_->local_plan->publish(conv::localPlanMessage(samples, t));
     endpoints_->guide_path->publish(conv::guidePathMessage(guide, t));
   } catch (const std::invalid_argument& e) {
-    warnThrottled("publish", std::string("plan not published: ") + e.what());
+    warnings_.warn("publish", std::string("plan not published: ") + e.what());
   }
 }
 

@@ -16,7 +16,6 @@ using controller::State;
 using std::chrono::milliseconds;
 using text_format::fixed;
 
-constexpr milliseconds kWarnPeriod{1000};
 /// ~/status changes other than of the state or the hold are published at most this often.
 constexpr std::chrono::milliseconds kStatusMinPeriod(500);
 
@@ -182,21 +181,11 @@ void TrackControllerComponent::createEndpoints() {
 
 double TrackControllerComponent::now() const { return node_.clock().nowSeconds(); }
 
-void TrackControllerComponent::warnThrottled(const std::string& key, const std::string& message) {
-  node_.logger().logThrottled(ros::LogLevel::kWarn, key, kWarnPeriod, message);
-}
-
-void TrackControllerComponent::reject(const std::string& topic, const std::string& reason) {
-  const auto count = ++rejected_[topic];
-  warnThrottled("reject " + topic, "ignoring " + node_.resolve(topic) + ": " + reason + " (" +
-                                       std::to_string(count) + " rejected so far)");
-}
-
 void TrackControllerComponent::onOdometry(const nav_msgs::msg::Odometry& msg) {
   try {
     pose_ = conv::poseFromOdometry(msg);
   } catch (const std::invalid_argument& e) {
-    reject("odom", e.what());
+    warnings_.reject("odom", e.what());
     return;
   }
   odom_received_ = now();
@@ -209,7 +198,7 @@ void TrackControllerComponent::onLocalPlan(const nav_msgs::msg::Path& msg) {
     plan_received_ = now();
     followMission(mission, Source::kLocalPlan);
   } catch (const std::invalid_argument& e) {
-    reject("local_plan", e.what());
+    warnings_.reject("local_plan", e.what());
     return;
   }
   // A new plan is acted on at once rather than at the next tick (up to 1 / rate_hz later): the
@@ -222,7 +211,7 @@ void TrackControllerComponent::onWaypoints(const geometry_msgs::msg::PoseArray& 
     conv::posesFromPoseArray(msg, settings_.max_waypoints);
   } catch (const std::invalid_argument& e) {
     pending_poses_.reset();
-    reject("waypoints", e.what());
+    warnings_.reject("waypoints", e.what());
     return;
   }
   tryFormWaypointMission();
@@ -233,7 +222,7 @@ void TrackControllerComponent::onWaypointSpeeds(const std_msgs::msg::Float32Mult
     conv::speedsFromArray(msg, settings_.max_waypoints);
   } catch (const std::invalid_argument& e) {
     pending_speeds_.reset();
-    reject("waypoint_speeds", e.what());
+    warnings_.reject("waypoint_speeds", e.what());
     return;
   }
   tryFormWaypointMission();
@@ -244,12 +233,7 @@ void TrackControllerComponent::tryFormWaypointMission() {
   const std::size_t n_poses = pending_poses_->poses().size();
   const std::size_t n_speeds = pending_speeds_->data().size();
   if (n_poses != n_speeds) {
-    const auto count = ++rejected_["waypoint_speeds"];
-    warnThrottled("pair waypoints", node_.resolve("waypoints") + " has " + std::to_string(n_poses) +
-                                        " poses but " + node_.resolve("waypoint_speeds") + " has " +
-                                        std::to_string(n_speeds) +
-                                        " speeds: waiting for a matching pair (" +
-                                        std::to_string(count) + " mismatches so far)");
+    warnings_.rejectWaypointPair(n_poses, n_speeds);
     return;
   }
   try {
@@ -262,7 +246,7 @@ void TrackControllerComponent::tryFormWaypointMission() {
     // Valid halves that do not make a mission together (e.g. duplicate consecutive poses).
     pending_poses_.reset();
     pending_speeds_.reset();
-    reject("waypoints", e.what());
+    warnings_.reject("waypoints", e.what());
   }
 }
 
@@ -348,24 +332,24 @@ void TrackControllerComponent::onTimer() {
   };
   if (!pose_) {
     if (driving() || pending_mission_)
-      warnThrottled("no odom", "no " + node_.resolve("odom") + " yet: holding still");
+      warnings_.warn("no odom", "no " + node_.resolve("odom") + " yet: holding still");
     publishCommand(0.0, 0.0);
     return;
   }
   if (t - odom_received_ > settings_.odom_timeout) {
     if (driving()) {
-      warnThrottled("stale odom", node_.resolve("odom") + " is " + fixed(t - odom_received_) +
-                                      " s old (odom_timeout " + fixed(settings_.odom_timeout) +
-                                      " s): zero command");
+      warnings_.warn("stale odom", node_.resolve("odom") + " is " + fixed(t - odom_received_) +
+                                       " s old (odom_timeout " + fixed(settings_.odom_timeout) +
+                                       " s): zero command");
     }
     publishCommand(0.0, 0.0);
     return;
   }
   if (source_ == Source::kLocalPlan && t - plan_received_ > settings_.plan_timeout) {
     if (driving()) {
-      warnThrottled("stale plan", node_.resolve("local_plan") + " is " + fixed(t - plan_received_) +
-                                      " s old (plan_timeout " + fixed(settings_.plan_timeout) +
-                                      " s): zero command");
+      warnings_.warn("stale plan", node_.resolve("local_plan") + " is " +
+                                       fixed(t - plan_received_) + " s old (plan_timeout " +
+                                       fixed(settings_.plan_timeout) + " s): zero command");
     }
     publishCommand(0.0, 0.0);
     return;

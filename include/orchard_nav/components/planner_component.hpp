@@ -35,6 +35,7 @@
 #include <optional>
 #include <string>
 
+#include "orchard_nav/components/throttled_warnings.hpp"
 #include "orchard_nav/planner/local_planner.hpp"
 #include "orchard_nav/ros/node.hpp"
 
@@ -84,12 +85,10 @@ class PlannerComponent {
   void publish(const std::vector<planner::TrajectorySample>& samples,
                const std::vector<Eigen::Vector2d>& guide, double now);
 
-  /// Counts a rejected input of `topic` and warns, at most once a second per topic.
-  void reject(const std::string& topic, const std::string& reason);
-  void warnThrottled(const std::string& key, const std::string& message);
   double now() const;
 
   ros::Node node_;
+  ThrottledWarnings warnings_{node_};  ///< throttled warnings, refused inputs counted per topic
   planner::Parameters params_;
   PlannerNodeSettings settings_;
   std::optional<planner::LocalPlanner> planner_;
@@ -108,8 +107,7 @@ class PlannerComponent {
   Pose2D robot_pose_;
   std::shared_ptr<const geometry_msgs::msg::PoseArray> pending_poses_;
   std::shared_ptr<const std_msgs::msg::Float32MultiArray> pending_speeds_;
-  std::map<std::string, std::uint64_t> rejected_;  ///< rejected inputs per topic
-  std::map<std::string, std::uint64_t> stops_;     ///< stopping plans published per cause
+  std::map<std::string, std::uint64_t> stops_;  ///< stopping plans published per cause
   std::uint64_t cycles_ = 0;
   std::optional<planner::PlanStatus> last_status_;
 };

@@ -39,6 +39,7 @@
 #include <optional>
 #include <string>
 
+#include "orchard_nav/components/throttled_warnings.hpp"
 #include "orchard_nav/controller/track_controller.hpp"
 #include "orchard_nav/ros/node.hpp"
 
@@ -92,10 +93,6 @@ class TrackControllerComponent {
   void onTimer();
   controller::ServiceResult onService(const std::string& name);
 
-  /// Counts a rejected input of `topic` and warns, at most once a second per topic.
-  void reject(const std::string& topic, const std::string& reason);
-  /// Throttled warning, one key per cause.
-  void warnThrottled(const std::string& key, const std::string& message);
   void publishCommand(double v, double omega);
   /// Publishes ~/status if it changed: at once when the state or the hold changed, else at
   /// most every kStatusMinPeriod.
@@ -103,6 +100,7 @@ class TrackControllerComponent {
   double now() const;
 
   ros::Node node_;
+  ThrottledWarnings warnings_{node_};  ///< throttled warnings, refused inputs counted per topic
   controller::Parameters params_;
   TrackControllerSettings settings_;
   std::optional<controller::TrackController> controller_;
@@ -117,7 +115,6 @@ class TrackControllerComponent {
   std::shared_ptr<const geometry_msgs::msg::PoseArray> pending_poses_;
   std::shared_ptr<const std_msgs::msg::Float32MultiArray> pending_speeds_;
   std::optional<controller::State> last_state_;
-  std::map<std::string, std::uint64_t> rejected_;  ///< rejected inputs per topic
   std::chrono::steady_clock::time_point last_status_{};
   controller::FeasibilityReport last_report_;  ///< of the latest mission
   std::string last_status_json_;
