@@ -218,6 +218,7 @@ PlanningResult LocalPlanner::planValidated(const PlanningRequest& request) {
   // part steers the speed back to the task path's: with 0 every plan would start at the measured
   // speed with zero slope, the tracker would follow that, and a robot slowed down once (by a
   // detour) would never speed up again. Clamped to a_max.
+  // The previous solution serves (start state here, initial guess below) while the robot is on it.
   const bool previous_usable =
       P.hot_start && previous_ && request.time >= previous_->start_time &&
       request.time - previous_->start_time < previous_->spline.duration() &&
@@ -290,13 +291,11 @@ PlanningResult LocalPlanner::planValidated(const PlanningRequest& request) {
 
   // Initial guess.
   Eigen::Matrix2Xd q = q_ref;
-  if (P.hot_start && previous_) {
-    const double elapsed = request.time - previous_->start_time;
-    if (elapsed >= 0.0 && elapsed < previous_->spline.duration() &&
-        (previous_->spline.value(elapsed) - origin).norm() <= P.hot_start_max_deviation) {
-      q = shiftPreviousSolution(previous_->spline, elapsed, origin, *reference).controlPoints();
-      result.stats.hot_started = true;
-    }
+  if (previous_usable) {
+    q = shiftPreviousSolution(previous_->spline, request.time - previous_->start_time, origin,
+                              *reference)
+            .controlPoints();
+    result.stats.hot_started = true;
   }
   if (!result.stats.hot_started) {
     for (const auto& a : anchors) q.col(a.index) = a.anchor;
