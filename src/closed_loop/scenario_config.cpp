@@ -89,12 +89,6 @@ const std::map<std::string, std::map<std::string, Setter>>& knownOverrides() {
 
 }  // namespace
 
-std::int64_t trialSeed(const runner::Scenario& s, int trial) {
-  if (s.seeds.empty()) throw std::invalid_argument("scenario has no seeds");
-  if (trial < static_cast<int>(s.seeds.size())) return s.seeds[trial];
-  return s.seeds.back() + (trial - static_cast<int>(s.seeds.size()) + 1);
-}
-
 ClosedLoopConfig configFromScenario(const runner::Scenario& s, int trial) {
   if (s.kind != runner::ScenarioKind::kOrchardAvoidance) {
     throw std::invalid_argument(s.file + ": the closed loop runs orchard_avoidance scenarios only");
@@ -102,7 +96,7 @@ ClosedLoopConfig configFromScenario(const runner::Scenario& s, int trial) {
   ClosedLoopConfig c;
   c.world = s.world;
   c.world_seed = static_cast<std::uint64_t>(s.world_seed);
-  c.seed = static_cast<std::uint64_t>(trialSeed(s, trial));
+  c.seed = static_cast<std::uint64_t>(runner::trialSeed(s, trial));
   c.sim = sim::simulatorParametersFromYaml(s.sim_yaml, "sim");
   c.sim.vehicle.length = s.robot_length;
   c.sim.vehicle.width = s.robot_width;

@@ -345,4 +345,10 @@ Scenario loadScenario(const std::string& path) {
   return parseScenario(text.str(), path);
 }
 
+std::int64_t trialSeed(const Scenario& s, int trial) {
+  if (s.seeds.empty()) throw std::invalid_argument(s.file + ": scenario has no seeds");
+  if (trial < static_cast<int>(s.seeds.size())) return s.seeds[trial];
+  return s.seeds.back() + (trial - static_cast<int>(s.seeds.size()) + 1);
+}
+
 }  // namespace orchard_nav::runner

@@ -107,10 +107,7 @@ bool usePerception(const Scenario& s, const RunOptions& o, const RunOptions& not
 std::vector<TrialPlan> planTrials(const Scenario& s, const RunOptions& o, const sim::World& world) {
   std::vector<TrialPlan> plans;
   const int trials = o.trials_override > 0 ? o.trials_override : s.trials;
-  const auto seedOf = [&](int k) {
-    return k < static_cast<int>(s.seeds.size()) ? s.seeds[k]
-                                                : s.seeds.back() + (k - s.seeds.size() + 1);
-  };
+  const auto seedOf = [&](int k) { return trialSeed(s, k); };
   const auto folderFor = [&](const std::string& name) {
     const std::string folder = o.out_dir + "/" + name;
     fs::create_directories(folder);

@@ -62,6 +62,10 @@ nodes: {planner: {horizon: 6.0, lambda_path: [1, 2]}}
 )",
                                "s.yaml");
   EXPECT_EQ(s.seeds, (std::vector<std::int64_t>{7, 9}));
+  // Trials past the list (--trials 4) count on from the last seed: 7, 9, 10, 11.
+  EXPECT_EQ(trialSeed(s, 1), 9);
+  EXPECT_EQ(trialSeed(s, 2), 10);
+  EXPECT_EQ(trialSeed(s, 3), 11);
   EXPECT_DOUBLE_EQ(s.real_time_factor, 1.5);
   EXPECT_EQ(s.obstacle_source, ObstacleSource::kOracle);
   EXPECT_DOUBLE_EQ(s.robot_length, 1.2);

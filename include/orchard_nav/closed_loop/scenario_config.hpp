@@ -20,7 +20,4 @@ namespace orchard_nav::closed_loop {
 /// @pre scenario.kind == kOrchardAvoidance (throws std::invalid_argument otherwise).
 ClosedLoopConfig configFromScenario(const runner::Scenario& scenario, int trial);
 
-/// The noise seed of trial `trial` (0-based): seeds[trial], or counting on from the last one.
-std::int64_t trialSeed(const runner::Scenario& scenario, int trial);
-
 }  // namespace orchard_nav::closed_loop

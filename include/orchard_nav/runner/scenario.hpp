@@ -85,6 +85,10 @@ struct Scenario {
 /// "orchard_avoidance" / "waypoint_patterns".
 std::string toString(ScenarioKind kind);
 
+/// The noise seed of trial `trial` (0-based): seeds[trial], or counting on from the last one.
+/// @throws std::invalid_argument if the scenario has no seeds (loadScenario always gives some).
+std::int64_t trialSeed(const Scenario& scenario, int trial);
+
 /// Parses and validates a scenario. @throws std::invalid_argument as described above.
 Scenario loadScenario(const std::string& path);
 /// The same from YAML text; `file` is used in messages.
