@@ -49,9 +49,12 @@ foreach(part IN LISTS ORCHARD_NAV_PARTS)
 endforeach()
 
 if(ORCHARD_NAV_BUILD_TESTS)
+  # Tests independent of the developer's shell (ROS_DOMAIN_ID and friends).
+  include(cmake/test_environment.cmake)
   foreach(part IN LISTS ORCHARD_NAV_PARTS)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/${part}/CMakeLists.txt)
       add_subdirectory(test/${part})
+      orchard_nav_isolate_test_executables(test/${part})
     endif()
   endforeach()
 endif()

@@ -8,6 +8,7 @@ add_test(NAME interop_docker_entrypoint
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/entrypoint_test.sh
                  ${PROJECT_SOURCE_DIR}/docker/entrypoint.sh ${PROJECT_BINARY_DIR}/src/apps)
 set_tests_properties(interop_docker_entrypoint PROPERTIES TIMEOUT 60 LABELS docker)
+orchard_nav_isolate_script_test(interop_docker_entrypoint)
 
 # 2. The Dockerfile builds with the same scripts as README and CI, copies every node, and
 # installs every runtime library the node executables built in this tree link (ldd + dpkg -S).
@@ -30,7 +31,7 @@ set_tests_properties(interop_shellcheck PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 
 
 # 4. docker/fastdds_*.xml parse to what docker/README.md says, and our Context ignores the
 # default XML profile's transports. Every test in its own process with the SHM profile as the
-# default profile file.
+# default profile file (kept by the test environment: ORCHARD_NAV_TEST_ENV names it).
 add_executable(test_interop_dds_profiles dds_profiles_test.cpp)
 target_include_directories(test_interop_dds_profiles PRIVATE ${PROJECT_SOURCE_DIR}/test/ros)
 target_link_libraries(test_interop_dds_profiles
@@ -39,7 +40,7 @@ target_compile_definitions(test_interop_dds_profiles PRIVATE
   DOCKER_DIR="${PROJECT_SOURCE_DIR}/docker")
 gtest_discover_tests(test_interop_dds_profiles DISCOVERY_TIMEOUT 120
   PROPERTIES TIMEOUT 60 LABELS dds
-             ENVIRONMENT FASTRTPS_DEFAULT_PROFILES_FILE=${PROJECT_SOURCE_DIR}/docker/fastdds_shm.xml)
+             ENVIRONMENT "FASTRTPS_DEFAULT_PROFILES_FILE=${PROJECT_SOURCE_DIR}/docker/fastdds_shm.xml;ORCHARD_NAV_TEST_ENV=FASTRTPS_DEFAULT_PROFILES_FILE")
 
 # 5. Node swap: our sim driven by a Cyclone DDS C controller instead of ours.
 find_package(CycloneDDS CONFIG QUIET)

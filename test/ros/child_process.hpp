@@ -1,19 +1,27 @@
-// Helpers for multi-process tests: the runner's ChildProcess, and a domain id per test run.
+// Helpers for multi-process tests: the runner's ChildProcess, and leased domain ids.
 #pragma once
 
-#include <unistd.h>
+#include <map>
+#include <memory>
+#include <mutex>
 
+#include "domain_lease.hpp"
 #include "orchard_nav/runner/child_process.hpp"
 
 namespace orchard_nav::test {
 
 using runner::ChildProcess;
 
-/// A domain id for one test run, so concurrent test runs on a machine do not see each other.
+/// A domain id this test process holds (a DomainLease) until it ends, one per `offset`, so a
+/// test that needs two separate graphs asks for two offsets, and concurrent test processes on
+/// the machine (another ctest, another worktree) never share a domain.
 inline int testDomainId(int offset) {
-  return static_cast<int>((static_cast<unsigned>(getpid()) + static_cast<unsigned>(offset)) %
-                          200u) +
-         10;
+  static std::mutex mutex;
+  static std::map<int, std::unique_ptr<DomainLease>> leases;
+  std::lock_guard<std::mutex> lock(mutex);
+  auto& lease = leases[offset];
+  if (!lease) lease = std::make_unique<DomainLease>();
+  return lease->id();
 }
 
 }  // namespace orchard_nav::test

@@ -1,10 +1,13 @@
 // The node's name handling, logging format and parameter life cycle, without matching peers.
 #include <gtest/gtest.h>
 
+#include "child_process.hpp"
 #include "orchard_nav/ros/node.hpp"
 
 namespace orchard_nav::ros {
 namespace {
+
+namespace test = orchard_nav::test;
 
 TEST(Logger, FormatsLinesAsRos2Does) {
   // rcutils' default: [SEVERITY] [seconds.nanoseconds] [logger name]: message
@@ -22,7 +25,7 @@ TEST(Logger, ThrottlesPerKey) {
 }
 
 TEST(Node, AppliesNodeAndNamespaceRemapsAndResolvesNames) {
-  Context context(ContextOptions{150, false, 1u << 20});
+  Context context(ContextOptions{test::testDomainId(1), false, 1u << 20});
   const RosArgs args = parseRosArgs({"--ros-args", "-r", "__node:=left_planner", "-r",
                                      "__ns:=/robot1", "-r", "odom:=/state/odom"});
   Node node(context, NodeOptions{"planner", "/", args});
@@ -36,7 +39,7 @@ TEST(Node, AppliesNodeAndNamespaceRemapsAndResolvesNames) {
 }
 
 TEST(Node, EndpointsNeedFinishedParametersAndUnknownKeysFail) {
-  Context context(ContextOptions{151, false, 1u << 20});
+  Context context(ContextOptions{test::testDomainId(2), false, 1u << 20});
   RosArgs args;
   args.params.push_back({"", "no_such_parameter", "1"});
   Node node(context, NodeOptions{"planner", "/", args});
@@ -46,7 +49,7 @@ TEST(Node, EndpointsNeedFinishedParametersAndUnknownKeysFail) {
 }
 
 TEST(Node, UseSimTimeIsDeclaredByEveryNode) {
-  Context context(ContextOptions{152, false, 1u << 20});
+  Context context(ContextOptions{test::testDomainId(3), false, 1u << 20});
   RosArgs args;
   args.params.push_back({"", "use_sim_time", "true"});
   Node node(context, NodeOptions{"planner", "/", args});
@@ -56,7 +59,7 @@ TEST(Node, UseSimTimeIsDeclaredByEveryNode) {
 }
 
 TEST(Executor, TimersFireOnTheSystemClockAndStopWhenDestroyed) {
-  Context context(ContextOptions{153, false, 1u << 20});
+  Context context(ContextOptions{test::testDomainId(4), false, 1u << 20});
   Node node(context, NodeOptions{"timer_node", "/", {}});
   node.finishParameters();
   int fired = 0;

@@ -18,4 +18,5 @@ if(TARGET orchard_nav AND ORCHARD_NAV_RUNNER_E2E)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_ci_smoke.cmake)
   set_tests_properties(runner_ci_smoke_end_to_end PROPERTIES TIMEOUT 120
                        ENVIRONMENT "ROS_DOMAIN_ID=77" RUN_SERIAL TRUE)
+  orchard_nav_isolate_script_test(runner_ci_smoke_end_to_end)
 endif()

@@ -21,8 +21,10 @@ namespace orchard_nav::runner {
 
 class ChildProcess {
  public:
-  /// Starts argv[0] (a path) with `extra_env` ("NAME=value") added to this environment;
-  /// with a `log_path`, the child's stdout and stderr go there. @throws std::runtime_error.
+  /// Starts argv[0] (a path) with this process's environment and `extra_env` ("NAME=value"),
+  /// an entry replacing an inherited variable of the same name (getenv() returns the first of
+  /// two equal names, so an appended ROS_DOMAIN_ID would lose to the shell's); with a
+  /// `log_path`, the child's stdout and stderr go there. @throws std::runtime_error.
   ChildProcess(const std::vector<std::string>& argv, const std::vector<std::string>& extra_env,
                const std::string& log_path = "");
   ~ChildProcess();
@@ -45,12 +47,18 @@ class ChildProcess {
 
 // Definitions.
 
-
 inline ChildProcess::ChildProcess(const std::vector<std::string>& argv,
-                           const std::vector<std::string>& extra_env, const std::string& log_path) {
+                                  const std::vector<std::string>& extra_env,
+                                  const std::string& log_path) {
   if (argv.empty()) throw std::invalid_argument("ChildProcess: empty argv");
+  const auto nameOf = [](const std::string& entry) { return entry.substr(0, entry.find('=')); };
   std::vector<std::string> env;
-  for (char** e = environ; *e != nullptr; ++e) env.emplace_back(*e);
+  for (char** e = environ; *e != nullptr; ++e) {
+    const std::string inherited(*e);
+    bool replaced = false;
+    for (const auto& extra : extra_env) replaced = replaced || nameOf(extra) == nameOf(inherited);
+    if (!replaced) env.push_back(inherited);
+  }
   env.insert(env.end(), extra_env.begin(), extra_env.end());
   std::vector<char*> c_argv, c_env;
   for (const auto& a : argv) c_argv.push_back(const_cast<char*>(a.c_str()));

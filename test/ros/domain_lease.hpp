@@ -1,6 +1,6 @@
-// A ROS_DOMAIN_ID owned by this test process for its whole life. test::testDomainId() derives
-// the id from the pid alone, so two ctest processes can land on the same domain and see each
-// other's nodes; a DomainLease instead claims the id with an exclusive, non-blocking flock() on
+// A ROS_DOMAIN_ID owned by this test process for its whole life. An id derived from the pid
+// alone lets two ctest processes land on the same domain and see each other's nodes; a
+// DomainLease instead claims the id with an exclusive, non-blocking flock() on
 // /tmp/orchard_nav_domain_<id>.lock and moves on to the next id while one is held. The kernel
 // drops the lock when the process ends (also on kill -9 or a crash), so a stale file never
 // blocks an id. The descriptor is close-on-exec: child processes do not inherit the lock.
@@ -17,7 +17,7 @@ namespace orchard_nav::test {
 
 class DomainLease {
  public:
-  /// Ids handed out: [kFirst, kFirst + kCount), the same range as testDomainId().
+  /// Ids handed out: [kFirst, kFirst + kCount).
   static constexpr int kFirst = 10;
   static constexpr int kCount = 200;
 
