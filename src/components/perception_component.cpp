@@ -75,9 +75,11 @@ void PerceptionComponent::createEndpoints() {
   e.odom = node_.createSubscription<nav_msgs::msg::Odometry>(
       "odom", ros::Qos::sensorData(),
       [this](const std::shared_ptr<const nav_msgs::msg::Odometry>& m) { onOdometry(*m); });
+  // After a slow cycle only the newest of the waiting scans is worth processing (executor.hpp).
   e.cloud = node_.createSubscription<sensor_msgs::msg::PointCloud2>(
       "ouster/points", ros::Qos::sensorData(),
-      [this](const std::shared_ptr<const sensor_msgs::msg::PointCloud2>& m) { onCloud(*m); });
+      [this](const std::shared_ptr<const sensor_msgs::msg::PointCloud2>& m) { onCloud(*m); },
+      ros::Delivery::kNewestOnly);
   const auto period = std::chrono::nanoseconds(
       static_cast<std::int64_t>(std::llround(1e9 * settings_.status_period)));
   e.status_timer = node_.createTimer(period, [this] { logStatus(); });

@@ -1,5 +1,6 @@
 #include "orchard_nav/ros/executor.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <vector>
 
@@ -40,6 +41,31 @@ void Executor::removeTimer(TimerId id) {
   timers_.erase(id);
 }
 
+Executor::ReaderId Executor::addReader(Take take) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const ReaderId id = next_reader_id_++;
+  readers_[id] = Reader{std::move(take), false};
+  return id;
+}
+
+void Executor::notifyData(ReaderId id) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto it = readers_.find(id);
+    if (it == readers_.end() || it->second.queued) return;
+    it->second.queued = true;
+    ready_.push_back(id);
+  }
+  wake_.set_trigger_value(true);
+}
+
+void Executor::removeReader(ReaderId id) {
+  std::lock_guard<std::mutex> take_lock(take_mutex_);
+  std::lock_guard<std::mutex> lock(mutex_);
+  readers_.erase(id);
+  ready_.erase(std::remove(ready_.begin(), ready_.end(), id), ready_.end());
+}
+
 void Executor::wake() { wake_.set_trigger_value(true); }
 
 void Executor::shutdown() {
@@ -64,6 +90,7 @@ std::chrono::nanoseconds Executor::runReady() {
     work.swap(queue_);
   }
   for (auto& item : work) item();
+  takeReady();
 
   std::vector<std::function<void()>> due;
   std::chrono::nanoseconds wait = std::chrono::hours(1);
@@ -85,7 +112,46 @@ std::chrono::nanoseconds Executor::runReady() {
   }
   // Copies: a timer callback may add or remove timers.
   for (auto& callback : due) callback();
-  return due.empty() ? wait : std::chrono::nanoseconds(0);
+  std::lock_guard<std::mutex> lock(mutex_);
+  return due.empty() && ready_.empty() && queue_.empty() ? wait : std::chrono::nanoseconds(0);
+}
+
+void Executor::takeReady() {
+  std::size_t count;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    count = ready_.size();
+  }
+  for (std::size_t i = 0; i < count; ++i) {
+    std::function<void()> work;
+    {
+      std::lock_guard<std::mutex> take_lock(take_mutex_);
+      ReaderId id;
+      const Take* take;
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (ready_.empty()) return;
+        id = ready_.front();
+        ready_.pop_front();
+        const auto it = readers_.find(id);
+        if (it == readers_.end()) continue;
+        // Cleared before the take: a sample arriving from now on queues the reader again.
+        it->second.queued = false;
+        take = &it->second.take;  // stable: only removeReader erases, under take_mutex_
+      }
+      work = (*take)();
+      if (work) {
+        // It may hold more: back of the line, so that every ready reader gets a turn.
+        std::lock_guard<std::mutex> lock(mutex_);
+        const auto it = readers_.find(id);
+        if (it != readers_.end() && !it->second.queued) {
+          it->second.queued = true;
+          ready_.push_back(id);
+        }
+      }
+    }
+    if (work) work();
+  }
 }
 
 bool Executor::spinUntil(const std::function<bool()>& done, std::chrono::milliseconds timeout) {

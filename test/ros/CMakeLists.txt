@@ -10,7 +10,8 @@ gtest_discover_tests(test_ros_parameters DISCOVERY_TIMEOUT 120)
 add_executable(orchard_nav_test_echo_peer echo_peer.cpp)
 target_link_libraries(orchard_nav_test_echo_peer PRIVATE orchard_nav_ros orchard_nav_warnings)
 
-add_executable(test_ros_two_process two_process_test.cpp discovery_info_test.cpp)
+add_executable(test_ros_two_process two_process_test.cpp discovery_info_test.cpp
+                                    stall_test.cpp)
 target_link_libraries(test_ros_two_process PRIVATE orchard_nav_ros orchard_nav_warnings
                                               GTest::gtest_main)
 target_compile_definitions(test_ros_two_process PRIVATE

@@ -10,6 +10,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
@@ -120,50 +121,85 @@ class Publisher {
   WriterHandle handle_;
 };
 
-/// Samples are taken on the DDS thread and handed to the executor; the callback runs on the
-/// spinning thread, never after the subscription is destroyed.
+/// What the spinning thread hands a subscription's callback when its reader holds several
+/// samples (after a stall; see executor.hpp).
+enum class Delivery {
+  kEverySample,  ///< each sample, oldest first (rclcpp's behaviour)
+  kNewestOnly,   ///< only the newest; older ones are dropped and counted (e.g. LiDAR clouds)
+};
+
+/// Samples are taken on the spinning thread (executor.hpp), so the reader's KEEP_LAST depth
+/// bounds what waits while a callback stalls; the callback runs on the spinning thread, never
+/// after the subscription is destroyed.
 template <typename Message>
 class Subscription {
  public:
   using Callback = std::function<void(const std::shared_ptr<const Message>&)>;
 
   Subscription(Context& context, const std::string& node_ns, const std::string& node_name,
-               const std::string& dds_topic, const Qos& qos, Callback callback)
-      : callback_(std::make_shared<Callback>(std::move(callback))),
-        listener_(context.executor(), callback_),
+               const std::string& dds_topic, const Qos& qos, Callback callback,
+               Delivery delivery = Delivery::kEverySample)
+      : executor_(context.executor()),
+        delivery_(delivery),
+        callback_(std::make_shared<Callback>(std::move(callback))),
+        listener_(context.executor()),
         handle_(
             context, node_ns, node_name, dds_topic,
             eprosima::fastdds::dds::TypeSupport(new typename MessageTraits<Message>::PubSubType()),
-            MessageTraits<Message>::kName, qos, &listener_) {}
+            MessageTraits<Message>::kName, qos, &listener_) {
+    listener_.attach(executor_.addReader([this] { return takeNext(); }));
+    executor_.notifyData(listener_.readerId());  // samples that came before attach()
+  }
 
-  ~Subscription() { callback_.reset(); }
+  ~Subscription() {
+    executor_.removeReader(listener_.readerId());
+    callback_.reset();
+  }
 
   int matchedPublishers() const { return listener_.matched(); }
   Gid gid() const { return handle_.gid(); }
   const std::string& topicName() const { return handle_.topicName(); }
+  /// Samples dropped by Delivery::kNewestOnly because a newer one was waiting.
+  std::uint64_t superseded() const { return superseded_.load(); }
 
  private:
   class Listener : public MatchCounter {
    public:
-    Listener(Executor& executor, const std::shared_ptr<Callback>& callback)
-        : MatchCounter(executor), callback_(callback) {}
-    void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
-      eprosima::fastdds::dds::SampleInfo info;
-      auto message = std::make_shared<Message>();
-      while (reader->take_next_sample(message.get(), &info) == ReturnCode_t::RETCODE_OK) {
-        if (!info.valid_data) continue;
-        executor_.post([weak = callback_, message] {
-          if (const auto callback = weak.lock()) (*callback)(message);
-        });
-        message = std::make_shared<Message>();
-      }
+    explicit Listener(Executor& executor) : MatchCounter(executor) {}
+    void attach(Executor::ReaderId id) { reader_id_ = id; }
+    Executor::ReaderId readerId() const { return reader_id_.load(); }
+    void on_data_available(eprosima::fastdds::dds::DataReader*) override {
+      const Executor::ReaderId id = reader_id_.load();
+      if (id != 0) executor_.notifyData(id);
     }
 
    private:
-    std::weak_ptr<Callback> callback_;
+    std::atomic<Executor::ReaderId> reader_id_{0};
   };
 
+  // On the spinning thread: one valid sample (kEverySample) or the newest (kNewestOnly).
+  std::function<void()> takeNext() {
+    eprosima::fastdds::dds::DataReader& reader = handle_.reader();
+    eprosima::fastdds::dds::SampleInfo info;
+    std::shared_ptr<Message> taken;
+    auto next = std::make_shared<Message>();
+    while (reader.take_next_sample(next.get(), &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      if (taken) ++superseded_;
+      taken = std::move(next);
+      if (delivery_ == Delivery::kEverySample) break;
+      next = std::make_shared<Message>();
+    }
+    if (!taken) return {};
+    return [weak = std::weak_ptr<Callback>(callback_), message = std::move(taken)] {
+      if (const auto callback = weak.lock()) (*callback)(message);
+    };
+  }
+
+  Executor& executor_;
+  const Delivery delivery_;
   std::shared_ptr<Callback> callback_;
+  std::atomic<std::uint64_t> superseded_{0};
   Listener listener_;
   ReaderHandle handle_;
 };

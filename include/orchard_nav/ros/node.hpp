@@ -77,10 +77,11 @@ class Node {
 
   template <typename Message>
   std::shared_ptr<Subscription<Message>> createSubscription(
-      const std::string& topic, const Qos& qos, typename Subscription<Message>::Callback callback) {
+      const std::string& topic, const Qos& qos, typename Subscription<Message>::Callback callback,
+      Delivery delivery = Delivery::kEverySample) {
     requireFinished();
     return std::make_shared<Subscription<Message>>(context_, ns_, name_, topicToDds(resolve(topic)),
-                                                   qos, std::move(callback));
+                                                   qos, std::move(callback), delivery);
   }
 
   template <typename Service>
