@@ -13,34 +13,29 @@ int reportBadArguments(const std::string& process_name, const std::string& messa
 
 int runComponents(const std::string& process_name, const std::vector<ComponentSpec>& specs,
                   const ros::RosArgs& args) {
-  // First, before any thread exists, so that every thread inherits the blocked signals.
-  ros::Context* context_ptr = nullptr;
-  ros::SignalWatcher signals([&context_ptr](int) {
-    if (context_ptr != nullptr) context_ptr->executor().shutdown();
-  });
+  // First, before any thread exists, so that every thread inherits the blocked signals. It
+  // reaches the executor only through `binding` below, which goes before the context on every
+  // path (signal_watcher.hpp: race-free by construction).
+  ros::SignalWatcher signals;
   try {
     ros::Context context;
-    context_ptr = &context;
+    const ros::ShutdownBinding binding(signals, context.executor());
     std::vector<std::unique_ptr<AnyComponent>> components;
     for (const ComponentSpec& spec : specs) {
       try {
         components.push_back(spec.make(context, ros::NodeOptions{spec.default_name, "/", args}));
       } catch (const ros::ParameterError& e) {
         std::cerr << "[ERROR] [" << spec.default_name << "]: bad parameters: " << e.what() << "\n";
-        context_ptr = nullptr;
         return kExitBadParameters;
       }
     }
     context.executor().spin();
     for (auto it = components.rbegin(); it != components.rend(); ++it) (*it)->onShutdown();
     components.clear();  // entities go before the context, in reverse order of creation
-    context_ptr = nullptr;
     return kExitOk;
   } catch (const std::invalid_argument& e) {
-    context_ptr = nullptr;
     return reportBadArguments(process_name, e.what());
   } catch (const std::exception& e) {
-    context_ptr = nullptr;
     std::cerr << "[FATAL] [" << process_name << "]: " << e.what() << "\n";
     return kExitRuntimeError;
   }

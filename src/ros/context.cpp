@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "orchard_nav/msgs/type_registry.hpp"
+#include "orchard_nav/ros/logger.hpp"
 #include "rmw_dds_common/msg/ParticipantEntitiesInfoPubSubTypes.h"
 
 namespace orchard_nav::ros {
@@ -90,11 +91,30 @@ Context::~Context() {
   executor_.shutdown();
   std::lock_guard<std::mutex> lock(mutex_);
   if (participant_ == nullptr) return;
-  if (discovery_writer_ != nullptr) publisher_->delete_datawriter(discovery_writer_);
-  participant_->delete_subscriber(subscriber_);
-  participant_->delete_publisher(publisher_);
-  for (auto it = topics_.rbegin(); it != topics_.rend(); ++it) participant_->delete_topic(*it);
-  dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  // A refused delete means an entity outlived its owner (e.g. a node's reader still exists,
+  // so the subscriber cannot go): say which, then let Fast DDS delete whatever is left so the
+  // participant does not leak its sockets and threads.
+  const Logger logger("orchard_nav.context");
+  bool clean = true;
+  const auto check = [&](ReturnCode_t rc, const char* what) {
+    if (rc == ReturnCode_t::RETCODE_OK) return;
+    logger.error(std::string("Fast DDS refused to delete ") + what + " (return code " +
+                 std::to_string(rc()) + ")");
+    clean = false;
+  };
+  if (discovery_writer_ != nullptr) {
+    check(publisher_->delete_datawriter(discovery_writer_), "the ros_discovery_info writer");
+  }
+  check(participant_->delete_subscriber(subscriber_), "the subscriber");
+  check(participant_->delete_publisher(publisher_), "the publisher");
+  for (auto it = topics_.rbegin(); it != topics_.rend(); ++it) {
+    check(participant_->delete_topic(*it), "a topic");
+  }
+  if (!clean) {
+    check(participant_->delete_contained_entities(), "the participant's remaining entities");
+  }
+  check(dds::DomainParticipantFactory::get_instance()->delete_participant(participant_),
+        "the participant");
 }
 
 void Context::createParticipant() {

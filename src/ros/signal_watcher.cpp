@@ -28,10 +28,29 @@ SignalWatcher::SignalWatcher(std::function<void(int)> on_signal)
       int signal = 0;
       if (sigwait(&watched, &signal) != 0) continue;
       if (signal == SIGUSR2) return;
-      received_ = signal;
-      on_signal_(signal);
+      onSignal(signal);
     }
   });
+}
+
+void SignalWatcher::onSignal(int signal) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    received_ = signal;
+    if (bound_ != nullptr) bound_->shutdown();
+  }
+  if (on_signal_) on_signal_(signal);
+}
+
+ShutdownBinding::ShutdownBinding(SignalWatcher& watcher, Executor& executor) : watcher_(watcher) {
+  std::lock_guard<std::mutex> lock(watcher_.mutex_);
+  watcher_.bound_ = &executor;
+  if (watcher_.received_.load() != 0) executor.shutdown();
+}
+
+ShutdownBinding::~ShutdownBinding() {
+  std::lock_guard<std::mutex> lock(watcher_.mutex_);
+  watcher_.bound_ = nullptr;
 }
 
 SignalWatcher::~SignalWatcher() {

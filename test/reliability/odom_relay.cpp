@@ -8,12 +8,9 @@
 using namespace orchard_nav;
 
 int main(int argc, char** argv) {
-  ros::Context* context_ptr = nullptr;
-  ros::SignalWatcher signals([&](int) {
-    if (context_ptr != nullptr) context_ptr->executor().shutdown();
-  });
+  ros::SignalWatcher signals;  // before any thread exists
   ros::Context context;
-  context_ptr = &context;
+  const ros::ShutdownBinding binding(signals, context.executor());
   ros::Node node(context, ros::NodeOptions{"odom_relay", "/", ros::parseRosArgs(argc, argv)});
   node.finishParameters();
   // The QoS of the sim's /odom writer: reliable, keep last 10.
@@ -23,6 +20,5 @@ int main(int argc, char** argv) {
       [pub](const std::shared_ptr<const nav_msgs::msg::Odometry>& m) { pub->publish(*m); });
   node.logger().info("relaying /sim/odom to /odom");
   context.executor().spin();
-  context_ptr = nullptr;
   return 0;
 }

@@ -11,12 +11,9 @@
 using namespace orchard_nav;
 
 int main(int argc, char** argv) {
-  ros::Context* context_ptr = nullptr;
-  ros::SignalWatcher signals([&](int) {
-    if (context_ptr != nullptr) context_ptr->executor().shutdown();
-  });
+  ros::SignalWatcher signals;  // before any thread exists
   ros::Context context;
-  context_ptr = &context;
+  const ros::ShutdownBinding binding(signals, context.executor());
   ros::NodeOptions options{"echo_peer", "/", ros::parseRosArgs(argc, argv)};
   ros::Node node(context, options);
   node.finishParameters();

@@ -186,35 +186,73 @@ class ServiceClient {
     return executor_.spinUntil([this] { return serviceReady(); }, timeout);
   }
 
-  /// Sends the request; `callback` runs on the executor when the reply arrives.
-  /// @return false if the request could not be written.
+  /// How long an asyncCall() waits for its reply before its entry (and callback) is dropped;
+  /// a reply that comes later is ignored. Default 5 s. @pre expiry > 0.
+  void setReplyExpiry(std::chrono::milliseconds expiry) {
+    std::lock_guard<std::mutex> lock(state_->mutex);
+    state_->expiry = expiry;
+  }
+  /// Requests sent and neither answered nor expired.
+  std::size_t pendingRequests() const {
+    std::lock_guard<std::mutex> lock(state_->mutex);
+    return state_->waiting.size();
+  }
+
+  /// Sends the request; `callback` runs on the executor when the reply arrives within the
+  /// reply expiry. @return false if the request could not be written.
   bool asyncCall(const Request& request, ResponseCallback callback) {
+    return send(request, std::move(callback)).has_value();
+  }
+
+  /// Calls and spins the executor until the reply or the timeout; on a time-out the request is
+  /// forgotten (its reply, should it come, is ignored).
+  /// @pre not called from inside an executor callback.
+  std::optional<Response> call(const Request& request, std::chrono::milliseconds timeout) {
+    auto result = std::make_shared<std::optional<Response>>();
+    const auto sequence = send(request, [result](const Response& r) { *result = r; });
+    if (!sequence) return std::nullopt;
+    executor_.spinUntil([&] { return result->has_value(); }, timeout);
+    if (!result->has_value()) {
+      std::lock_guard<std::mutex> lock(state_->mutex);
+      state_->waiting.erase(*sequence);
+    }
+    return *result;
+  }
+
+ private:
+  struct Waiting {
+    ResponseCallback callback;
+    std::chrono::steady_clock::time_point sent;
+  };
+  struct State {
+    mutable std::mutex mutex;
+    GUID_t reader_guid;
+    GUID_t writer_guid;
+    std::chrono::milliseconds expiry{5000};
+    std::map<std::uint64_t, Waiting> waiting;  // by request sequence number
+
+    // Drops the entries older than the expiry. @pre mutex held.
+    void dropExpired(std::chrono::steady_clock::time_point now) {
+      for (auto it = waiting.begin(); it != waiting.end();) {
+        it = now - it->second.sent > expiry ? waiting.erase(it) : std::next(it);
+      }
+    }
+  };
+
+  // Writes the request and files its callback; the request's sequence number, or nullopt.
+  std::optional<std::uint64_t> send(const Request& request, ResponseCallback callback) {
     eprosima::fastrtps::rtps::WriteParams params;
     SampleIdentity related;
     related.writer_guid(state_->reader_guid);
     params.related_sample_identity(related);
     std::lock_guard<std::mutex> lock(state_->mutex);  // the reply may come before we file it
-    if (!request_.writer().write(const_cast<Request*>(&request), params)) return false;
-    state_->waiting[params.sample_identity().sequence_number().to64long()] = std::move(callback);
-    return true;
+    const auto now = std::chrono::steady_clock::now();
+    state_->dropExpired(now);
+    if (!request_.writer().write(const_cast<Request*>(&request), params)) return std::nullopt;
+    const std::uint64_t sequence = params.sample_identity().sequence_number().to64long();
+    state_->waiting[sequence] = Waiting{std::move(callback), now};
+    return sequence;
   }
-
-  /// Calls and spins the executor until the reply or the timeout.
-  /// @pre not called from inside an executor callback.
-  std::optional<Response> call(const Request& request, std::chrono::milliseconds timeout) {
-    auto result = std::make_shared<std::optional<Response>>();
-    if (!asyncCall(request, [result](const Response& r) { *result = r; })) return std::nullopt;
-    executor_.spinUntil([&] { return result->has_value(); }, timeout);
-    return *result;
-  }
-
- private:
-  struct State {
-    std::mutex mutex;
-    GUID_t reader_guid;
-    GUID_t writer_guid;
-    std::map<std::uint64_t, ResponseCallback> waiting;
-  };
 
   class ReplyListener : public MatchCounter {
    public:
@@ -230,10 +268,11 @@ class ServiceClient {
           // rmw_fastrtps servers address the reply reader; very old ones the request writer.
           const GUID_t& to = info.related_sample_identity.writer_guid();
           if (to != state_->reader_guid && to != state_->writer_guid) continue;
+          state_->dropExpired(std::chrono::steady_clock::now());
           const auto it =
               state_->waiting.find(info.related_sample_identity.sequence_number().to64long());
           if (it == state_->waiting.end()) continue;
-          callback = std::move(it->second);
+          callback = std::move(it->second.callback);
           state_->waiting.erase(it);
         }
         executor_.post([callback, response] { callback(response); });
