@@ -49,6 +49,6 @@ planner:
     # --- Node ---
     rate_hz: 10.0                  # planning and publishing rate; a new cloud also triggers a cycle (at most 2x this) [Hz], (0, 100]
     odom_timeout: 0.5              # odometry older than this: no plan is published [s], [0.001, 60]
-    cloud_timeout: 1.0             # obstacle cloud older than this (or none yet): a stopping plan is published [s], [0.001, 60]
+    cloud_timeout: 0.25            # obstacle cloud older than this (or none yet): a plan holding the robot where it is is published [s], [0.001, 60]; 2.5 periods of the 10 Hz LiDAR, so a dead perception stops the robot within 0.3 s
     max_cloud_points: 200000       # larger /obstacle_points clouds (width x height) are rejected before decoding, >= 1
     max_path_poses: 10000          # longer /plan or /waypoints are rejected, >= 1

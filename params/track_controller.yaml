@@ -22,7 +22,7 @@ track_controller:
     control_on_plan: true          # also run a control cycle (publish /cmd_vel) when a new /local_plan arrives, so the command reacts at once
     resample_spacing: 0.0          # densify every mission to this waypoint spacing, 0 off [m], 0 or [0.01, 100]
     autostart: true                # drive a new trajectory at once; false: wait for ~/start
-    odom_timeout: 0.5              # /odom older than this (at reception) -> zero Twist [s], (0, 60]
+    odom_timeout: 0.2              # /odom older than this (at reception) -> zero Twist [s], (0, 60]; 10 periods of 50 Hz odometry, so lost odometry stops the robot within 0.3 s
     plan_timeout: 0.2              # a followed /local_plan older than this -> zero Twist [s], (0, 60]; 2 periods of the 10 Hz planner, so a dead planner stops the robot within 0.3 s
     publish_stamped: false         # publish geometry_msgs/TwistStamped instead of Twist on /cmd_vel
     robot_base_frame: base_link    # header.frame_id of a TwistStamped command

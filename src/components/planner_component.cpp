@@ -31,6 +31,7 @@ struct PlannerComponent::Endpoints {
   std::shared_ptr<ros::Subscription<geometry_msgs::msg::PoseArray>> waypoints;
   std::shared_ptr<ros::Subscription<std_msgs::msg::Float32MultiArray>> waypoint_speeds;
   std::unique_ptr<ros::Timer> timer;
+  std::unique_ptr<ros::Timer> watchdog;
 };
 
 PlannerComponent::PlannerComponent(ros::Context& context, ros::NodeOptions options)
@@ -85,6 +86,13 @@ void PlannerComponent::createEndpoints() {
   const auto period =
       std::chrono::nanoseconds(static_cast<std::int64_t>(std::llround(1e9 / settings_.rate_hz)));
   e.timer = node_.createTimer(period, [this] { planCycle(); });
+  e.watchdog = node_.createTimer(PlannerNodeSettings::kWatchdogPeriod, [this] { onWatchdog(); });
+}
+
+void PlannerComponent::onWatchdog() {
+  if (!node_.clock().started() || !has_task_ || !cloud_received_ || !last_cycle_) return;
+  const double stale_at = *cloud_received_ + settings_.cloud_timeout;
+  if (*last_cycle_ <= stale_at && now() > stale_at) planCycle();
 }
 
 double PlannerComponent::now() const { return node_.clock().nowSeconds(); }
@@ -247,8 +255,9 @@ void PlannerComponent::publishStop(double t, const std::string& key, const std::
   warnings_.warn("stop " + key,
                  "stopping plan: " + reason + " (" + std::to_string(count) + " such stops so far)");
   last_status_.reset();
-  publish(planner::stoppingTrajectory(robot_pose_, std::max(0.0, robot_speed_),
-                                      params_.max_acceleration, params_.output_spacing, t),
+  // Speed 0: hold the current pose (planner_component.hpp, Safety).
+  publish(planner::stoppingTrajectory(robot_pose_, 0.0, params_.max_acceleration,
+                                      params_.output_spacing, t),
           {}, t);
 }
 

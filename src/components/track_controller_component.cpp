@@ -36,6 +36,7 @@ struct TrackControllerComponent::Endpoints {
   std::shared_ptr<ros::Subscription<std_msgs::msg::Float32MultiArray>> waypoint_speeds;
   std::shared_ptr<ros::ServiceServer<ros::TriggerService>> start, stop, reset;
   std::unique_ptr<ros::Timer> timer;
+  std::unique_ptr<ros::Timer> watchdog;
 };
 
 TrackControllerComponent::TrackControllerComponent(ros::Context& context, ros::NodeOptions options)
@@ -177,6 +178,8 @@ void TrackControllerComponent::createEndpoints() {
   const auto period = std::chrono::nanoseconds(
       static_cast<std::int64_t>(std::llround(1e9 / params_.control_rate_hz)));
   e.timer = node_.createTimer(period, [this] { onTimer(); });
+  e.watchdog =
+      node_.createTimer(TrackControllerSettings::kWatchdogPeriod, [this] { onWatchdog(); });
 }
 
 double TrackControllerComponent::now() const { return node_.clock().nowSeconds(); }
@@ -323,9 +326,20 @@ controller::ServiceResult TrackControllerComponent::onService(const std::string&
   return result;
 }
 
+bool TrackControllerComponent::inputsFresh(double t) const {
+  return t - odom_received_ <= settings_.odom_timeout &&
+         (source_ != Source::kLocalPlan || t - plan_received_ <= settings_.plan_timeout);
+}
+
+void TrackControllerComponent::onWatchdog() {
+  if (!node_.clock().started() || !pose_) return;
+  if (last_cycle_fresh_ && !inputsFresh(now())) onTimer();
+}
+
 void TrackControllerComponent::onTimer() {
   if (!node_.clock().started()) return;  // sim time before the first /clock
   const double t = now();
+  last_cycle_fresh_ = false;
   const auto driving = [this] {
     const State s = controller_->state();
     return s == State::kAlign || s == State::kGoto || s == State::kPause;
@@ -354,6 +368,7 @@ void TrackControllerComponent::onTimer() {
     publishCommand(0.0, 0.0);
     return;
   }
+  last_cycle_fresh_ = true;
   controller::Command command;
   try {
     command = controller_->update(*pose_, t);

@@ -197,7 +197,8 @@ TEST_F(PlannerNodeTest, AvoidsABoxOnThePathAndStopsWhenTheCloudGoesStale) {
   ASSERT_FALSE(tester_->guide_paths.empty());
   EXPECT_GE(tester_->guide_paths.back().poses().size(), 2u);
 
-  // No more clouds: once the last one is older than cloud_timeout (1 s), a stopping plan.
+  // No more clouds: once the last one is older than cloud_timeout (0.25 s), a plan that holds
+  // the robot where it is (planner_component.hpp, Safety).
   tester_->publish_cloud = false;
   const auto stale_since = std::chrono::steady_clock::now();
   tester_->local_plans.clear();
@@ -209,23 +210,12 @@ TEST_F(PlannerNodeTest, AvoidsABoxOnThePathAndStopsWhenTheCloudGoesStale) {
   const double waited =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - stale_since).count();
   // The last cloud reached the planner after stale_since - 0.1 s at the earliest.
-  EXPECT_GE(waited, 1.0 - 0.1);
+  EXPECT_GE(waited, 0.25 - 0.1);
   const nav_msgs::msg::Path stop = tester_->local_plans.back();
-  // Braking from 0.5 m/s at 1 m/s^2 along +x: 0.125 m in 0.5 s, at rest at the end.
-  EXPECT_NEAR(pathLength(stop), kRobotSpeed * kRobotSpeed / 2.0, 1e-6);
-  ASSERT_GE(stop.poses().size(), 2u);
-  EXPECT_NEAR(stampSeconds(stop.poses().back()) - stampSeconds(stop.poses().front()),
-              kRobotSpeed / 1.0, 1e-6);
-  double previous_speed = 1e9;
-  for (std::size_t i = 1; i < stop.poses().size(); ++i) {
-    EXPECT_NEAR(stop.poses()[i].pose().position().y(), 0.0, 1e-9);
-    const double ds =
-        stop.poses()[i].pose().position().x() - stop.poses()[i - 1].pose().position().x();
-    const double dt = stampSeconds(stop.poses()[i]) - stampSeconds(stop.poses()[i - 1]);
-    ASSERT_GT(dt, 0.0);
-    EXPECT_LT(ds / dt, previous_speed) << "segment speeds must fall to the stop";
-    previous_speed = ds / dt;
-  }
+  // One pose, at the robot (odometry at the origin, heading +x), at zero speed.
+  ASSERT_EQ(stop.poses().size(), 1u);
+  EXPECT_NEAR(stop.poses()[0].pose().position().x(), 0.0, 1e-9);
+  EXPECT_NEAR(stop.poses()[0].pose().position().y(), 0.0, 1e-9);
 }
 
 TEST_F(PlannerNodeTest, MalformedCloudsAreRejectedAndNeverCountAsFresh) {
@@ -235,7 +225,7 @@ TEST_F(PlannerNodeTest, MalformedCloudsAreRejectedAndNeverCountAsFresh) {
   tester_->cloud = bad;
   tester_->publish_cloud = true;
   tester_->sendTaskPath();
-  // Only malformed clouds: every plan is the stopping plan (0.125 m), never a planned one.
+  // Only malformed clouds: every plan is the holding plan, never a planned one.
   ASSERT_TRUE(
       tester_->waitFor([&] { return tester_->local_plans.size() >= 10; }, std::chrono::seconds(8)));
   for (const auto& plan : tester_->local_plans) EXPECT_LT(pathLength(plan), 0.5);

@@ -96,9 +96,10 @@ TEST_F(TrackControllerNodeTest, StaleOdometryStopsTheRobot) {
       milliseconds(3000)));
   const double waited =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - stale_since).count();
-  // odom_timeout 0.5 s + one 0.1 s period, plus the last odometry's 50 ms interval and
-  // delivery/scheduling slack.
-  EXPECT_LT(waited, 0.5 + 0.1 + 0.05 + 0.25);
+  // odom_timeout 0.2 s + the 20 ms watchdog, plus the last odometry's 50 ms interval and
+  // delivery/scheduling slack; a stop only at the next 10 Hz tick could take 0.1 s more.
+  EXPECT_GE(waited, 0.2 - 0.05);
+  EXPECT_LT(waited, 0.2 + 0.02 + 0.05 + 0.25);
   for (const auto& t : tester_->nextTwists(3)) EXPECT_TRUE(Tester::isZero(t));
   // Fresh odometry again: it drives on.
   tester_->publish_odom = true;

@@ -62,7 +62,7 @@ class FaultTest : public ::testing::Test {
 
 TEST_F(FaultTest, KilledPlannerStopsTheRobotWithin300msAndARestartCompletesTheRun) {
   const auto killed = stack_.kill("planner");
-  // plan_timeout 0.2 s (params/track_controller.yaml) + one 10 Hz controller tick <= 0.3 s.
+  // plan_timeout 0.2 s (params/track_controller.yaml) + the controller's 20 ms watchdog.
   ASSERT_TRUE(
       stack_.spinUntil([&] { return stack_.firstZeroAfter(killed).has_value(); }, seconds(5)))
       << "no zero Twist after the planner died" << stack_.logs();
@@ -79,15 +79,18 @@ TEST_F(FaultTest, KilledPlannerStopsTheRobotWithin300msAndARestartCompletesTheRu
   expectRunCompletes();
 }
 
-TEST_F(FaultTest, KilledPerceptionMakesThePlannerStopTheRobotAndARestartCompletesTheRun) {
+TEST_F(FaultTest, KilledPerceptionStopsTheRobotWithin300msAndARestartCompletesTheRun) {
   const auto killed = stack_.kill("perception");
-  // cloud_timeout 1.0 s, then the stopping plan brakes at max_acceleration 1 m/s^2 from
-  // 0.6 m/s (0.6 s) and the controller slows to rest along it.
-  expectRobotStops(killed, seconds(6));
-  if (const auto zero = stack_.firstZeroAfter(killed)) {
-    std::printf("perception kill -9 -> first zero Twist received after %.3f s\n",
-                secondsBetween(killed, zero->at));
-  }
+  // cloud_timeout 0.25 s (params/planner.yaml) + the planner's 20 ms watchdog; the holding plan
+  // makes the controller publish a zero Twist on reception (control_on_plan).
+  ASSERT_TRUE(
+      stack_.spinUntil([&] { return stack_.firstZeroAfter(killed).has_value(); }, seconds(5)))
+      << "no zero Twist after perception died" << stack_.logs();
+  const double delay = secondsBetween(killed, stack_.firstZeroAfter(killed)->at);
+  RecordProperty("zero_twist_after_perception_kill_s", std::to_string(delay));
+  std::printf("perception kill -9 -> first zero Twist received after %.3f s\n", delay);
+  EXPECT_LE(delay, 0.3) << stack_.logs();
+  expectRobotStops(killed, seconds(5));
   EXPECT_NE(test::readFile(stack_.logPath("planner")).find("stopping plan"), std::string::npos)
       << "the planner did not publish a stopping plan" << stack_.logs();
   EXPECT_NE(test::readFile(stack_.logPath("planner")).find("obstacle_points is"), std::string::npos)
@@ -99,15 +102,16 @@ TEST_F(FaultTest, KilledPerceptionMakesThePlannerStopTheRobotAndARestartComplete
   expectRunCompletes();
 }
 
-TEST_F(FaultTest, KilledOdometryStopsTheControllerAndARestartCompletesTheRun) {
+TEST_F(FaultTest, KilledOdometryStopsTheRobotWithin300msAndARestartCompletesTheRun) {
   const auto killed = stack_.kill("odom_relay");
-  // odom_timeout 0.5 s + one 10 Hz tick, and the odometry's own period (50 Hz).
+  // odom_timeout 0.2 s (params/track_controller.yaml) + the controller's 20 ms watchdog.
   ASSERT_TRUE(
       stack_.spinUntil([&] { return stack_.firstZeroAfter(killed).has_value(); }, seconds(5)))
       << "no zero Twist after the odometry died" << stack_.logs();
   const double delay = secondsBetween(killed, stack_.firstZeroAfter(killed)->at);
+  RecordProperty("zero_twist_after_odometry_kill_s", std::to_string(delay));
   std::printf("odometry kill -9 -> first zero Twist received after %.3f s\n", delay);
-  EXPECT_LE(delay, 0.5 + 0.1 + 0.1) << stack_.logs();
+  EXPECT_LE(delay, 0.3) << stack_.logs();
   expectRobotStops(killed, seconds(5));
 
   stack_.start("odom_relay");

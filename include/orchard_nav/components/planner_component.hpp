@@ -20,14 +20,19 @@
 // offsets between hosts do not matter.
 //   - odometry missing or older than odom_timeout: nothing is published (the track controller
 //     stops on its own plan_timeout); throttled warning.
-//   - obstacle cloud missing or older than cloud_timeout: a stopping plan (braking along the
-//     heading at max_acceleration) is published, with the reason logged - a stale cloud stops.
+//   - obstacle cloud missing or older than cloud_timeout: a plan that holds the robot where it
+//     is (zero speed) is published, with the reason logged: a robot that has lost its view of
+//     the obstacles stops at once rather than braking blind along its heading. A watchdog checks
+//     the cloud's age every kWatchdogPeriod between planning cycles, so the stop goes out
+//     within cloud_timeout + kWatchdogPeriod of the last cloud (docs/reliability.md), and the
+//     first fresh cloud resumes planning by itself.
 //   - every other fallback of the planner (blocked, start in collision, unresolved collision,
 //     invalid input) is published as the planner's stopping trajectory and logged with its
 //     reason, throttled per reason.
 // Every wire input is validated; a bad one is counted, warned about (throttled) and ignored.
 #pragma once
 
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <map>
@@ -43,9 +48,12 @@ namespace orchard_nav::components {
 
 /// The node's own settings (the planner's are planner::Parameters, declared 1:1).
 struct PlannerNodeSettings {
-  double rate_hz = 10.0;       ///< [Hz] planning and publishing rate, range (0, 100]
-  double odom_timeout = 0.5;   ///< [s] older odometry → no plan is published, range (0, 60]
-  double cloud_timeout = 1.0;  ///< [s] older obstacle cloud → stopping plan, range (0, 60]
+  double rate_hz = 10.0;        ///< [Hz] planning and publishing rate, range (0, 100]
+  double odom_timeout = 0.5;    ///< [s] older odometry → no plan is published, range (0, 60]
+  double cloud_timeout = 0.25;  ///< [s] older obstacle cloud → holding plan, range (0, 60]
+  /// How often the watchdog checks the cloud's age between planning cycles (not a parameter:
+  /// it only bounds the detection delay).
+  static constexpr std::chrono::milliseconds kWatchdogPeriod{20};
   std::size_t max_cloud_points = 200000;  ///< larger clouds are rejected before decoding
   std::size_t max_path_poses = 10000;     ///< longer /plan or /waypoints are rejected
 };
@@ -81,6 +89,9 @@ class PlannerComponent {
 
   /// One cycle: checks the inputs' ages, plans or falls back to a stop, publishes.
   void planCycle();
+  /// Runs a cycle (which publishes the holding plan) when the cloud went stale since the latest
+  /// cycle.
+  void onWatchdog();
   void publishStop(double now, const std::string& key, const std::string& reason);
   void publish(const std::vector<planner::TrajectorySample>& samples,
                const std::vector<Eigen::Vector2d>& guide, double now);

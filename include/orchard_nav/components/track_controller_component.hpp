@@ -26,9 +26,11 @@
 //
 // Safety: no command moves the robot unless the odometry is younger than odom_timeout and,
 // while a /local_plan is followed, the plan is younger than plan_timeout (ages are taken at
-// reception on the node clock, so clock offsets between hosts do not matter). Every wire input
-// is validated; a bad one is counted, warned about (throttled) and ignored. onShutdown()
-// publishes a zero Twist.
+// reception on the node clock, so clock offsets between hosts do not matter). Between control
+// ticks a watchdog checks those ages every kWatchdogPeriod, so an input that goes stale stops
+// the robot within its timeout + kWatchdogPeriod rather than + 1 / rate_hz (docs/reliability.md:
+// the fail-safe times). Every wire input is validated; a bad one is counted, warned about
+// (throttled) and ignored. onShutdown() publishes a zero Twist.
 #pragma once
 
 #include <chrono>
@@ -47,8 +49,11 @@ namespace orchard_nav::components {
 
 /// The node's own settings (the controller's are controller::Parameters).
 struct TrackControllerSettings {
-  double odom_timeout = 0.5;  ///< [s] odometry older than this → zero Twist, range (0, 60]
+  double odom_timeout = 0.2;  ///< [s] odometry older than this → zero Twist, range (0, 60]
   double plan_timeout = 0.2;  ///< [s] followed /local_plan older than this → zero Twist, (0, 60]
+  /// How often the watchdog checks the input ages between control ticks (not a parameter: it
+  /// only bounds the detection delay, and costs two comparisons).
+  static constexpr std::chrono::milliseconds kWatchdogPeriod{20};
   bool publish_stamped = false;  ///< publish TwistStamped instead of Twist on /cmd_vel
   std::string robot_base_frame = "base_link";  ///< TwistStamped header.frame_id
   std::size_t max_waypoints = 10000;  ///< larger PoseArray / Path / speed arrays are rejected
@@ -91,6 +96,11 @@ class TrackControllerComponent {
   void followMission(const controller::Mission& mission, Source source);
   void applyPendingMission();
   void onTimer();
+  /// Runs a control cycle (which publishes the zero Twist) when an input went stale since the
+  /// last cycle.
+  void onWatchdog();
+  /// Whether odometry and a followed /local_plan are younger than their timeouts at `t`.
+  bool inputsFresh(double t) const;
   controller::ServiceResult onService(const std::string& name);
 
   void publishCommand(double v, double omega);
@@ -106,9 +116,10 @@ class TrackControllerComponent {
   std::optional<controller::TrackController> controller_;
   std::unique_ptr<Endpoints> endpoints_;
 
-  std::optional<Pose2D> pose_;  ///< latest valid odometry
-  double odom_received_ = 0.0;  ///< node-clock time of its reception [s]
-  double plan_received_ = 0.0;  ///< node-clock time of the latest valid /local_plan [s]
+  std::optional<Pose2D> pose_;     ///< latest valid odometry
+  double odom_received_ = 0.0;     ///< node-clock time of its reception [s]
+  double plan_received_ = 0.0;     ///< node-clock time of the latest valid /local_plan [s]
+  bool last_cycle_fresh_ = false;  ///< the inputs were fresh at the latest control cycle
   Source source_ = Source::kNone;
   /// A trajectory that arrived before the first odometry (needs a pose to be set).
   std::optional<std::pair<controller::Mission, Source>> pending_mission_;
