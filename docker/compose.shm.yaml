@@ -1,6 +1,6 @@
 # Shared-memory override for hosts where EVERY DDS participant is orchard_nav (Debian's Fast
 # DDS 2.9): ROS 2 Jazzy's Fast DDS 2.14 has a different SHM segment layout, so SHM between the
-# two fails silently (DESIGN.md section 2). UDPv4 stays on for everything SHM cannot reach.
+# two fails silently (docs/design.md section 2). UDPv4 stays on for everything SHM cannot reach.
 #
 #   docker compose -f docker/compose.yaml -f docker/compose.shm.yaml up -d
 #

@@ -3,7 +3,7 @@
   orchard_nav all-ours profile: shared memory first, UDPv4 for everything else, 16 MB socket
   buffers. ONLY for hosts where every DDS participant is Debian's Fast DDS 2.9 (orchard_nav
   nodes or tools built against the same library): Jazzy's Fast DDS 2.14 has a different SHM
-  segment layout and SHM between the two fails silently (DESIGN.md section 2). Needs the
+  segment layout and SHM between the two fails silently (docs/design.md section 2). Needs the
   containers to share /dev/shm (compose `ipc: host`, docker/compose.shm.yaml).
 
   The SHM segment (one per participant, in /dev/shm) holds 32 MB, several 6 MB clouds; a

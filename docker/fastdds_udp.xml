@@ -9,7 +9,8 @@
   a container with host networking cannot raise them.
 
   UDP only (no shared memory): Debian's Fast DDS 2.9.1 and ROS 2 Jazzy's Fast DDS 2.14 use
-  different shared-memory segment layouts, so SHM between them fails silently (DESIGN.md 2).
+  different shared-memory segment layouts, so SHM between them fails silently (docs/design.md
+  section 2).
 
   Who reads it: Fast DDS applications that create their participant from the default profile,
   e.g. the integrator's ROS 2 Jazzy containers (rmw_fastrtps_cpp) with

@@ -16,7 +16,8 @@ bridge:
     topic_types: [nav_msgs/msg/Odometry, nav_msgs/msg/Odometry, tf2_msgs/msg/TFMessage, sensor_msgs/msg/PointCloud2, sensor_msgs/msg/PointCloud2, nav_msgs/msg/Path, nav_msgs/msg/Path, nav_msgs/msg/Path, geometry_msgs/msg/PoseArray, std_msgs/msg/Float32MultiArray, geometry_msgs/msg/Twist, std_msgs/msg/String]
     topic_qos:   [best_effort,           best_effort,           best_effort,            best_effort,                 best_effort,                 reliable,          reliable,          latched,           latched,                     latched,                        best_effort,             latched]
     # Topics clients may publish through clientPublish (anything else is refused with a status);
-    # their writers are latched (reliable, transient local, depth 1), as DESIGN.md gives the mission.
+    # their writers are latched (reliable, transient local, depth 1), as docs/design.md gives the
+    # mission.
     client_publish_topics: [/waypoints,                  /waypoint_speeds]
     client_publish_types:  [geometry_msgs/msg/PoseArray, std_msgs/msg/Float32MultiArray]
     # std_srvs/srv/Trigger services clients may call.

@@ -1,6 +1,7 @@
 # Parameters of the planner node (orchard_nav_planner), with their defaults. The planner values
 # are planner::Parameters 1:1 (include/orchard_nav/planner/parameters.hpp has the full meaning,
-# unit and valid range of each); [paper] marks the Smooth-Planner paper's values.
+# unit and valid range of each); [paper] marks the values of "Smooth-Planner:
+# a robust gradient-based local trajectory planning method for non-holonomic orchard robots".
 planner:
   ros__parameters:
     # --- Robot footprint: d_safe = sqrt((L/2)^2 + (W/2)^2) + delta = 0.725 m with these ---

@@ -1,5 +1,6 @@
 # Parameters of the track_controller node (orchard_nav_track_controller), with their defaults.
-# Controller values are the paper's Table 1 where it gives one (Krecht & Ballagi 2026); see
+# Controller values are Table 1 of "Curvature-Constrained Motion Planning Method for
+# Differential-Drive Mobile Robot Platforms" (Krecht & Ballagi 2026) where it gives one; see
 # include/orchard_nav/controller/parameters.hpp for the full meaning and valid range of each.
 track_controller:
   ros__parameters:

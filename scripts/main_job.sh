@@ -2,7 +2,7 @@
 # Installs the dependencies, builds, and runs the main job on its embedded default
 # (README's first command): the Smooth-Planner field experiment, params/scenarios/
 # orchard_avoidance.yaml (10 trials, every node a separate process over Fast DDS), which prints
-# Table 1 beside the paper's values and writes out/orchard_avoidance/report.md. About 6 minutes.
+# Table 1 beside Smooth-Planner's values and writes out/orchard_avoidance/report.md. About 6 minutes.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 if [ "$(id -u)" -eq 0 ]; then

@@ -1,5 +1,5 @@
-// Replanning cost of LocalPlanner on the paper's orchard scene (4.5 m row, trees every 1.5 m, one
-// obstacle on the path): the robot drives the plan closed loop at 10 Hz and every cycle is one
+// Replanning cost of LocalPlanner on Smooth-Planner's orchard scene (4.5 m row, trees every 1.5 m,
+// one obstacle on the path): the robot drives the plan closed loop at 10 Hz and every cycle is one
 // benchmark iteration. Reported as counters (microseconds): p50/p99 of the whole replan, of the
 // front-end (everything but L-BFGS) and of the optimisation, all wall time; p50/p99 of the thread's
 // CPU time per replan (wall time minus preemption on a shared machine); mean L-BFGS iterations and

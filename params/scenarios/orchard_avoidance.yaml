@@ -1,6 +1,7 @@
-# Smooth-Planner field experiment (paper 000, "Results"): a straight task path down the alley
-# of a 4.5 m orchard row at 0.6 m/s with one obstacle on the path, N = 10 trials with different
-# noise seeds in the same orchard -> the paper's Table 1 (mean ± std), Figs. 6-8.
+# The field experiment ("Results") of "Smooth-Planner: a robust gradient-based local trajectory
+# planning method for non-holonomic orchard robots": a straight task path down the alley of a 4.5 m
+# orchard row at 0.6 m/s with one obstacle on the path, N = 10 trials with different noise seeds
+# in the same orchard -> the paper's Table 1 (mean ± std), Figs. 6-8.
 # Run: orchard_nav run params/scenarios/orchard_avoidance.yaml [--trials N] [--out DIR]
 # Every key is documented in docs/scenarios.md; unknown keys and wrong types are errors.
 kind: orchard_avoidance        # orchard_avoidance | waypoint_patterns
@@ -21,7 +22,7 @@ task:                          # straight task path along +x, published latched 
   length: 20.0                 # [m]
   speed: 0.6                   # [m/s] (paper: constant 0.6 m/s)
   spacing: 0.5                 # pose spacing of /plan [m]
-# The obstacle (paper 000 gives no size): avoidance runs from x = 4.35 to 8.32 m with the peak
+# The obstacle (Smooth-Planner gives no size): avoidance runs from x = 4.35 to 8.32 m with the peak
 # lateral deviation of 1.32 m in between, so the obstacle sits at x ~ 8 m on the path (the
 # 8 m planning horizon sees it from x ~ 0); 0.8 m across (y) and 0.6 m deep, a bin-sized box.
 # With the planner's d_safe = 0.725 m the centre must pass at >= 0.4 + 0.725 = 1.13 m (1.16 m

@@ -1,4 +1,5 @@
-# Curvature-constrained track controller experiment (paper 001, Section 3 and Table 2):
+# The experiment (Section 3 and Table 2) of "Curvature-Constrained Motion Planning Method for
+# Differential-Drive Mobile Robot Platforms" (Krecht & Ballagi, Appl. Sci. 2026):
 # straight, curved and zig-zag waypoint patterns x 2.0 / 1.0 / 0.5 m spacing x the three
 # controllers, the controller driving the waypoints directly (no planner, no LiDAR) on open
 # ground -> closest-approach waypoint error MAE / RMSE / max and kappa max of the executed

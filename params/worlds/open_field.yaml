@@ -1,4 +1,5 @@
-# Open, flat ground with no trees: the controller paper's waypoint trials (no obstacles).
+# Open, flat ground with no trees (no obstacles): the waypoint trials of "Curvature-Constrained
+# Motion Planning Method for Differential-Drive Mobile Robot Platforms".
 world:
   rows:
     count: 0

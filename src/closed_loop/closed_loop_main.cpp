@@ -1,5 +1,5 @@
 // orchard_nav_closed_loop: an orchard_avoidance scenario through the core libraries in one
-// process, without DDS (closed_loop.hpp), with the runner's metrics and done-criteria.
+// process, without DDS (closed_loop.hpp), with the runner's metrics and done criteria.
 //
 //   orchard_nav_closed_loop params/scenarios/ci_smoke.yaml [--trials N] [--first K] [--csv DIR]
 //

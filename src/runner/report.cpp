@@ -92,10 +92,12 @@ void avoidanceReport(const Scenario& s, const SceneGeometry& scene, const RunOpt
     deviationSeries(sampled, *scene.task_path, r.label, lateral.back(), heading.back());
   }
   const std::string summary = "Summary over " + std::to_string(logged.size()) +
-                              " trials (0.2 s samples, as the paper logs):\n\n" +
+                              " trials (0.2 s samples, as Smooth-Planner logs):\n\n" +
                               evaluation::avoidanceSummaryTable(logged);
   outcome.summary_markdown = summary;
-  md << "## Table 1 (Smooth-Planner): mean ± std beside the paper\n\n" << summary << "\n";
+  md << "## Table 1 of \"Smooth-Planner: a robust gradient-based local trajectory planning method "
+        "for non-holonomic orchard robots\": mean ± std beside the paper\n\n"
+     << summary << "\n";
   md << "The same at the full ground-truth rate:\n\n"
      << evaluation::avoidanceSummaryTable(full) << "\n## Per trial (0.2 s samples)\n\n"
      << evaluation::avoidanceTrialsTable(logged) << "\n## Per trial (full rate)\n\n"
@@ -148,10 +150,11 @@ void patternsReport(const Scenario& s, const RunOptions& o, RunOutcome& outcome,
     full.push_back({r.pattern, r.spacing, r.controller, r.waypoints.full_rate});
   }
   outcome.summary_markdown =
-      "Waypoint errors and kappa max (0.2 s samples, as the paper's rosbags), ours beside the "
-      "paper's Table 2:\n\n" +
+      "Waypoint errors and kappa max (0.2 s samples, as the controller paper's rosbags), ours "
+      "beside its Table 2:\n\n" +
       evaluation::waypointTable(logged);
-  md << "## Table 2 (curvature-constrained controller)\n\n"
+  md << "## Table 2 of \"Curvature-Constrained Motion Planning Method for Differential-Drive "
+        "Mobile Robot Platforms\"\n\n"
      << outcome.summary_markdown << "\nThe same at the full ground-truth rate:\n\n"
      << evaluation::waypointTable(full) << "\n";
   md << "kappa max of the twist (omega/v over samples with |v| >= 0.05 m/s), full rate:\n\n"
@@ -246,7 +249,7 @@ void writeReport(const Scenario& s, const SceneGeometry& scene, const RunOptions
   } else {
     patternsReport(s, o, outcome, body);
   }
-  md << "## Checks (the issue's done-criteria)\n\n";
+  md << "## Checks (done criteria)\n\n";
   for (const auto& line : outcome.check_lines) md << "- " << line << "\n";
   md << "\n" << body.str();
   md << "\nMetric definitions: docs/metrics.md. Scenario keys: docs/scenarios.md.\n";

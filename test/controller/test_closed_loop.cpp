@@ -1,4 +1,4 @@
-// Closed loop against an ideal unicycle (unicycle.hpp): the paper's patterns x spacings.
+// Closed loop against an ideal unicycle (unicycle.hpp): the controller paper's patterns x spacings.
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -1,4 +1,5 @@
-// The equations of the paper, each against values derived by hand in the comments.
+// The equations of the curvature-constrained controller paper, each against values derived by hand
+// in the comments.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,5 @@
-// Mission validation, resampling (paper sec. 2.3), the timed-path helper and the patterns.
+// Mission validation, resampling (controller paper sec. 2.3), the timed-path helper and the
+// patterns.
 #include <gtest/gtest.h>
 
 #include <cmath>

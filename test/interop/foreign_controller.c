@@ -1,6 +1,6 @@
 /* orchard_nav_test_foreign_controller: a stand-in for orchard_nav_track_controller written
  * against another DDS vendor (Cyclone DDS, C99), for the node-swap test. It speaks only the
- * wire contract of DESIGN.md section 2, with the QoS a ROS 2 node would use:
+ * wire contract of docs/design.md section 2, with the QoS a ROS 2 node would use:
  *
  *   /odom       nav_msgs/Odometry        sub, best effort keep last 1
  *   /waypoints  geometry_msgs/PoseArray  sub, reliable transient local depth 1 (the goal is the

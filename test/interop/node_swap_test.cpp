@@ -1,4 +1,4 @@
-// Node-by-node swap (DESIGN.md section 1): our orchard_nav_sim, unchanged, is driven by a
+// Node-by-node swap (docs/design.md section 1): our orchard_nav_sim, unchanged, is driven by a
 // foreign controller (a Cyclone DDS C program, foreign_controller.c) instead of our
 // track_controller. The sim only knows the wire contract: /cmd_vel in, /odom out. This test
 // plays the operator (it publishes the goal on /waypoints) and the evaluator (it reads the true

@@ -5,7 +5,7 @@
 namespace orchard_nav::msgs {
 namespace {
 
-// Test vectors: the first two from DESIGN.md; the rmw_dds_common ones are the hashes that
+// Test vectors: the first two from docs/design.md; the rmw_dds_common ones are the hashes that
 // rosidl_generator_c emits for Jazzy's rmw_dds_common (its *__description.c files).
 TEST(TypeHash, MatchesRos2JazzyVectors) {
   const TypeRegistry& types = builtinTypes();

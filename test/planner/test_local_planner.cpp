@@ -1,5 +1,5 @@
-// LocalPlanner on orchard scenes: open row, the paper's avoidance scene (single cycle and closed
-// loop), blocked row, hot start, curvature extension, invalid input.
+// LocalPlanner on orchard scenes: open row, Smooth-Planner's avoidance scene (single cycle and
+// closed loop), blocked row, hot start, curvature extension, invalid input.
 #include <gtest/gtest.h>
 
 #include <cmath>

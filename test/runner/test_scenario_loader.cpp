@@ -29,7 +29,7 @@ std::string errorOf(const std::string& text) {
 TEST(ScenarioLoader, ShippedAvoidanceFileMatchesThePaperSetup) {
   const auto s = loadScenario(std::string(ORCHARD_NAV_SCENARIO_DIR) + "/orchard_avoidance.yaml");
   EXPECT_EQ(s.kind, ScenarioKind::kOrchardAvoidance);
-  EXPECT_EQ(s.trials, 10);  // paper 000 Table 1: N = 10
+  EXPECT_EQ(s.trials, 10);  // Smooth-Planner Table 1: N = 10
   ASSERT_EQ(s.seeds.size(), 10u);
   EXPECT_EQ(s.seeds.front(), 1);  // seeds: 1 -> 1, 2, ..., 10
   EXPECT_EQ(s.seeds.back(), 10);

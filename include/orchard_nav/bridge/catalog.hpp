@@ -23,7 +23,7 @@ namespace orchard_nav::bridge {
 /// @throws std::out_of_range for an unknown type.
 std::string foxgloveRos2msgSchema(const msgs::TypeRegistry& types, const std::string& type_name);
 
-/// The DDS QoS a relayed or published topic uses (DESIGN.md section 2).
+/// The DDS QoS a relayed or published topic uses (docs/design.md section 2).
 enum class TopicQos {
   kBestEffort,  ///< best effort, volatile, keep last 5: reads reliable and best-effort writers
   kReliable,    ///< reliable, volatile, keep last 10
@@ -41,7 +41,7 @@ struct BridgeParameters {
   std::vector<std::string> topic_types;
   std::vector<std::string> topic_qos;
   /// Topics clients may publish through clientPublish, with their types (same length); their
-  /// writers are latched (reliable, transient local, depth 1) as DESIGN.md gives /waypoints.
+  /// writers are latched (reliable, transient local, depth 1) as docs/design.md gives /waypoints.
   std::vector<std::string> client_publish_topics;
   std::vector<std::string> client_publish_types;
   /// std_srvs/srv/Trigger services clients may call (ROS names).

@@ -1,4 +1,4 @@
-// The perception node (DESIGN.md sections 2 and 6): a thin shell around
+// The perception node (docs/design.md sections 2 and 6): a thin shell around
 // perception::ObstaclePipeline. It buffers odometry poses, converts each LiDAR cloud, runs the
 // pipeline and publishes the obstacle points in odom. It holds no algorithm.
 //

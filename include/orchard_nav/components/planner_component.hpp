@@ -1,4 +1,4 @@
-// The planner node (DESIGN.md sections 2 and 4): a thin shell around planner::LocalPlanner. It
+// The planner node (docs/design.md sections 2 and 4): a thin shell around planner::LocalPlanner. It
 // converts and validates messages, runs one planning cycle at rate_hz on the node clock and
 // after each new obstacle cloud, and publishes the result. It holds no algorithm.
 //

@@ -1,4 +1,4 @@
-// The sim node (DESIGN.md sections 2 and 7): a thin shell around sim::Simulator that owns the
+// The sim node (docs/design.md sections 2 and 7): a thin shell around sim::Simulator that owns the
 // simulation clock. It holds no algorithm: the world, vehicle, LiDAR, localisation and
 // collision models are the sim core's.
 //

@@ -1,4 +1,4 @@
-// The track_controller node (DESIGN.md sections 2 and 5): a thin shell around
+// The track_controller node (docs/design.md sections 2 and 5): a thin shell around
 // controller::TrackController. It converts and validates messages, decides which trajectory
 // to follow, runs the controller on a timer of the node clock and publishes /cmd_vel. It holds
 // no algorithm.
@@ -15,7 +15,8 @@
 //                     on every change of state or hold at once, other changes at most 2 Hz
 // Services: ~/start, ~/stop, ~/reset (std_srvs/Trigger), i.e. /track_controller/start, ….
 //
-// Steering: /waypoints missions with `mode` (the paper's clipped P2P by default), /local_plan with
+// Steering: /waypoints missions with `mode` (the clipped P2P law of "Curvature-Constrained Motion
+// Planning Method for Differential-Drive Mobile Robot Platforms" by default), /local_plan with
 // `local_plan_mode` (Pure Pursuit, L = local_plan_lookahead, by default).
 //
 // Input rule: the trajectory that arrived last is followed. A /waypoints mission is formed when

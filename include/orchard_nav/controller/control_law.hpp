@@ -1,5 +1,6 @@
-// Pure geometric functions of the track controller (paper sec. 2.4-2.7). No state, no clocks:
-// each is a direct transcription of one equation so tests can hit it in isolation.
+// Pure geometric functions of the track controller ("Curvature-Constrained Motion Planning Method
+// for Differential-Drive Mobile Robot Platforms", sec. 2.4-2.7; "the paper" below). No state, no
+// clocks: each is a direct transcription of one equation so tests can hit it in isolation.
 #pragma once
 
 #include <algorithm>

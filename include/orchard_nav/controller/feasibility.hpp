@@ -1,6 +1,7 @@
 // Feasibility check run when a mission arrives: waypoints the robot cannot reach by a forward
 // arc within its turning limit are listed up front instead of being discovered by driving into
-// them (paper sec. 3, "Limitations": "behind the vehicle, or require curvature exceeding the
+// them ("Curvature-Constrained Motion Planning Method for Differential-Drive Mobile Robot
+// Platforms", sec. 3, "Limitations": "behind the vehicle, or require curvature exceeding the
 // minimum turning radius").
 #pragma once
 

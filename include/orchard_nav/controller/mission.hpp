@@ -1,5 +1,6 @@
-// A mission: an ordered list of waypoints (x, y, theta) with one speed each (paper sec. 2.3).
-// A Mission object is always valid; every way of building one validates and throws
+// A mission: an ordered list of waypoints (x, y, theta) with one speed each ("Curvature-Constrained
+// Motion Planning Method for Differential-Drive Mobile Robot Platforms", sec. 2.3; "the paper"
+// below). A Mission object is always valid; every way of building one validates and throws
 // std::invalid_argument with the offending index on bad input.
 #pragma once
 

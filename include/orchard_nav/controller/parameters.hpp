@@ -1,6 +1,7 @@
-// Parameters of the curvature-constrained track controller (Krecht & Ballagi, Appl. Sci. 2026,
-// 16, 322; "the paper" below). Defaults are the paper's Table 1 where it gives a value; the
-// fields it does not give are marked "not in the paper" with the reason for the default.
+// Parameters of the curvature-constrained track controller (Krecht & Ballagi,
+// "Curvature-Constrained Motion Planning Method for Differential-Drive Mobile Robot Platforms",
+// Appl. Sci. 2026, 16, 322; "the paper" below). Defaults are the paper's Table 1 where it gives a
+// value; the fields it does not give are marked "not in the paper" with the reason for the default.
 #pragma once
 
 #include <string>
@@ -94,8 +95,8 @@ struct Parameters {
   /// mission is densified with resample() before it is driven (paper sec. 2.3).
   double resample_spacing = 0.0;
 
-  /// Whether a mission drives as soon as it is set (default true, DESIGN.md sec. 5). When false
-  /// a mission waits in Stopped until start().
+  /// Whether a mission drives as soon as it is set (default true, docs/design.md section 5). When
+  /// false a mission waits in Stopped until start().
   bool autostart = true;
 
   /// kappa_max = 1 / R_min [rad/m].

@@ -1,6 +1,7 @@
-// Waypoint patterns of the paper's evaluation (sec. 3, Table 2): straight, curved and zig-zag,
-// each sampled at a waypoint spacing (sparse 2.0 m, medium 1.0 m, dense 0.5 m). The paper names
-// the patterns but gives no dimensions; the defaults below are this project's choice, sized
+// Waypoint patterns of the evaluation (sec. 3, Table 2) of "Curvature-Constrained Motion Planning
+// Method for Differential-Drive Mobile Robot Platforms" ("the paper"): straight, curved and
+// zig-zag, each sampled at a waypoint spacing (sparse 2.0 m, medium 1.0 m, dense 0.5 m). The paper
+// names the patterns but gives no dimensions; the defaults below are this project's choice, sized
 // for a 4.5 m orchard row and documented so the scenario runner and the tests agree.
 // Every pattern starts at the origin heading +x; all waypoints carry the same speed.
 #pragma once

@@ -1,6 +1,7 @@
-// The curvature-constrained track controller (paper sec. 2.5, Algorithm 1): a finite-state
-// machine Align / Goto / Pause around the curvature law of control_law.hpp. Pure: update()
-// depends only on its inputs and the controller's state; time is passed in, never read.
+// The curvature-constrained track controller ("Curvature-Constrained Motion Planning Method for
+// Differential-Drive Mobile Robot Platforms", sec. 2.5, Algorithm 1; "the paper" below): a
+// finite-state machine Align / Goto / Pause around the curvature law of control_law.hpp. Pure:
+// update() depends only on its inputs and the controller's state; time is passed in, never read.
 #pragma once
 
 #include <cstddef>

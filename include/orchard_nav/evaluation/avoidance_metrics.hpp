@@ -1,4 +1,6 @@
-// Obstacle-avoidance metrics of one trial (Smooth-Planner paper, Table 1 and Figs. 6-8).
+// Obstacle-avoidance metrics of one trial ("Smooth-Planner: a robust gradient-based local
+// trajectory planning method for non-holonomic orchard robots", Table 1 and Figs. 6-8; "the paper"
+// below).
 #pragma once
 
 #include <string>

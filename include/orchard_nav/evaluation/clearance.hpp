@@ -26,7 +26,8 @@ struct OrientedBox {
   double width = 0.0;
 };
 
-/// The robot's bounding box, L × W, as the Smooth-Planner paper abstracts the tracked robot.
+/// The robot's bounding box, L × W, as "Smooth-Planner: a robust gradient-based local trajectory
+/// planning method for non-holonomic orchard robots" abstracts the tracked robot.
 struct Footprint {
   /// Length along the robot's x axis [m], > 0.
   double length = 1.0;

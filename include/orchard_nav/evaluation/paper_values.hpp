@@ -1,5 +1,8 @@
-// The numbers the two papers report, to print beside ours. Each constant cites where in the
-// paper it comes from (the texts are in shared/papers/).
+// The numbers the two papers report, to print beside ours: "Smooth-Planner: a robust gradient-based
+// local trajectory planning method for non-holonomic orchard robots" (Smooth-Planner) and
+// "Curvature-Constrained Motion Planning Method for Differential-Drive Mobile Robot Platforms" (the
+// controller paper). Each constant cites where in its paper it comes from (the texts are in
+// shared/papers/).
 #pragma once
 
 #include <cstddef>

@@ -1,4 +1,7 @@
-// Report output a person opens: per-trial CSV and markdown tables beside the papers' values.
+// Report output a person opens: per-trial CSV and markdown tables beside the papers' values:
+// "Smooth-Planner: a robust gradient-based local trajectory planning method for non-holonomic
+// orchard robots" (Smooth-Planner, Table 1) and "Curvature-Constrained Motion Planning Method for
+// Differential-Drive Mobile Robot Platforms" (the controller paper, Table 2).
 #pragma once
 
 #include <string>

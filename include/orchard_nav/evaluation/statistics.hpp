@@ -13,8 +13,8 @@ struct SummaryStatistics {
   std::size_t missing = 0;
   /// Mean x̄ = (1/n) Σ x_i; NaN when count == 0.
   double mean = 0.0;
-  /// SAMPLE standard deviation s = sqrt(Σ (x_i − x̄)² / (n − 1)) (Bessel's correction, as a
-  /// paper's "Std. Dev." over N = 10 trials is read); NaN when count < 2.
+  /// SAMPLE standard deviation s = sqrt(Σ (x_i − x̄)² / (n − 1)) (Bessel's correction, as the
+  /// papers' "Std. Dev." over N = 10 trials is read); NaN when count < 2.
   double stddev = 0.0;
   /// Extremes of the finite values; NaN when count == 0.
   double min = 0.0;

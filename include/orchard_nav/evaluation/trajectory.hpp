@@ -26,7 +26,8 @@ struct TrajectorySample {
 /// Samples in strictly increasing time.
 using Trajectory = std::vector<TrajectorySample>;
 
-/// The paper's logging period (Smooth-Planner, Results: "recorded at 0.2 s intervals").
+/// Smooth-Planner's logging period ("Smooth-Planner: a robust gradient-based local trajectory
+/// planning method for non-holonomic orchard robots", Results: "recorded at 0.2 s intervals").
 inline constexpr double kPaperLogPeriod = 0.2;
 
 /// @throws std::invalid_argument (message starts with `what`) unless the trajectory has at

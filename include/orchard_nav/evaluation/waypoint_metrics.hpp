@@ -1,4 +1,5 @@
-// Waypoint-following metrics of one run (controller paper, Section 3 and Table 2).
+// Waypoint-following metrics of one run ("Curvature-Constrained Motion Planning Method for
+// Differential-Drive Mobile Robot Platforms", Section 3 and Table 2; "the paper" below).
 #pragma once
 
 #include <cstddef>

@@ -13,7 +13,8 @@ struct Pose2D {
   double theta = 0.0;
 };
 
-/// Wraps an angle to (-pi, pi] via atan2(sin a, cos a), the form the controller paper uses.
+/// Wraps an angle to (-pi, pi] via atan2(sin a, cos a), the form "Curvature-Constrained Motion
+/// Planning Method for Differential-Drive Mobile Robot Platforms" uses.
 inline double wrapAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
 /// Yaw of a unit quaternion (x, y, z, w), rotation about +z.

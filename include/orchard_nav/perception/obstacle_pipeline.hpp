@@ -1,4 +1,4 @@
-// PointCloud2 from the LiDAR -> obstacle points in odom (DESIGN.md section 6).
+// PointCloud2 from the LiDAR -> obstacle points in odom (docs/design.md section 6).
 //
 // Stages, in this order (cheapest and most reducing first; PCL only on what remains):
 //   1. frame check, pose lookup at the cloud stamp (fail fast: no decoding for a cloud that

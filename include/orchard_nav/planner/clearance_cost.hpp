@@ -1,5 +1,6 @@
-// Extension (not in the paper; DESIGN section 4 invites "EGO-style one-sided clearance"): a
-// penalty on the curve itself coming closer than a clearance d_c to the obstacle cloud,
+// Extension (not in "Smooth-Planner: a robust gradient-based local trajectory planning method for
+// non-holonomic orchard robots"; docs/design.md section 4 invites "EGO-style one-sided clearance"):
+// a penalty on the curve itself coming closer than a clearance d_c to the obstacle cloud,
 //
 //   J_o = (1/S) sum_{j=0}^{N-p-1} sum_{s=0}^{S-1} h(d_obs(c(t_js))),   t_js = (j + s/S) dt,
 //   h(d) = (d_c - d)^3 for d < d_c, else 0,

@@ -1,4 +1,4 @@
-// Dense post-check of a trajectory against the obstacle cloud (DESIGN 4.6).
+// Dense post-check of a trajectory against the obstacle cloud (docs/design.md section 4, step 6).
 //
 // Sphere tracing in time: at p(t) the nearest obstacle is d away, so every point within d - d_safe
 // of p(t) is at least d_safe from all obstacles. The curve moves at most v_bound * h in time h

@@ -1,6 +1,7 @@
-// The Smooth-Planner cost J = lambda_s J_s + lambda_c J_c + lambda_k J_k (paper eq. 5), one small
-// class per term. Every term is a function of the control points Q (2 x N, one column each);
-// evaluate() returns the term's value and, when `grad` is not null, ADDS dJ/dQ to *grad.
+// The cost J = lambda_s J_s + lambda_c J_c + lambda_k J_k of "Smooth-Planner: a robust
+// gradient-based local trajectory planning method for non-holonomic orchard robots" (paper eq. 5),
+// one small class per term. Every term is a function of the control points Q (2 x N, one column
+// each); evaluate() returns the term's value and, when `grad` is not null, ADDS dJ/dQ to *grad.
 //
 // With V_i = (Q_{i+1} - Q_i) / dt and A_i = (V_{i+1} - V_i) / dt (paper eq. 1):
 //   J_s = sum_{i=0}^{N-3} ||A_i||^2                                           (eq. 6)

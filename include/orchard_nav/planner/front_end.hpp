@@ -1,5 +1,7 @@
-// Collision-free initial trajectory generator (paper, "front-end"): collision set, guiding path
-// tau by A* on the inflated OctoMap occupancy, and one anchor p_i on tau per colliding index.
+// Collision-free initial trajectory generator ("Smooth-Planner: a robust gradient-based local
+// trajectory planning method for non-holonomic orchard robots", "front-end"): collision set,
+// guiding path tau by A* on the inflated OctoMap occupancy, and one anchor p_i on tau per colliding
+// index.
 //
 // For each run of consecutive colliding control points (d_obs(Q_i) < d_safe + margin: the
 // optimiser gets a clearance buffer over the post-check's d_safe) A* searches from the last free

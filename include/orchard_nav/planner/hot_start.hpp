@@ -1,6 +1,7 @@
-// Hot start (paper: "utilising the solution from the previous control cycle as the initial
-// guess"): the previous trajectory, shifted to the current time and re-expressed on the current
-// cycle's knots with the current boundary states.
+// Hot start ("Smooth-Planner: a robust gradient-based local trajectory planning method for
+// non-holonomic orchard robots": "utilising the solution from the previous control cycle as the
+// initial guess"): the previous trajectory, shifted to the current time and re-expressed on the
+// current cycle's knots with the current boundary states.
 #pragma once
 
 #include <Eigen/Core>

@@ -1,4 +1,5 @@
-// Smooth-Planner (DESIGN section 4): one replanning cycle per plan() call.
+// Smooth-Planner ("Smooth-Planner: a robust gradient-based local trajectory planning method for
+// non-holonomic orchard robots"; docs/design.md section 4): one replanning cycle per plan() call.
 //
 //   0. Start check (extension): a robot closer than d_safe to an obstacle (e.g. after a tracking
 //      error), or just outside it but heading towards it from rest, would otherwise stop for good,

@@ -1,4 +1,5 @@
-// Parameters of the Smooth-Planner local planner (one struct, every field documented where it is
+// Parameters of the local planner of "Smooth-Planner: a robust gradient-based local trajectory
+// planning method for non-holonomic orchard robots" (one struct, every field documented where it is
 // declared: unit, meaning, default, valid range). Defaults marked [paper] come from the
 // Smooth-Planner paper; the others are documented choices for a Bunker-class tracked robot.
 #pragma once

@@ -1,7 +1,8 @@
-// The initial trajectory Phi_0 (DESIGN 4.1): the next `horizon` metres of the task path from the
-// robot's projection onto it, timed by the path's speed profile, fitted by a uniform B-spline
-// whose first p control points are fixed by the robot state (position, heading, speed) and last
-// p by the state at the horizon end (on the path, along its tangent, v = 0 at the path's end).
+// The initial trajectory Phi_0 (docs/design.md section 4, step 1): the next `horizon` metres of the
+// task path from the robot's projection onto it, timed by the path's speed profile, fitted by a
+// uniform B-spline whose first p control points are fixed by the robot state (position, heading,
+// speed) and last p by the state at the horizon end (on the path, along its tangent, v = 0 at the
+// path's end).
 #pragma once
 
 #include <Eigen/Core>

@@ -1,4 +1,5 @@
-// Planar uniform B-spline (Smooth-Planner's trajectory representation).
+// Planar uniform B-spline (the trajectory representation of "Smooth-Planner: a robust
+// gradient-based local trajectory planning method for non-holonomic orchard robots").
 //
 // With control points Q_0..Q_{N-1}, degree p and knot interval dt, the curve is defined on
 // t in [0, (N - p) dt]. On segment j = floor(t / dt) with u = t / dt - j in [0, 1]:

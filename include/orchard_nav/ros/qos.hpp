@@ -1,4 +1,4 @@
-// The QoS profiles of DESIGN.md section 2, in rmw terms (reliability, durability, depth).
+// The QoS profiles of docs/design.md section 2, in rmw terms (reliability, durability, depth).
 #pragma once
 
 #include <cstdint>

@@ -31,7 +31,7 @@ struct TaskPath {
   double start_x = 0.0;  ///< [m]
   double start_y = 0.0;  ///< [m]; the alley centre line of the default world is y = 0
   double length = 20.0;  ///< [m], > 0
-  double speed = 0.6;    ///< nominal speed [m/s] (paper 000), > 0
+  double speed = 0.6;    ///< nominal speed [m/s] (Smooth-Planner), > 0
   double spacing = 0.5;  ///< pose spacing of /plan [m], > 0
 };
 
@@ -43,7 +43,7 @@ struct PatternMatrix {
   double speed = 0.6;  ///< waypoint speed [m/s], > 0
 };
 
-/// Thresholds of the done-criteria, checked in the report.
+/// Thresholds of the done criteria, checked in the report.
 struct ScenarioChecks {
   double min_safety_margin = 0.9;  ///< paper margin 2.25 − max|e| must be >= this [m]
   double return_tolerance = 0.1;   ///< max|e| after the manoeuvre must be <= this [m]

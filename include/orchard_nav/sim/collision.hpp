@@ -2,7 +2,7 @@
 //
 // The vehicle is the oriented rectangle L × W at its true pose. Obstacles are trunks and
 // cylinder obstacles (circles of their radius) and box obstacles (oriented rectangles).
-// Canopies are left out on purpose: they hang above the vehicle and are soft, and paper 000
+// Canopies are left out on purpose: they hang above the vehicle and are soft, and Smooth-Planner
 // measures safety to the row boundary separately. Distances are signed: positive is the gap
 // between the shapes, negative the depth of penetration (the shortest translation separating
 // them); contact (distance ≤ 0) is a collision.

@@ -2,8 +2,9 @@
 //
 // Position error = b + w: b is a first-order Gauss–Markov bias (stationary σ_b, correlation
 // time τ_b; RTK errors drift slowly with multipath) and w white N(0, σ_p²) per axis. Yaw error
-// is white N(0, σ_ψ²) (the IMU heading as in paper 001, no fusion filter). The twist gets
-// white noise of its own. Every draw comes from the component's own std::mt19937_64.
+// is white N(0, σ_ψ²) (the IMU heading as in the curvature-constrained controller paper, no fusion
+// filter). The twist gets white noise of its own. Every draw comes from the component's own
+// std::mt19937_64.
 #pragma once
 
 #include <cstdint>

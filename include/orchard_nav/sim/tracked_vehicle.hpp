@@ -34,7 +34,7 @@ struct TrackedVehicleParameters {
   double slip_noise_stddev = 0.0;         ///< σ of the slip noise [-], [0, 0.5]; 0 = deterministic
   double slip_noise_correlation_time = 1.0;  ///< of the slip noise [s], > 0
   double lateral_slip_gain = 0.0;            ///< k_lat [s], [0, 1]; 0 = no sideways skid
-  double length = 1.2;  ///< footprint length L along x [m], > 0 (paper 000 does not give it)
+  double length = 1.2;  ///< footprint length L along x [m], > 0 (Smooth-Planner does not give it)
   double width = 0.8;   ///< footprint width W along y [m], > 0
   double footprint_offset_x = 0.0;  ///< footprint centre ahead of base_link [m], finite
 

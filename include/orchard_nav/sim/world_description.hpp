@@ -1,7 +1,8 @@
 // What an orchard world is made of, as a scenario file describes it. The World class turns
 // one description and a seed into concrete trunks, canopies, ground and obstacles.
 //
-// Defaults reproduce the Smooth-Planner field site (paper 000): rows along +x, 4.5 m row
+// Defaults reproduce the Smooth-Planner field site ("Smooth-Planner: a robust gradient-based local
+// trajectory planning method for non-holonomic orchard robots"): rows along +x, 4.5 m row
 // spacing, 1.5 m plant spacing; two rows bound one alley centred on y = 0.
 #pragma once
 

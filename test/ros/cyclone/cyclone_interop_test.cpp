@@ -236,7 +236,7 @@ TEST_F(CycloneInteropTest, CycloneDiscoverySeesRosTypeNamesTypeHashesAndEnclave)
   struct Expected {
     std::string name, type, hash;
   };
-  // Twist's hash is the REP 2011 test vector of DESIGN.md; the other three are the hashes
+  // Twist's hash is the REP 2011 test vector of docs/design.md; the other three are the hashes
   // ROS 2 Jazzy reports (`ros2 topic info -v`), and our registry must compute the same.
   const std::vector<Expected> expected = {
       {"twist", "geometry_msgs::msg::dds_::Twist_",

@@ -2,8 +2,8 @@
 # file loads to exactly WorldDescription{}); a template for the `world:` section of a scenario.
 rows:
   count: 2                  # rows along +x
-  spacing: 4.5              # m between row centre lines (paper 000)
-  plant_spacing: 1.5        # m between trees (paper 000)
+  spacing: 4.5              # m between row centre lines (Smooth-Planner)
+  plant_spacing: 1.5        # m between trees (Smooth-Planner)
   length: 30.0              # m
   start_x: -5.0             # m, first tree of every row
   first_row_y: -2.25        # m, row 0; with 2 rows the alley is centred on y = 0
