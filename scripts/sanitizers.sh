@@ -5,12 +5,14 @@
 # -fno-sanitize-recover). Fast DDS, PCL and the other Debian libraries are not instrumented:
 # TSan still sees their locks (it intercepts pthread), ASan their heap (it intercepts malloc).
 # Usage: scripts/sanitizers.sh [tsan] [asan]   (default: both). .ci/run calls it after the tests.
+# Environment: JOBS; SANITIZER_PARTS overrides the parts (e.g. "geometry;controller" for a quick
+# check of the core alone).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=${JOBS:-$(nproc)}
 # Parts with the core libraries, the ROS layer, the components and the node executables; the
 # DDS multi-node reliability, bridge and interop suites are left to the ordinary build.
-parts="geometry;controller;planner;perception;sim;evaluation;msgs;ros;components;apps"
+parts=${SANITIZER_PARTS:-"geometry;controller;planner;perception;sim;evaluation;msgs;ros;components;apps"}
 launcher=()
 if command -v ccache >/dev/null; then
   launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)

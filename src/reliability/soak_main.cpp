@@ -91,11 +91,7 @@ int main(int argc, char** argv) {
   }
 
   std::atomic<bool> stop{false};
-  ros::Context* context_ptr = nullptr;
-  ros::SignalWatcher signals([&](int) {
-    stop = true;
-    if (context_ptr != nullptr) context_ptr->executor().shutdown();
-  });
+  ros::SignalWatcher signals([&](int) { stop = true; });  // before any thread exists
 
   std::filesystem::create_directories(o.log_dir);
   const std::string params = PARAMS_DIR;
@@ -111,7 +107,7 @@ int main(int argc, char** argv) {
   }
 
   ros::Context context(ros::ContextOptions{-1, false, 16u << 20});
-  context_ptr = &context;
+  const ros::ShutdownBinding binding(signals, context.executor());
   ros::Node node(context, ros::NodeOptions{"soak", "/", {}});
   node.finishParameters();
   auto cloud_pub =
@@ -309,6 +305,5 @@ int main(int argc, char** argv) {
   plan_sub.reset();
   obstacles_sub.reset();
   for (const char* name : {"track_controller", "planner", "perception"}) nodes.erase(name);
-  context_ptr = nullptr;
   return 0;
 }
