@@ -7,7 +7,9 @@
 //   - the resident memory (VmRSS) of each node and of itself over time, and its growth from the
 //     end of the warm-up to the end of the run;
 //   - the clouds published, and those dropped (never seen on /obstacle_points);
-//   - latency p50 / p99 / max per stage and end to end, as defined in soak_stats.hpp.
+//   - latency p50 / p99 / max per stage and end to end, as defined in soak_stats.hpp;
+//   - unplanned stops: zero Twists after the warm-up (every input keeps coming, the task never
+//     ends), grouped into stops when less than 0.2 s apart.
 // Usage: orchard_nav_soak [--duration 60] [--warmup 15] [--sample-period 5] [--columns 2048]
 //                         [--csv FILE] [--log-dir DIR]
 // The domain is ROS_DOMAIN_ID (default 0 as every node). Node logs go to --log-dir.
@@ -117,6 +119,9 @@ int main(int argc, char** argv) {
 
   std::mutex mutex;
   LatencyRecord record;
+  // Every input keeps coming and the 4 km task never ends, so after the start-up any zero Twist
+  // is an unplanned stop (a fail-safe timeout reached by a late input, or a planner stop).
+  std::vector<std::int64_t> zero_commands;
   auto obstacles_sub = node.createSubscription<sensor_msgs::msg::PointCloud2>(
       "/obstacle_points", ros::Qos::defaults(10),
       [&](const std::shared_ptr<const sensor_msgs::msg::PointCloud2>& m) {
@@ -133,10 +138,11 @@ int main(int argc, char** argv) {
       });
   auto cmd_sub = node.createSubscription<geometry_msgs::msg::Twist>(
       "/cmd_vel", ros::Qos::defaults(10),
-      [&](const std::shared_ptr<const geometry_msgs::msg::Twist>&) {
+      [&](const std::shared_ptr<const geometry_msgs::msg::Twist>& m) {
         const std::int64_t now = systemNowNs();
         std::lock_guard<std::mutex> lock(mutex);
         record.commands.push_back(now);
+        if (m->linear().x() == 0.0 && m->angular().z() == 0.0) zero_commands.push_back(now);
       });
 
   // The robot drives +x at o.speed from the moment the soak starts (open loop: the commands are
@@ -263,6 +269,18 @@ int main(int argc, char** argv) {
   printStage("3 /local_plan -> next /cmd_vel", stages.controller);
   printStage("1+2 cloud stamp -> /local_plan", stages.cloud_to_plan);
   printStage("end to end (stamp -> /cmd_vel)", stages.end_to_end);
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    std::size_t zeros = 0, episodes = 0;
+    std::int64_t previous = 0;
+    for (const std::int64_t t : zero_commands) {
+      if (t < from || t > to) continue;
+      ++zeros;
+      if (previous == 0 || t - previous > 200'000'000) ++episodes;  // 2 ticks apart: a new stop
+      previous = t;
+    }
+    std::printf("unplanned stops: %zu (%zu zero Twists) after the warm-up\n", episodes, zeros);
+  }
   const RssSample* base = nullptr;
   for (const auto& s : samples) {
     if (s.t >= o.warmup) {
