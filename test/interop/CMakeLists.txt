@@ -40,7 +40,8 @@ target_compile_definitions(test_interop_dds_profiles PRIVATE
   DOCKER_DIR="${PROJECT_SOURCE_DIR}/docker")
 gtest_discover_tests(test_interop_dds_profiles DISCOVERY_TIMEOUT 120
   PROPERTIES TIMEOUT 60 LABELS dds
-             ENVIRONMENT "FASTRTPS_DEFAULT_PROFILES_FILE=${PROJECT_SOURCE_DIR}/docker/fastdds_shm.xml;ORCHARD_NAV_TEST_ENV=FASTRTPS_DEFAULT_PROFILES_FILE")
+             ENVIRONMENT FASTRTPS_DEFAULT_PROFILES_FILE=${PROJECT_SOURCE_DIR}/docker/fastdds_shm.xml
+             ENVIRONMENT_MODIFICATION ORCHARD_NAV_TEST_ENV=set:FASTRTPS_DEFAULT_PROFILES_FILE)
 
 # 5. Node swap: our sim driven by a Cyclone DDS C controller instead of ours.
 find_package(CycloneDDS CONFIG QUIET)
