@@ -38,7 +38,8 @@ endif()
 # A subset can be chosen with -DORCHARD_NAV_PARTS="geometry;msgs;ros" (not cached otherwise, so a
 # new part is picked up by existing build trees).
 set(ORCHARD_NAV_ALL_PARTS geometry controller planner perception sim evaluation mcap
-                          msgs ros components runner closed_loop apps bridge interop reliability)
+                          msgs ros components runner closed_loop apps bridge interop reliability
+                          project)
 if(NOT ORCHARD_NAV_PARTS)
   set(ORCHARD_NAV_PARTS ${ORCHARD_NAV_ALL_PARTS})
 endif()
@@ -47,6 +48,17 @@ foreach(part IN LISTS ORCHARD_NAV_PARTS)
     add_subdirectory(src/${part})
   endif()
 endforeach()
+
+# The layering rule (docs/design.md section 3, docs/development.md): every library under src/
+# except these DDS layers is a core library, and a core library that reaches DDS through its
+# link closure stops the configure.
+include(cmake/layering.cmake)
+orchard_nav_check_layering(
+  SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/src
+  DDS_LAYERS orchard_nav_msgs orchard_nav_ros orchard_nav_components orchard_nav_runner
+             orchard_nav_bridge_server
+  FORBIDDEN orchard_nav_msgs orchard_nav_ros orchard_nav_components orchard_nav_runner
+            orchard_nav_bridge_server fastrtps fastcdr)
 
 if(ORCHARD_NAV_BUILD_TESTS)
   foreach(part IN LISTS ORCHARD_NAV_PARTS)

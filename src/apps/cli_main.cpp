@@ -71,7 +71,7 @@ int runScenarioCommand(const std::string& file, int trials, const std::string& o
   fs::create_directories(out);
   options.out_dir = fs::canonical(out).string();
   options.bin_dir = binDir();
-  // params/ holding the scenario (params/scenarios/x.yaml), else the default search.
+  // params/ holding the scenario (params/scenarios/<name>.yaml), else the default search.
   std::string params_dir = defaultParamsDir();
   for (fs::path p = fs::absolute(file).parent_path(); !p.empty() && p != p.root_path();
        p = p.parent_path()) {

@@ -1,6 +1,6 @@
 // Foxglove protocol encoding and parsing. Expected bytes are written out by hand from the
-// protocol's tables (docs/spec.md of foxglove/ws-protocol): little-endian integers after a
-// one-byte opcode.
+// protocol's tables (https://github.com/foxglove/ws-protocol/blob/main/docs/spec.md):
+// little-endian integers after a one-byte opcode.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>

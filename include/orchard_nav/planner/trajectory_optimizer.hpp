@@ -1,11 +1,11 @@
 // L-BFGS (Liu & Nocedal 1989, LBFGS++ with a strong-Wolfe backtracking line search) over the
 // free control points: x = flattened Q_i for fixed_front <= i < N - fixed_back (eq. 10 of
 // "Smooth-Planner: a robust gradient-based local trajectory planning method for non-holonomic
-// orchard robots"),
-// optionally preceded by a change da of the start acceleration: the first control points then
-// move as Q_k = Q_k + w_k da (w from startAccelerationWeights), which keeps the start position,
-// heading and speed fixed but lets the start curvature be chosen (a unicycle commands its turn
-// rate directly; pinning the curvature to 0 every cycle would keep the robot from ever turning).
+// orchard robots"), optionally preceded by a change da of the start acceleration: the first
+// control points then move as Q_k = Q_k + w_k da (w from startAccelerationWeights), which keeps
+// the start position, heading and speed fixed but lets the start curvature be chosen (a unicycle
+// commands its turn rate directly; pinning the curvature to 0 every cycle would keep the robot
+// from ever turning).
 #pragma once
 
 #include <Eigen/Core>

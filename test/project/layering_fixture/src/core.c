@@ -1,0 +1,1 @@
+int fixture_core(void) { return 0; }
