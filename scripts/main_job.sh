@@ -5,9 +5,11 @@
 # Table 1 beside Smooth-Planner's values and writes out/orchard_avoidance/report.md. About 6 minutes.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# Only what the main job needs is installed and built (install_deps.sh and build.sh
+# --main-job); scripts/test.sh installs and builds the rest in the same build tree.
 if [ "$(id -u)" -eq 0 ]; then
-  bash scripts/install_deps.sh
+  bash scripts/install_deps.sh --main-job
 fi
-bash scripts/build.sh
+bash scripts/build.sh --main-job
 exec "${BUILD_DIR:-build}/src/apps/orchard_nav" run params/scenarios/orchard_avoidance.yaml \
   --out out/orchard_avoidance
