@@ -20,38 +20,7 @@ std::string at(const std::string& what, std::size_t i) {
   return what + "[" + std::to_string(i) + "]";
 }
 
-void requireNormalised(const builtin_interfaces::msg::Time& stamp) {
-  if (stamp.nanosec() >= kNanosecondsPerSecond) {
-    throw std::invalid_argument("stamp nanosec " + std::to_string(stamp.nanosec()) +
-                                " is not below 1e9");
-  }
-}
-
 }  // namespace
-
-double toSeconds(const builtin_interfaces::msg::Time& stamp) {
-  requireNormalised(stamp);
-  return static_cast<double>(stamp.sec()) + 1e-9 * static_cast<double>(stamp.nanosec());
-}
-
-std::int64_t toNanoseconds(const builtin_interfaces::msg::Time& stamp) {
-  requireNormalised(stamp);
-  return static_cast<std::int64_t>(stamp.sec()) * kNanosecondsPerSecond +
-         static_cast<std::int64_t>(stamp.nanosec());
-}
-
-builtin_interfaces::msg::Time toTimeMessage(double seconds) {
-  if (!std::isfinite(seconds) || seconds < 0.0 ||
-      seconds >= static_cast<double>(std::numeric_limits<std::int32_t>::max())) {
-    throw std::invalid_argument("time " + std::to_string(seconds) +
-                                " s is not finite and in [0, 2^31 - 1) s");
-  }
-  const auto total_ns = static_cast<std::int64_t>(std::llround(seconds * 1e9));
-  builtin_interfaces::msg::Time t;
-  t.sec(static_cast<std::int32_t>(total_ns / kNanosecondsPerSecond));
-  t.nanosec(static_cast<std::uint32_t>(total_ns % kNanosecondsPerSecond));
-  return t;
-}
 
 void requireOdomFrame(const std::string& frame_id, const std::string& what) {
   if (!frame_id.empty() && frame_id != kOdomFrame) {

@@ -14,27 +14,18 @@
 #include "orchard_nav/geometry/point_cloud_data.hpp"
 #include "orchard_nav/geometry/pose2d.hpp"
 #include "orchard_nav/ros/messages.hpp"
+#include "orchard_nav/ros/time.hpp"
 
 namespace orchard_nav::components::msg_conv {
 
 // --- Time --------------------------------------------------------------------------------
 
-/// Nanoseconds in a second: a normalised builtin_interfaces/Time has nanosec below this.
-inline constexpr std::uint32_t kNanosecondsPerSecond = 1'000'000'000u;
-
-/// builtin_interfaces/Time in seconds, sec + nanosec·10⁻⁹.
-/// @throws std::invalid_argument if nanosec ≥ 10⁹ (not a normalised time).
-double toSeconds(const builtin_interfaces::msg::Time& stamp);
-
-/// builtin_interfaces/Time in nanoseconds, sec·10⁹ + nanosec (exact in 64 bits).
-/// @throws std::invalid_argument if nanosec ≥ 10⁹ (not a normalised time).
-std::int64_t toNanoseconds(const builtin_interfaces::msg::Time& stamp);
-
-/// builtin_interfaces/Time of `seconds`, rounded to the nearest nanosecond
-/// (sec = ⌊round(t·10⁹) / 10⁹⌋, nanosec = the remainder, so nanosec < 10⁹ always).
-/// @pre 0 ≤ seconds < 2³¹ − 1 (the largest int32 sec, kept clear of a rounding carry).
-/// @throws std::invalid_argument for a negative or non-finite time, or one ≥ 2³¹ − 1 s.
-builtin_interfaces::msg::Time toTimeMessage(double seconds);
+// The checked time conversions are ros::toSeconds, ros::toNanoseconds and ros::toTimeMessage
+// (orchard_nav/ros/time.hpp), named here for the conversions built on them.
+using ros::kNanosecondsPerSecond;
+using ros::toNanoseconds;
+using ros::toSeconds;
+using ros::toTimeMessage;
 
 // --- Frames ------------------------------------------------------------------------------
 

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "message_conversions.hpp"
+#include "orchard_nav/ros/time.hpp"
 #include "perception_conversions.hpp"
 #include "text_format.hpp"
 
@@ -78,8 +79,7 @@ void PerceptionComponent::createEndpoints() {
   e.cloud = node_.createSubscription<sensor_msgs::msg::PointCloud2>(
       "ouster/points", ros::Qos::sensorData(),
       [this](const std::shared_ptr<const sensor_msgs::msg::PointCloud2>& m) { onCloud(*m); });
-  const auto period = std::chrono::nanoseconds(
-      static_cast<std::int64_t>(std::llround(1e9 * settings_.status_period)));
+  const auto period = ros::durationFromSeconds(settings_.status_period);
   e.status_timer = node_.createTimer(period, [this] { logStatus(); });
 }
 

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "orchard_nav/planner/trajectory_output.hpp"
+#include "orchard_nav/ros/time.hpp"
 #include "planner_conversions.hpp"
 #include "text_format.hpp"
 
@@ -73,17 +74,16 @@ void PlannerComponent::createEndpoints() {
   e.waypoints = node_.createSubscription<geometry_msgs::msg::PoseArray>(
       "waypoints", ros::Qos::latched(),
       [this](const std::shared_ptr<const geometry_msgs::msg::PoseArray>& m) {
-        pending_poses_ = m;
+        waypoints_.setPoses(m);
         tryFormWaypointPath();
       });
   e.waypoint_speeds = node_.createSubscription<std_msgs::msg::Float32MultiArray>(
       "waypoint_speeds", ros::Qos::latched(),
       [this](const std::shared_ptr<const std_msgs::msg::Float32MultiArray>& m) {
-        pending_speeds_ = m;
+        waypoints_.setSpeeds(m);
         tryFormWaypointPath();
       });
-  const auto period =
-      std::chrono::nanoseconds(static_cast<std::int64_t>(std::llround(1e9 / settings_.rate_hz)));
+  const auto period = ros::durationFromSeconds(1.0 / settings_.rate_hz);
   e.timer = node_.createTimer(period, [this] { planCycle(); });
 }
 
@@ -130,19 +130,15 @@ void PlannerComponent::onPlan(const nav_msgs::msg::Path& msg) {
 }
 
 void PlannerComponent::tryFormWaypointPath() {
-  if (!pending_poses_ || !pending_speeds_) return;
-  const std::size_t n_poses = pending_poses_->poses().size();
-  const std::size_t n_speeds = pending_speeds_->data().size();
-  if (n_poses != n_speeds) {
-    warnings_.rejectWaypointPair(n_poses, n_speeds);
+  if (waypoints_.mismatched()) {
+    warnings_.rejectWaypointPair("waypoints", waypoints_.poseCount(), "waypoint_speeds",
+                                 waypoints_.speedCount());
     return;
   }
-  const auto poses = std::move(pending_poses_);
-  const auto speeds = std::move(pending_speeds_);
-  pending_poses_.reset();
-  pending_speeds_.reset();
+  const auto pair = waypoints_.take();
+  if (!pair) return;
   try {
-    auto path = conv::taskPathFromWaypoints(*poses, *speeds, settings_.max_path_poses);
+    auto path = conv::taskPathFromWaypoints(*pair->poses, *pair->speeds, settings_.max_path_poses);
     setTaskPath(std::move(path.points), std::move(path.speeds), node_.resolve("waypoints"));
   } catch (const std::invalid_argument& e) {
     warnings_.reject("waypoints", e.what());

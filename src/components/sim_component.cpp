@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "message_conversions.hpp"
+#include "orchard_nav/ros/time.hpp"
 #include "orchard_nav/sim/simulator.hpp"
 #include "sim_conversions.hpp"
 #include "sim_world_file.hpp"
@@ -181,8 +182,8 @@ SimComponent::State::State(ros::Context& context, ros::NodeOptions options)
       "cmd_vel", ros::Qos::defaults(10),
       [this](const std::shared_ptr<const geometry_msgs::msg::Twist>& msg) { onCommand(*msg); });
   const auto period = std::max<std::chrono::nanoseconds>(
-      std::chrono::milliseconds(1), std::chrono::nanoseconds(static_cast<std::int64_t>(
-                                        settings.physics_dt / settings.real_time_factor * 1e9)));
+      std::chrono::milliseconds(1),
+      ros::durationFromSeconds(settings.physics_dt / settings.real_time_factor));
   timer = node.createTimer(period, [this] { tick(); });
 
   node.logger().info(

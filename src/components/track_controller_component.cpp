@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "orchard_nav/ros/time.hpp"
 #include "text_format.hpp"
 #include "track_controller_conversions.hpp"
 
@@ -153,29 +154,24 @@ void TrackControllerComponent::createEndpoints() {
       [this](const std::shared_ptr<const nav_msgs::msg::Path>& m) { onLocalPlan(*m); });
   e.waypoints = node_.createSubscription<geometry_msgs::msg::PoseArray>(
       "waypoints", ros::Qos::latched(),
-      [this](const std::shared_ptr<const geometry_msgs::msg::PoseArray>& m) {
-        pending_poses_ = m;
-        onWaypoints(*m);
-      });
+      [this](const std::shared_ptr<const geometry_msgs::msg::PoseArray>& m) { onWaypoints(m); });
   e.waypoint_speeds = node_.createSubscription<std_msgs::msg::Float32MultiArray>(
       "waypoint_speeds", ros::Qos::latched(),
       [this](const std::shared_ptr<const std_msgs::msg::Float32MultiArray>& m) {
-        pending_speeds_ = m;
-        onWaypointSpeeds(*m);
+        onWaypointSpeeds(m);
       });
-  const auto trigger = [this](const std::string& name) {
-    return [this, name](const std_srvs::srv::Trigger_Request&,
-                        std_srvs::srv::Trigger_Response& response) {
-      const auto result = onService(name);
+  const auto trigger = [this](Command command) {
+    return [this, command](const std_srvs::srv::Trigger_Request&,
+                           std_srvs::srv::Trigger_Response& response) {
+      const auto result = onService(command);
       response.success(result.success);
       response.message(result.message);
     };
   };
-  e.start = node_.createService<ros::TriggerService>("~/start", trigger("start"));
-  e.stop = node_.createService<ros::TriggerService>("~/stop", trigger("stop"));
-  e.reset = node_.createService<ros::TriggerService>("~/reset", trigger("reset"));
-  const auto period = std::chrono::nanoseconds(
-      static_cast<std::int64_t>(std::llround(1e9 / params_.control_rate_hz)));
+  e.start = node_.createService<ros::TriggerService>("~/start", trigger(Command::kStart));
+  e.stop = node_.createService<ros::TriggerService>("~/stop", trigger(Command::kStop));
+  e.reset = node_.createService<ros::TriggerService>("~/reset", trigger(Command::kReset));
+  const auto period = ros::durationFromSeconds(1.0 / params_.control_rate_hz);
   e.timer = node_.createTimer(period, [this] { onTimer(); });
 }
 
@@ -206,46 +202,45 @@ void TrackControllerComponent::onLocalPlan(const nav_msgs::msg::Path& msg) {
   if (settings_.control_on_plan) onTimer();
 }
 
-void TrackControllerComponent::onWaypoints(const geometry_msgs::msg::PoseArray& msg) {
+void TrackControllerComponent::onWaypoints(
+    const std::shared_ptr<const geometry_msgs::msg::PoseArray>& msg) {
   try {
-    conv::posesFromPoseArray(msg, settings_.max_waypoints);
+    conv::posesFromPoseArray(*msg, settings_.max_waypoints);
   } catch (const std::invalid_argument& e) {
-    pending_poses_.reset();
+    waypoints_.clearPoses();
     warnings_.reject("waypoints", e.what());
     return;
   }
+  waypoints_.setPoses(msg);
   tryFormWaypointMission();
 }
 
-void TrackControllerComponent::onWaypointSpeeds(const std_msgs::msg::Float32MultiArray& msg) {
+void TrackControllerComponent::onWaypointSpeeds(
+    const std::shared_ptr<const std_msgs::msg::Float32MultiArray>& msg) {
   try {
-    conv::speedsFromArray(msg, settings_.max_waypoints);
+    conv::speedsFromArray(*msg, settings_.max_waypoints);
   } catch (const std::invalid_argument& e) {
-    pending_speeds_.reset();
+    waypoints_.clearSpeeds();
     warnings_.reject("waypoint_speeds", e.what());
     return;
   }
+  waypoints_.setSpeeds(msg);
   tryFormWaypointMission();
 }
 
 void TrackControllerComponent::tryFormWaypointMission() {
-  if (!pending_poses_ || !pending_speeds_) return;
-  const std::size_t n_poses = pending_poses_->poses().size();
-  const std::size_t n_speeds = pending_speeds_->data().size();
-  if (n_poses != n_speeds) {
-    warnings_.rejectWaypointPair(n_poses, n_speeds);
+  if (waypoints_.mismatched()) {
+    warnings_.rejectWaypointPair("waypoints", waypoints_.poseCount(), "waypoint_speeds",
+                                 waypoints_.speedCount());
     return;
   }
+  const auto pair = waypoints_.take();
+  if (!pair) return;
   try {
-    auto mission =
-        conv::missionFromWaypoints(*pending_poses_, *pending_speeds_, settings_.max_waypoints);
-    pending_poses_.reset();
-    pending_speeds_.reset();
-    followMission(mission, Source::kWaypoints);
+    followMission(conv::missionFromWaypoints(*pair->poses, *pair->speeds, settings_.max_waypoints),
+                  Source::kWaypoints);
   } catch (const std::invalid_argument& e) {
     // Valid halves that do not make a mission together (e.g. duplicate consecutive poses).
-    pending_poses_.reset();
-    pending_speeds_.reset();
     warnings_.reject("waypoints", e.what());
   }
 }
@@ -304,18 +299,25 @@ void TrackControllerComponent::applyPendingMission() {
   followMission(pending.first, pending.second);
 }
 
-controller::ServiceResult TrackControllerComponent::onService(const std::string& name) {
+controller::ServiceResult TrackControllerComponent::onService(Command command) {
   controller::ServiceResult result;
-  if (name == "start") {
-    result = controller_->start();
-  } else if (name == "stop") {
-    result = controller_->stop();
-  } else {
-    result = controller_->reset();
-    source_ = Source::kNone;
-    pending_mission_.reset();
-    pending_poses_.reset();
-    pending_speeds_.reset();
+  std::string name;
+  switch (command) {
+    case Command::kStart:
+      name = "start";
+      result = controller_->start();
+      break;
+    case Command::kStop:
+      name = "stop";
+      result = controller_->stop();
+      break;
+    case Command::kReset:
+      name = "reset";
+      result = controller_->reset();
+      source_ = Source::kNone;
+      pending_mission_.reset();
+      waypoints_.clear();
+      break;
   }
   node_.logger().log(
       result.success ? ros::LogLevel::kInfo : ros::LogLevel::kWarn,
@@ -422,9 +424,7 @@ void TrackControllerComponent::publishCommand(double v, double omega) {
     return;
   }
   geometry_msgs::msg::TwistStamped stamped;
-  const std::int64_t ns = node_.clock().nowNs();
-  stamped.header().stamp().sec(static_cast<std::int32_t>(ns / 1000000000));
-  stamped.header().stamp().nanosec(static_cast<std::uint32_t>(ns % 1000000000));
+  stamped.header().stamp(ros::timeFromNanoseconds(node_.clock().nowNs()));
   stamped.header().frame_id(settings_.robot_base_frame);
   stamped.twist(twist);
   endpoints_->twist_stamped->publish(stamped);

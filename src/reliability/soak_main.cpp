@@ -25,6 +25,7 @@
 #include "message_conversions.hpp"
 #include "orchard_nav/ros/node.hpp"
 #include "orchard_nav/ros/signal_watcher.hpp"
+#include "orchard_nav/ros/time.hpp"
 #include "orchard_nav/runner/child_process.hpp"
 #include "soak_scan.hpp"
 #include "soak_stats.hpp"
@@ -39,13 +40,6 @@ std::int64_t systemNowNs() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(
              std::chrono::system_clock::now().time_since_epoch())
       .count();
-}
-std::int64_t stampNs(const builtin_interfaces::msg::Time& t) {
-  return static_cast<std::int64_t>(t.sec()) * 1000000000 + t.nanosec();
-}
-void setStamp(builtin_interfaces::msg::Time& t, std::int64_t ns) {
-  t.sec(static_cast<std::int32_t>(ns / 1000000000));
-  t.nanosec(static_cast<std::uint32_t>(ns % 1000000000));
 }
 
 struct Options {
@@ -126,14 +120,14 @@ int main(int argc, char** argv) {
       [&](const std::shared_ptr<const sensor_msgs::msg::PointCloud2>& m) {
         const std::int64_t now = systemNowNs();
         std::lock_guard<std::mutex> lock(mutex);
-        record.obstacles.push_back({stampNs(m->header().stamp()), now});
+        record.obstacles.push_back({ros::toNanoseconds(m->header().stamp()), now});
       });
   auto plan_sub = node.createSubscription<nav_msgs::msg::Path>(
       "/local_plan", ros::Qos::defaults(10),
       [&](const std::shared_ptr<const nav_msgs::msg::Path>& m) {
         const std::int64_t now = systemNowNs();
         std::lock_guard<std::mutex> lock(mutex);
-        record.plans.push_back({stampNs(m->header().stamp()), now});
+        record.plans.push_back({ros::toNanoseconds(m->header().stamp()), now});
       });
   auto cmd_sub = node.createSubscription<geometry_msgs::msg::Twist>(
       "/cmd_vel", ros::Qos::defaults(10),
@@ -151,7 +145,7 @@ int main(int argc, char** argv) {
   };
   auto odom_timer = node.createTimer(std::chrono::milliseconds(20), [&] {
     nav_msgs::msg::Odometry odom;
-    setStamp(odom.header().stamp(), systemNowNs());
+    odom.header().stamp(ros::timeFromNanoseconds(systemNowNs()));
     odom.header().frame_id("odom");
     odom.child_frame_id("base_link");
     odom.pose().pose().position().x(robotX());
@@ -198,7 +192,7 @@ int main(int argc, char** argv) {
     while (!stop && Clock::now() < end) {
       auto message = components::msg_conv::toPointCloud2(generator.scan(robotX(), 0));
       const std::int64_t stamp = systemNowNs();
-      setStamp(message.header().stamp(), stamp);
+      message.header().stamp(ros::timeFromNanoseconds(stamp));
       cloud_pub->publish(message);
       {
         std::lock_guard<std::mutex> lock(mutex);

@@ -1,5 +1,7 @@
 #include "soak_scan.hpp"
 
+#include "orchard_nav/ros/time.hpp"
+
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -50,8 +52,9 @@ double ScanGenerator::trunkDistance(double sensor_x, double azimuth) const {
 PointCloudData ScanGenerator::scan(double robot_x, std::int64_t stamp_ns) {
   PointCloudData cloud;
   cloud.frame_id = "os_sensor";
-  cloud.stamp_sec = static_cast<std::int32_t>(stamp_ns / 1000000000);
-  cloud.stamp_nanosec = static_cast<std::uint32_t>(stamp_ns % 1000000000);
+  const auto stamp = ros::timeFromNanoseconds(stamp_ns);
+  cloud.stamp_sec = stamp.sec();
+  cloud.stamp_nanosec = stamp.nanosec();
   cloud.height = p_.beams;
   cloud.width = p_.columns;
   cloud.point_step = kPointStep;

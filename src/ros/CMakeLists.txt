@@ -3,6 +3,8 @@
 add_library(orchard_nav_ros STATIC
   ros_args.cpp names.cpp parameters.cpp logger.cpp executor.cpp context.cpp endpoint.cpp
   node.cpp signal_watcher.cpp raw_endpoint.cpp)
+# ROS time ⇄ seconds ⇄ nanoseconds (orchard_nav/ros/time.hpp), for the nodes, runner and soak.
+target_sources(orchard_nav_ros PRIVATE time.cpp)
 target_include_directories(orchard_nav_ros PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(orchard_nav_ros
   PUBLIC orchard_nav_msgs orchard_nav_msgdefs yaml-cpp Threads::Threads

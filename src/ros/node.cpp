@@ -1,6 +1,9 @@
 #include "orchard_nav/ros/node.hpp"
 
 #include <stdexcept>
+#include <string>
+
+#include "orchard_nav/ros/time.hpp"
 
 namespace orchard_nav::ros {
 namespace {
@@ -61,8 +64,13 @@ void Node::finishParameters() {
     clock_subscription_ = createSubscription<rosgraph_msgs::msg::Clock>(
         "/clock", Qos::bestEffortLatest(),
         [this](const std::shared_ptr<const rosgraph_msgs::msg::Clock>& msg) {
-          clock_->setSimTime(static_cast<std::int64_t>(msg->clock().sec()) * 1000000000 +
-                             msg->clock().nanosec());
+          if (!isNormalised(msg->clock())) {
+            logger().logThrottled(LogLevel::kWarn, "bad_clock", std::chrono::seconds(1),
+                                  "/clock sample ignored: nanosec " +
+                                      std::to_string(msg->clock().nanosec()) + " is not below 1e9");
+            return;
+          }
+          clock_->setSimTime(toNanoseconds(msg->clock()));
           executor().wake();
         });
   }

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "orchard_nav/ros/node.hpp"
+#include "orchard_nav/ros/time.hpp"
 #include "orchard_nav/runner/child_process.hpp"
 #include "orchard_nav/runner/topic_recorder.hpp"
 
@@ -21,17 +22,6 @@ geometry_msgs::msg::Pose toPose(const Pose2D& p) {
   pose.orientation().z(std::sin(p.theta / 2));
   pose.orientation().w(std::cos(p.theta / 2));
   return pose;
-}
-
-double stampSeconds(const builtin_interfaces::msg::Time& t) {
-  return static_cast<double>(t.sec()) + 1e-9 * static_cast<double>(t.nanosec());
-}
-
-builtin_interfaces::msg::Time toStamp(std::int64_t ns) {
-  builtin_interfaces::msg::Time t;
-  t.sec(static_cast<std::int32_t>(ns / 1000000000));
-  t.nanosec(static_cast<std::uint32_t>(ns % 1000000000));
-  return t;
 }
 
 // An unorganised xyz float32 cloud in frame odom.
@@ -122,7 +112,9 @@ TrialResult runTrial(const TrialConfig& config, const ProgressCallback& progress
   auto truth = node.createSubscription<nav_msgs::msg::Odometry>(
       "/sim/ground_truth", ros::Qos::defaults(),
       [&](const std::shared_ptr<const nav_msgs::msg::Odometry>& msg) {
-        const double t = stampSeconds(msg->header().stamp());
+        // A stamp that is not a normalised ROS time is not a sample of the trajectory.
+        if (!ros::isNormalised(msg->header().stamp())) return;
+        const double t = ros::toSeconds(msg->header().stamp());
         if (!result.trajectory.empty() && t <= result.trajectory.back().t) return;
         const auto& q = msg->pose().pose().orientation();
         result.trajectory.push_back(
@@ -172,7 +164,7 @@ TrialResult runTrial(const TrialConfig& config, const ProgressCallback& progress
     auto cloud =
         std::make_shared<sensor_msgs::msg::PointCloud2>(makeCloud(config.oracle_obstacles));
     cloud_timer = node.createTimer(std::chrono::milliseconds(100), [&node, cloud_pub, cloud] {
-      cloud->header().stamp(toStamp(node.clock().nowNs()));
+      cloud->header().stamp(ros::timeFromNanoseconds(node.clock().nowNs()));
       cloud_pub->publish(*cloud);
     });
   }
@@ -215,7 +207,7 @@ TrialResult runTrial(const TrialConfig& config, const ProgressCallback& progress
       }
       return false;
     }
-    const double t = stampSeconds(latest->header().stamp());
+    const double t = ros::toSeconds(latest->header().stamp());
     if (start_time < 0) start_time = t;
     result.duration = t - start_time;
     const double x = latest->pose().pose().position().x();

@@ -5,6 +5,10 @@ target_compile_definitions(test_ros_parameters PRIVATE
   TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(test_ros_parameters DISCOVERY_TIMEOUT 120)
 
+add_executable(test_ros_time time_test.cpp)
+target_link_libraries(test_ros_time PRIVATE orchard_nav_ros orchard_nav_warnings GTest::gtest_main)
+gtest_discover_tests(test_ros_time DISCOVERY_TIMEOUT 120)
+
 # Multi-process tests over UDP loopback.
 add_executable(orchard_nav_test_echo_peer echo_peer.cpp)
 target_link_libraries(orchard_nav_test_echo_peer PRIVATE orchard_nav_ros orchard_nav_warnings)

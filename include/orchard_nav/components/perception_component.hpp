@@ -3,11 +3,13 @@
 // pipeline and publishes the obstacle points in odom. It holds no algorithm.
 //
 // Topics (relative names, so `-r __ns:=/robot1` moves them; at the root they are these):
+// clang-format off
 //   /ouster/points    sensor_msgs/PointCloud2  sub, best effort keep last 5 (sensor data)
 //   /odom             nav_msgs/Odometry        sub, best effort keep last 5 (any publisher);
 //                                              frame odom, pose of base_link
 //   /obstacle_points  sensor_msgs/PointCloud2  pub, reliable keep last 1; x, y, z float32 in
 //                                              odom, stamped with the input cloud's stamp
+// clang-format on
 //
 // Every cloud is answered by exactly one of: published (possibly empty: nothing in view),
 // dropped for want of an odometry pose within pose_tolerance_s of its stamp, or rejected with

@@ -3,14 +3,15 @@
 // after each new obstacle cloud, and publishes the result. It holds no algorithm.
 //
 // Topics (relative names, so `-r __ns:=/robot1` moves them; at the root they are these):
+// clang-format off
 //   /odom             nav_msgs/Odometry            sub, best effort keep last 5 (any publisher)
 //   /obstacle_points  sensor_msgs/PointCloud2      sub, best effort keep last 1; xyz float32, odom
 //   /plan             nav_msgs/Path                sub, reliable transient local depth 1
 //   /waypoints        geometry_msgs/PoseArray      sub, reliable transient local depth 1
 //   /waypoint_speeds  std_msgs/Float32MultiArray   sub, reliable transient local depth 1
-//   /local_plan       nav_msgs/Path                pub, reliable keep last 1; stamps = planned
-//   times /guide_path       nav_msgs/Path                pub, reliable keep last 1 (A* guiding path
-//   tau)
+//   /local_plan       nav_msgs/Path                pub, reliable keep last 1; stamps: planned times
+//   /guide_path       nav_msgs/Path                pub, reliable keep last 1 (A* guiding path tau)
+// clang-format on
 //
 // Task path: the input that arrived last, /plan or a /waypoints + /waypoint_speeds pair of equal
 // length (the newest of each; a pair is used once). The planner takes the horizon ahead of the
@@ -36,6 +37,7 @@
 #include <string>
 
 #include "orchard_nav/components/throttled_warnings.hpp"
+#include "orchard_nav/components/waypoint_pairing.hpp"
 #include "orchard_nav/planner/local_planner.hpp"
 #include "orchard_nav/ros/node.hpp"
 
@@ -105,8 +107,7 @@ class PlannerComponent {
   std::optional<double> last_cycle_;      ///< node-clock time of the latest planning cycle [s]
   double robot_speed_ = 0.0;
   Pose2D robot_pose_;
-  std::shared_ptr<const geometry_msgs::msg::PoseArray> pending_poses_;
-  std::shared_ptr<const std_msgs::msg::Float32MultiArray> pending_speeds_;
+  WaypointPairing waypoints_;                   ///< /waypoints + /waypoint_speeds, paired
   std::map<std::string, std::uint64_t> stops_;  ///< stopping plans published per cause
   std::uint64_t cycles_ = 0;
   std::optional<planner::PlanStatus> last_status_;

@@ -10,6 +10,7 @@
 // skips physics or scans. Every stamp is sim time.
 //
 // Topics (relative names are resolved in the node's namespace):
+// clang-format off
 //   /clock              rosgraph_msgs/Clock           pub, best effort keep last 1, clock_rate_hz
 //   odom                nav_msgs/Odometry             pub, reliable keep last 10, odom_rate_hz:
 //                       frame odom, child base_link, the noisy (GNSS-RTK/IMU-like) pose and
@@ -29,6 +30,7 @@
 //   cmd_vel             geometry_msgs/Twist           sub, reliable keep last 10: linear.x and
 //                       angular.z are held until the next command; a command with any
 //                       non-finite component is rejected (counted, throttled warning)
+// clang-format on
 // Watchdog: when no valid cmd_vel arrived for cmd_timeout seconds of sim time, the commanded
 // speed is zero, as a chassis controller's watchdog does.
 #pragma once

@@ -31,13 +31,16 @@ class ThrottledWarnings {
                                 std::to_string(count) + " rejected so far)");
   }
 
-  /// Counts (under "waypoint_speeds") a /waypoints + /waypoint_speeds pair of different lengths.
-  void rejectWaypointPair(std::size_t n_poses, std::size_t n_speeds) {
-    const auto count = ++counts_["waypoint_speeds"];
-    warn("pair waypoints", node_.resolve("waypoints") + " has " + std::to_string(n_poses) +
-                               " poses but " + node_.resolve("waypoint_speeds") + " has " +
-                               std::to_string(n_speeds) + " speeds: waiting for a matching pair (" +
-                               std::to_string(count) + " mismatches so far)");
+  /// Counts (under `speeds_topic`) a waypoint list and a speed list of different lengths:
+  /// "/waypoints has 3 poses but /waypoint_speeds has 2 speeds: waiting for a matching pair".
+  void rejectWaypointPair(const std::string& poses_topic, std::size_t n_poses,
+                          const std::string& speeds_topic, std::size_t n_speeds) {
+    const auto count = ++counts_[speeds_topic];
+    warn("pair " + poses_topic, node_.resolve(poses_topic) + " has " + std::to_string(n_poses) +
+                                    " poses but " + node_.resolve(speeds_topic) + " has " +
+                                    std::to_string(n_speeds) +
+                                    " speeds: waiting for a matching pair (" +
+                                    std::to_string(count) + " mismatches so far)");
   }
 
   /// Messages of `topic` refused so far.

@@ -4,15 +4,19 @@
 // no algorithm.
 //
 // Topics (relative names, so `-r __ns:=/robot1` moves them; at the root they are these):
+// clang-format off
 //   /odom             nav_msgs/Odometry            sub, best effort keep last 1 (any publisher)
-//   /local_plan       nav_msgs/Path                sub, reliable keep last 1; stamps = planned
-//   times /waypoints        geometry_msgs/PoseArray      sub, reliable transient local depth 1
+//   /local_plan       nav_msgs/Path                sub, reliable keep last 1; stamps: planned times
+//   /waypoints        geometry_msgs/PoseArray      sub, reliable transient local depth 1
 //   /waypoint_speeds  std_msgs/Float32MultiArray   sub, reliable transient local depth 1
-//   /cmd_vel          geometry_msgs/Twist (TwistStamped if publish_stamped) pub, reliable 10,
-//                     every 1 / rate_hz and on each new /local_plan (control_on_plan)
-//   ~/status          std_msgs/String (JSON: state, target, held, feasibility; see
-//                     track_controller_conversions.hpp) pub, reliable transient local depth 1,
-//                     on every change of state or hold at once, other changes at most 2 Hz
+//   /cmd_vel          geometry_msgs/Twist          pub, reliable keep last 10 (TwistStamped if
+//                                                  publish_stamped), every 1 / rate_hz and on
+//                                                  each new /local_plan (control_on_plan)
+//   ~/status          std_msgs/String              pub, reliable transient local depth 1; JSON:
+//                                                  state, target, held, feasibility (see
+//                                                  track_controller_conversions.hpp), at once on
+//                                                  a change of state or hold, else at most 2 Hz
+// clang-format on
 // Services: ~/start, ~/stop, ~/reset (std_srvs/Trigger), i.e. /track_controller/start, ….
 //
 // Steering: /waypoints missions with `mode` (the clipped P2P law of "Curvature-Constrained Motion
@@ -41,6 +45,7 @@
 #include <string>
 
 #include "orchard_nav/components/throttled_warnings.hpp"
+#include "orchard_nav/components/waypoint_pairing.hpp"
 #include "orchard_nav/controller/track_controller.hpp"
 #include "orchard_nav/ros/node.hpp"
 
@@ -79,6 +84,8 @@ class TrackControllerComponent {
 
  private:
   enum class Source { kNone, kWaypoints, kLocalPlan };
+  /// The three std_srvs/Trigger services, each bound to its own command when it is created.
+  enum class Command { kStart, kStop, kReset };
   struct Endpoints;  // publishers, subscriptions, services, timer
 
   void declareParameters();
@@ -86,13 +93,13 @@ class TrackControllerComponent {
 
   void onOdometry(const nav_msgs::msg::Odometry& msg);
   void onLocalPlan(const nav_msgs::msg::Path& msg);
-  void onWaypoints(const geometry_msgs::msg::PoseArray& msg);
-  void onWaypointSpeeds(const std_msgs::msg::Float32MultiArray& msg);
+  void onWaypoints(const std::shared_ptr<const geometry_msgs::msg::PoseArray>& msg);
+  void onWaypointSpeeds(const std::shared_ptr<const std_msgs::msg::Float32MultiArray>& msg);
   void tryFormWaypointMission();
   void followMission(const controller::Mission& mission, Source source);
   void applyPendingMission();
   void onTimer();
-  controller::ServiceResult onService(const std::string& name);
+  controller::ServiceResult onService(Command command);
 
   void publishCommand(double v, double omega);
   /// Publishes ~/status if it changed: at once when the state or the hold changed, else at
@@ -113,8 +120,7 @@ class TrackControllerComponent {
   Source source_ = Source::kNone;
   /// A trajectory that arrived before the first odometry (needs a pose to be set).
   std::optional<std::pair<controller::Mission, Source>> pending_mission_;
-  std::shared_ptr<const geometry_msgs::msg::PoseArray> pending_poses_;
-  std::shared_ptr<const std_msgs::msg::Float32MultiArray> pending_speeds_;
+  WaypointPairing waypoints_;  ///< /waypoints + /waypoint_speeds, paired
   std::optional<controller::State> last_state_;
   std::chrono::steady_clock::time_point last_status_{};
   controller::FeasibilityReport last_report_;  ///< of the latest mission
