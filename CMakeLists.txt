@@ -38,7 +38,8 @@ endif()
 # A subset can be chosen with -DORCHARD_NAV_PARTS="geometry;msgs;ros" (not cached otherwise, so a
 # new part is picked up by existing build trees).
 set(ORCHARD_NAV_ALL_PARTS geometry controller planner perception sim evaluation mcap
-                          msgs ros components runner closed_loop apps bridge interop reliability)
+                          msgs ros components runner closed_loop apps bridge interop reliability
+                          security)
 if(NOT ORCHARD_NAV_PARTS)
   set(ORCHARD_NAV_PARTS ${ORCHARD_NAV_ALL_PARTS})
 endif()

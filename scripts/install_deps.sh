@@ -32,6 +32,8 @@ packages=(
   nodejs
   # process tools used by the scripts
   procps
+  # scripts/make_keystore.sh (SROS2 keystores: certificates, S/MIME signing, the policy file)
+  openssl libxml2-utils
   # checks of the deployment files (test/interop): shell scripts and the compose file
   shellcheck docker-compose
 )

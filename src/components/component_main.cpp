@@ -19,7 +19,9 @@ int runComponents(const std::string& process_name, const std::vector<ComponentSp
     if (context_ptr != nullptr) context_ptr->executor().shutdown();
   });
   try {
-    ros::Context context;
+    ros::ContextOptions options;
+    options.enclave = args.enclave;
+    ros::Context context(options);
     context_ptr = &context;
     std::vector<std::unique_ptr<AnyComponent>> components;
     for (const ComponentSpec& spec : specs) {

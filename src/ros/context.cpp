@@ -13,6 +13,8 @@
 #include <stdexcept>
 
 #include "orchard_nav/msgs/type_registry.hpp"
+#include "orchard_nav/ros/logger.hpp"
+#include "orchard_nav/ros/security.hpp"
 #include "rmw_dds_common/msg/ParticipantEntitiesInfoPubSubTypes.h"
 
 namespace orchard_nav::ros {
@@ -100,7 +102,12 @@ Context::~Context() {
 void Context::createParticipant() {
   dds::DomainParticipantQos qos = dds::PARTICIPANT_QOS_DEFAULT;
   qos.name("orchard_nav");
-  qos.user_data().setValue(bytes("enclave=/;"));
+  // As rcl: USER_DATA carries the --enclave argument; the override only picks credentials.
+  const std::string enclave = options_.enclave.empty() ? "/" : options_.enclave;
+  qos.user_data().setValue(bytes("enclave=" + enclave + ";"));
+  const SecurityPlan security = planSecurity(readSecuritySettings(options_.enclave));
+  if (!security.warning.empty()) Logger("orchard_nav.security").warn(security.warning);
+  if (security.secured) qos.properties(security.properties);
   qos.transport().use_builtin_transports = false;
   auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
   udp->sendBufferSize = options_.socket_buffer_bytes;
@@ -112,10 +119,18 @@ void Context::createParticipant() {
   }
   participant_ = dds::DomainParticipantFactory::get_instance()->create_participant(
       static_cast<dds::DomainId_t>(domain_id_), qos);
+  if (participant_ == nullptr && security.secured) {
+    throw std::runtime_error(
+        "Fast DDS could not create a secured participant on domain " + std::to_string(domain_id_) +
+        " from enclave " + security.secure_root +
+        ": a certificate or signed document did not verify (expired, another CA, tampered, "
+        "or a governance/permissions file for another domain); Fast DDS's log above says which");
+  }
   if (participant_ == nullptr) {
     throw std::runtime_error("Fast DDS could not create a participant on domain " +
                              std::to_string(domain_id_));
   }
+  secured_ = security.secured;
   publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
   if (publisher_ == nullptr || subscriber_ == nullptr) {
@@ -127,6 +142,12 @@ dds::DomainParticipant& Context::participant() {
   std::lock_guard<std::mutex> lock(mutex_);
   if (participant_ == nullptr) createParticipant();
   return *participant_;
+}
+
+bool Context::secured() {
+  participant();
+  std::lock_guard<std::mutex> lock(mutex_);
+  return secured_;
 }
 
 dds::Publisher& Context::publisher() {

@@ -57,11 +57,17 @@ RosArgs parseRosArgs(const std::vector<std::string>& args) {
       out.params.push_back(p);
     } else if (arg == "--params-file") {
       out.params_files.push_back(value());
+    } else if (arg == "-e" || arg == "--enclave") {
+      out.enclave = value();
+      if (out.enclave.empty() || out.enclave[0] != '/') {
+        throw std::invalid_argument("'" + arg + " " + out.enclave +
+                                    "': an enclave is an absolute name such as /orchard_nav/sim");
+      }
     } else if (arg == "--log-level") {
       value();
     } else {
       throw std::invalid_argument("unknown --ros-args argument '" + arg +
-                                  "' (supported: -r, -p, --params-file, --log-level)");
+                                  "' (supported: -r, -p, --params-file, -e, --log-level)");
     }
   }
   return out;

@@ -36,6 +36,10 @@ struct ContextOptions {
   /// UDP socket buffer sizes in bytes (a 64×2048 cloud is ~6 MB); the kernel caps them at
   /// net.core.rmem_max / wmem_max.
   std::uint32_t socket_buffer_bytes = 8u * 1024u * 1024u;
+  /// The `--ros-args --enclave` value (empty: "/"), announced in the participant's USER_DATA
+  /// and, with `ROS_SECURITY_ENABLE=true`, the keystore enclave whose credentials the
+  /// participant uses (security.hpp; `ROS_SECURITY_ENCLAVE_OVERRIDE` takes precedence there).
+  std::string enclave;
 };
 
 /// Resolves the domain from ContextOptions and `ROS_DOMAIN_ID`.
@@ -52,10 +56,14 @@ class Context {
 
   int domainId() const { return domain_id_; }
   bool sharedMemory() const { return options_.shared_memory; }
+  /// Whether the participant runs with DDS-Security (creates it if needed).
+  bool secured();
   Executor& executor() { return executor_; }
 
   /// The participant, created on first use so that a node whose parameters are bad fails
-  /// before anything reaches the wire. @throws std::runtime_error if Fast DDS refuses.
+  /// before anything reaches the wire; secured as SROS2 secures it when the environment asks.
+  /// @throws SecurityError in Enforce mode without credentials, std::runtime_error if Fast DDS
+  /// refuses (e.g. credentials that do not verify).
   eprosima::fastdds::dds::DomainParticipant& participant();
   eprosima::fastdds::dds::Publisher& publisher();
   eprosima::fastdds::dds::Subscriber& subscriber();
@@ -89,6 +97,7 @@ class Context {
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   std::vector<eprosima::fastdds::dds::Topic*> topics_;  // in creation order
   eprosima::fastdds::dds::DataWriter* discovery_writer_ = nullptr;
+  bool secured_ = false;
   std::vector<NodeEntities> nodes_;
 };
 

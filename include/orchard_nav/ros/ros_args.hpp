@@ -25,10 +25,12 @@ struct RosArgs {
   std::vector<RemapRule> remaps;  ///< includes `__node` and `__ns` rules
   std::vector<ParameterOverride> params;
   std::vector<std::string> params_files;
+  std::string enclave;                ///< `-e`/`--enclave` (empty: not given, rcl's "/")
   std::vector<std::string> unparsed;  ///< arguments outside `--ros-args` (the app's own)
 };
 
 /// Parses argv (without argv[0]). Supports `-r`/`--remap`, `-p`/`--param`, `--params-file`,
+/// `-e`/`--enclave`,
 /// `--log-level` (accepted and ignored) and several `--ros-args` sections.
 /// @throws std::invalid_argument with the offending argument for anything else.
 RosArgs parseRosArgs(const std::vector<std::string>& args);

@@ -1,0 +1,138 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- The orchard_nav nodes' DDS permissions, in SROS2's policy format (version 0.2.0): one
+     enclave per node process, each profile listing exactly the topics and services that node
+     opens with its shipped parameters and default names (DESIGN.md "Topics"). scripts/
+     make_keystore.sh turns it into signed permissions; `ros2 security create_permission
+     KEYSTORE /orchard_nav/sim params/security/policy.xml` on a Jazzy machine does the same.
+     Every participant also gets ros_discovery_info, as rmw_fastrtps needs it.
+     A node remapped to other names needs a profile with those names: under DDS-Security a
+     topic missing here makes the node fail at start (default DENY). -->
+<policy version="0.2.0">
+  <enclaves>
+    <enclave path="/orchard_nav/sim">
+      <profiles>
+        <profile ns="/" node="sim">
+          <topics publish="ALLOW">
+            <topic>/clock</topic>
+            <topic>odom</topic>
+            <topic>/tf</topic>
+            <topic>ouster/points</topic>
+            <topic>sim/ground_truth</topic>
+            <topic>sim/collision</topic>
+          </topics>
+          <topics subscribe="ALLOW">
+            <topic>cmd_vel</topic>
+          </topics>
+        </profile>
+      </profiles>
+    </enclave>
+    <enclave path="/orchard_nav/perception">
+      <profiles>
+        <profile ns="/" node="perception">
+          <topics publish="ALLOW">
+            <topic>obstacle_points</topic>
+          </topics>
+          <topics subscribe="ALLOW">
+            <topic>odom</topic>
+            <topic>ouster/points</topic>
+            <topic>/clock</topic>
+          </topics>
+        </profile>
+      </profiles>
+    </enclave>
+    <enclave path="/orchard_nav/planner">
+      <profiles>
+        <profile ns="/" node="planner">
+          <topics publish="ALLOW">
+            <topic>local_plan</topic>
+            <topic>guide_path</topic>
+          </topics>
+          <topics subscribe="ALLOW">
+            <topic>odom</topic>
+            <topic>obstacle_points</topic>
+            <topic>plan</topic>
+            <topic>waypoints</topic>
+            <topic>waypoint_speeds</topic>
+            <topic>/clock</topic>
+          </topics>
+        </profile>
+      </profiles>
+    </enclave>
+    <enclave path="/orchard_nav/track_controller">
+      <profiles>
+        <profile ns="/" node="track_controller">
+          <topics publish="ALLOW">
+            <topic>cmd_vel</topic>
+            <topic>~/status</topic>
+          </topics>
+          <topics subscribe="ALLOW">
+            <topic>odom</topic>
+            <topic>local_plan</topic>
+            <topic>waypoints</topic>
+            <topic>waypoint_speeds</topic>
+            <topic>/clock</topic>
+          </topics>
+          <services reply="ALLOW">
+            <service>~/start</service>
+            <service>~/stop</service>
+            <service>~/reset</service>
+          </services>
+        </profile>
+      </profiles>
+    </enclave>
+    <!-- The Foxglove bridge with params/bridge.yaml: reads what it relays, publishes what clients
+         may publish, calls the Trigger services. -->
+    <enclave path="/orchard_nav/bridge">
+      <profiles>
+        <profile ns="/" node="bridge">
+          <topics subscribe="ALLOW">
+            <topic>odom</topic>
+            <topic>sim/ground_truth</topic>
+            <topic>/tf</topic>
+            <topic>obstacle_points</topic>
+            <topic>ouster/points</topic>
+            <topic>local_plan</topic>
+            <topic>guide_path</topic>
+            <topic>plan</topic>
+            <topic>waypoints</topic>
+            <topic>waypoint_speeds</topic>
+            <topic>cmd_vel</topic>
+            <topic>track_controller/status</topic>
+            <topic>/clock</topic>
+          </topics>
+          <topics publish="ALLOW">
+            <topic>waypoints</topic>
+            <topic>waypoint_speeds</topic>
+          </topics>
+          <services request="ALLOW">
+            <service>track_controller/start</service>
+            <service>track_controller/stop</service>
+            <service>track_controller/reset</service>
+          </services>
+        </profile>
+      </profiles>
+    </enclave>
+    <!-- Whoever gives the robot its mission (the operator HMI, `orchard_nav demo`). -->
+    <enclave path="/orchard_nav/operator">
+      <profiles>
+        <profile ns="/" node="operator">
+          <topics publish="ALLOW">
+            <topic>plan</topic>
+            <topic>waypoints</topic>
+            <topic>waypoint_speeds</topic>
+          </topics>
+          <topics subscribe="ALLOW">
+            <topic>odom</topic>
+            <topic>local_plan</topic>
+            <topic>track_controller/status</topic>
+          </topics>
+          <services request="ALLOW">
+            <service>track_controller/start</service>
+            <service>track_controller/stop</service>
+            <service>track_controller/reset</service>
+          </services>
+        </profile>
+      </profiles>
+    </enclave>
+  </enclaves>
+</policy>

@@ -1,0 +1,23 @@
+# DDS-Security (SROS2 keystores, src/ros/security.cpp, scripts/make_keystore.sh). The settings
+# test needs no DDS; the graph tests start orchard_nav_sim secured on a leased domain and are
+# RUN_SERIAL (their handshakes and "the robot did not move" checks must not compete with
+# another stack under ctest -j).
+add_executable(test_security_settings security_settings_test.cpp)
+target_link_libraries(test_security_settings PRIVATE orchard_nav_ros orchard_nav_warnings
+                                                     GTest::gtest_main)
+gtest_discover_tests(test_security_settings DISCOVERY_TIMEOUT 120 PROPERTIES LABELS security)
+
+if(TARGET orchard_nav_sim_node)
+  add_executable(test_security_graph secured_graph_test.cpp)
+  target_include_directories(test_security_graph PRIVATE ${PROJECT_SOURCE_DIR}/test/ros
+                                                         ${PROJECT_SOURCE_DIR}/test/reliability)
+  target_compile_definitions(test_security_graph PRIVATE
+    SIM_PATH="$<TARGET_FILE:orchard_nav_sim_node>"
+    PARAMS_DIR="${PROJECT_SOURCE_DIR}/params"
+    SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(test_security_graph PRIVATE orchard_nav_ros orchard_nav_warnings
+                                                    GTest::gtest_main)
+  add_dependencies(test_security_graph orchard_nav_sim_node)
+  gtest_discover_tests(test_security_graph DISCOVERY_TIMEOUT 120
+                       PROPERTIES TIMEOUT 120 LABELS "security;dds" RUN_SERIAL TRUE)
+endif()
