@@ -7,17 +7,29 @@ target_link_libraries(test_security_settings PRIVATE orchard_nav_ros orchard_nav
                                                      GTest::gtest_main)
 gtest_discover_tests(test_security_settings DISCOVERY_TIMEOUT 120 PROPERTIES LABELS security)
 
-if(TARGET orchard_nav_sim_node)
-  add_executable(test_security_graph secured_graph_test.cpp)
+set(security_nodes orchard_nav_sim_node orchard_nav_perception_node orchard_nav_planner_node
+                   orchard_nav_track_controller)
+set(security_have_nodes TRUE)
+foreach(node IN LISTS security_nodes)
+  if(NOT TARGET ${node})
+    set(security_have_nodes FALSE)
+  endif()
+endforeach()
+
+if(security_have_nodes)
+  add_executable(test_security_graph secured_graph_test.cpp secured_stack_test.cpp)
   target_include_directories(test_security_graph PRIVATE ${PROJECT_SOURCE_DIR}/test/ros
                                                          ${PROJECT_SOURCE_DIR}/test/reliability)
   target_compile_definitions(test_security_graph PRIVATE
     SIM_PATH="$<TARGET_FILE:orchard_nav_sim_node>"
+    PERCEPTION_PATH="$<TARGET_FILE:orchard_nav_perception_node>"
+    PLANNER_PATH="$<TARGET_FILE:orchard_nav_planner_node>"
+    TRACK_CONTROLLER_PATH="$<TARGET_FILE:orchard_nav_track_controller>"
     PARAMS_DIR="${PROJECT_SOURCE_DIR}/params"
     SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(test_security_graph PRIVATE orchard_nav_ros orchard_nav_warnings
                                                     GTest::gtest_main)
-  add_dependencies(test_security_graph orchard_nav_sim_node)
+  add_dependencies(test_security_graph ${security_nodes})
   gtest_discover_tests(test_security_graph DISCOVERY_TIMEOUT 120
                        PROPERTIES TIMEOUT 120 LABELS "security;dds" RUN_SERIAL TRUE)
 endif()

@@ -73,13 +73,19 @@ class TestParticipant : public dds::DomainParticipantListener {
   TestParticipant(const TestParticipant&) = delete;
   TestParticipant& operator=(const TestParticipant&) = delete;
 
-  /// A reliable writer; nullptr when access control refuses it.
+  /// A reliable writer (`latched`: transient local, depth 1, as a ROS latched publisher);
+  /// nullptr when access control refuses it.
   template <typename PubSubType>
-  dds::DataWriter* writer(const std::string& wire_topic) {
+  dds::DataWriter* writer(const std::string& wire_topic, bool latched = false) {
     dds::Topic* t = topic<PubSubType>(wire_topic);
     if (t == nullptr) return nullptr;
     dds::DataWriterQos qos = publisher_->get_default_datawriter_qos();
     qos.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
+    if (latched) {
+      qos.durability().kind = dds::TRANSIENT_LOCAL_DURABILITY_QOS;
+      qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+      qos.history().depth = 1;
+    }
     qos.data_sharing().off();
     dds::DataWriter* w = publisher_->create_datawriter(t, qos);
     if (w != nullptr) writers_.push_back(w);

@@ -39,7 +39,7 @@ struct ContextOptions {
   /// The `--ros-args --enclave` value (empty: "/"), announced in the participant's USER_DATA
   /// and, with `ROS_SECURITY_ENABLE=true`, the keystore enclave whose credentials the
   /// participant uses (security.hpp; `ROS_SECURITY_ENCLAVE_OVERRIDE` takes precedence there).
-  std::string enclave;
+  std::string enclave = {};
 };
 
 /// Resolves the domain from ContextOptions and `ROS_DOMAIN_ID`.
