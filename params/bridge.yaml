@@ -6,7 +6,9 @@
 bridge:
   ros__parameters:
     port: 8765                 # TCP port of the WebSocket and HTTP server; 0 = any free port (logged) [-], [0, 65535]
-    address: 0.0.0.0           # interface address to listen on: 0.0.0.0 all IPv4, 127.0.0.1 this host only, :: all IPv6
+    address: ""                # interface address to listen on: 0.0.0.0 all IPv4, 127.0.0.1 this host only, :: all IPv6; "" = 0.0.0.0 with auth_token_file, 127.0.0.1 without
+    auth_token_file: ""        # file with the token clients must present (Authorization: Bearer, ws://host:8765/?token=, or the mission page's login); >= 16 of A-Z a-z 0-9 . _ ~ -; "" = no authentication (docs/security.md)
+    max_clients: 8             # WebSocket clients at once; one more gets HTTP 503 [-], [1, 256]
     # Relayed topics: a DDS reader per topic exists only while at least one client subscribes.
     # topic_types[i] (pkg/msg/Name) and topic_qos[i] belong to topics[i]; the three lists have
     # the same length. QoS: best_effort (keep last 5; reads reliable and best-effort writers),

@@ -6,7 +6,8 @@ find_package(nlohmann_json REQUIRED)
 find_path(ORCHARD_NAV_WEBSOCKETPP_INCLUDE websocketpp/server.hpp REQUIRED)
 find_path(ORCHARD_NAV_ASIO_INCLUDE asio.hpp REQUIRED)
 
-add_library(orchard_nav_bridge_core STATIC protocol.cpp catalog.cpp session.cpp cdr_check.cpp)
+add_library(orchard_nav_bridge_core STATIC protocol.cpp catalog.cpp session.cpp cdr_check.cpp
+                                           auth.cpp)
 target_include_directories(orchard_nav_bridge_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(orchard_nav_bridge_core
   PUBLIC orchard_nav_msgdefs

@@ -4,8 +4,12 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <stdexcept>
 
@@ -142,12 +146,49 @@ struct BridgeNode::Impl : Backend {
   std::unique_ptr<WebSocketServer> server;  // last: stopped and destroyed first
 };
 
+namespace {
+
+// The token of `auth_token_file` (surrounding whitespace dropped, as a secret file written
+// with echo has a newline). @throws ros::ParameterError if unreadable or too weak.
+std::string readToken(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ros::ParameterError("auth_token_file: cannot read '" + path + "'");
+  std::string token((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto first = token.find_first_not_of(" \t\r\n");
+  const auto last = token.find_last_not_of(" \t\r\n");
+  token = first == std::string::npos ? "" : token.substr(first, last - first + 1);
+  // Cookie-safe characters only: the mission page's login stores the token in a cookie.
+  const bool safe = std::all_of(token.begin(), token.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '~' ||
+           c == '-';
+  });
+  if (token.size() < 16 || !safe) {
+    throw ros::ParameterError("auth_token_file: '" + path +
+                              "' must hold a token of at least 16 characters from A-Z a-z 0-9 . _ "
+                              "~ - (e.g. openssl rand -hex 24)");
+  }
+  return token;
+}
+
+}  // namespace
+
 void BridgeNode::Impl::declareParameters() {
   auto& p = node.parameters();
   server_options.port = static_cast<std::uint16_t>(p.declare<std::int64_t>(
       "port", 8765, "TCP port of the WebSocket and HTTP server, 0 any free port", 0.0, 65535.0));
+  const std::string token_file = p.declare<std::string>(
+      "auth_token_file", "",
+      "file holding the token clients must present (>= 16 of A-Z a-z 0-9 . _ ~ -); empty: none");
+  if (!token_file.empty()) server_options.auth_token = readToken(token_file);
   server_options.address = p.declare<std::string>(
-      "address", "0.0.0.0", "interface address to listen on (0.0.0.0 all IPv4, :: all IPv6)");
+      "address", "",
+      "interface address to listen on (0.0.0.0 all IPv4, :: all IPv6); empty: 0.0.0.0 with "
+      "a token, 127.0.0.1 without");
+  if (server_options.address.empty()) {
+    server_options.address = server_options.auth_token.empty() ? "127.0.0.1" : "0.0.0.0";
+  }
+  server_options.max_clients = static_cast<std::size_t>(p.declare<std::int64_t>(
+      "max_clients", 8, "WebSocket clients at once; one more is refused (503)", 1.0, 256.0));
   parameters.topics = p.declare<Strings>(
       "topics",
       {"/odom", "/sim/ground_truth", "/tf", "/obstacle_points", "/ouster/points", "/local_plan",

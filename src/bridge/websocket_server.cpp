@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "orchard_nav/bridge/auth.hpp"
 #include "orchard_nav/bridge/session.hpp"
 
 namespace orchard_nav::bridge {
@@ -89,7 +90,40 @@ struct WebSocketServer::Impl {
   };
 
   Impl(const Catalog& c, Backend& b, ServerOptions o, std::atomic<std::size_t>& count)
-      : catalog(c), backend(b), options(std::move(o)), connection_count(count) {}
+      : catalog(c),
+        backend(b),
+        options(std::move(o)),
+        connection_count(count),
+        authenticator(options.auth_token) {}
+
+  /// Whether the request carries the token; otherwise answers it (401, or 429 while its
+  /// address is locked out) and logs the refusal, at most once per second and address.
+  bool authorised(const Server::connection_ptr& con) {
+    if (!authenticator.enabled()) return true;
+    const std::string peer = peerAddress(con->get_remote_endpoint());
+    const auto presented = presentedToken(con->get_request_header("Authorization"),
+                                          con->get_resource(), con->get_request_header("Cookie"));
+    const auto verdict = authenticator.check(peer, presented);
+    if (verdict == Authenticator::Verdict::kAccepted) return true;
+    con->append_header("Content-Type", "text/plain");
+    if (verdict == Authenticator::Verdict::kLockedOut) {
+      con->set_status(websocketpp::http::status_code::too_many_requests);
+      con->set_body("too many failed attempts; try again later\n");
+      backend.log(true, "refused " + peer + ": locked out after repeated wrong tokens",
+                  "lockout " + peer);
+      return false;
+    }
+    con->set_status(websocketpp::http::status_code::unauthorized);
+    con->append_header("WWW-Authenticate", "Bearer");
+    con->set_body(presented ? "wrong token\n" : "a token is needed\n");
+    if (presented) {
+      backend.log(true,
+                  "refused " + peer + ": wrong token (" +
+                      std::to_string(authenticator.failures(peer)) + " failed attempts)",
+                  "auth " + peer);
+    }
+    return false;
+  }
 
   void send(const Hdl& hdl, const std::string& payload, Opcode opcode) {
     websocketpp::lib::error_code ec;
@@ -192,6 +226,16 @@ struct WebSocketServer::Impl {
 
   bool validate(const Hdl& hdl) {
     const auto con = server.get_con_from_hdl(hdl);
+    if (!authorised(con)) return false;
+    if (connections.size() >= options.max_clients) {
+      backend.log(true,
+                  "refused a WebSocket client from " + con->get_remote_endpoint() + ": " +
+                      std::to_string(options.max_clients) + " clients connected (max_clients)",
+                  "max_clients");
+      con->set_status(websocketpp::http::status_code::service_unavailable);
+      con->set_body("too many clients\n");
+      return false;
+    }
     const auto chosen = selectSubprotocol(con->get_requested_subprotocols());
     if (!chosen) {
       backend.log(true, "refused a WebSocket client from " + con->get_remote_endpoint() +
@@ -245,10 +289,48 @@ struct WebSocketServer::Impl {
     }
   }
 
+  // POST /login with `token=…`: the mission page's login. On success the token becomes an
+  // HttpOnly, SameSite=Strict cookie, which the browser then sends with every page request and
+  // with the page's WebSocket upgrade (same origin).
+  void login(const Server::connection_ptr& con) {
+    const std::string peer = peerAddress(con->get_remote_endpoint());
+    const auto token = formToken(con->get_request_body());
+    const auto verdict = authenticator.check(peer, token ? token : std::optional<std::string>(""));
+    if (verdict == Authenticator::Verdict::kAccepted) {
+      con->set_status(websocketpp::http::status_code::see_other);
+      con->append_header("Location", "/");
+      con->append_header("Set-Cookie",
+                         "orchard_nav_token=" + *token + "; Path=/; HttpOnly; SameSite=Strict");
+      backend.log(false, "mission page login from " + peer);
+      return;
+    }
+    con->set_status(verdict == Authenticator::Verdict::kLockedOut
+                        ? websocketpp::http::status_code::too_many_requests
+                        : websocketpp::http::status_code::see_other);
+    con->append_header("Location", "/login.html?failed=1");
+    backend.log(true,
+                "mission page login refused for " + peer + " (" +
+                    std::to_string(authenticator.failures(peer)) + " failed attempts)",
+                "auth " + peer);
+  }
+
   void http(const Hdl& hdl) {
     const auto con = server.get_con_from_hdl(hdl);
     std::string path = con->get_resource();
     path = path.substr(0, path.find('?'));
+    if (authenticator.enabled() && path == "/login" && con->get_request().get_method() == "POST") {
+      login(con);
+      return;
+    }
+    // The login page and what it needs are public; everything else needs the token.
+    const bool is_public = path == "/login.html" || path == "/style.css" || path == "/favicon.svg";
+    if (!is_public && !authorised(con)) {
+      if (path == "/" || path == "/index.html") {
+        con->set_status(websocketpp::http::status_code::see_other);
+        con->append_header("Location", "/login.html");
+      }
+      return;
+    }
     if (path == "/") path = "/index.html";
     std::ifstream file;
     if (!options.web_root.empty() && safePath(path)) {
@@ -282,6 +364,7 @@ struct WebSocketServer::Impl {
   Backend& backend;
   ServerOptions options;
   std::atomic<std::size_t>& connection_count;
+  Authenticator authenticator;
   Server server;
   std::shared_ptr<Mailbox> mailbox = std::make_shared<Mailbox>();
   std::map<Hdl, std::unique_ptr<Connection>, std::owner_less<Hdl>> connections;

@@ -18,15 +18,19 @@
 namespace orchard_nav::bridge {
 
 struct ServerOptions {
-  std::string address = "0.0.0.0";  ///< interface to listen on
-  std::uint16_t port = 8765;        ///< 0: any free port (see WebSocketServer::port())
-  std::string web_root;             ///< folder served over HTTP; empty: no HTTP files
+  std::string address = "127.0.0.1";  ///< interface to listen on
+  std::uint16_t port = 8765;          ///< 0: any free port (see WebSocketServer::port())
+  std::string web_root;               ///< folder served over HTTP; empty: no HTTP files
   std::string server_name = "orchard_nav_bridge";
   /// Messages waiting in one client's send buffer above which new message data for it is
   /// dropped (a slow client must not grow the bridge's memory without bound) [bytes].
   std::size_t send_buffer_limit_bytes = 16u * 1024u * 1024u;
   /// A service call without a reply after this long gets a serviceCallFailure [ms].
   std::uint32_t service_timeout_ms = 5000;
+  /// Shared token clients must present (auth.hpp); empty: no authentication.
+  std::string auth_token;
+  /// WebSocket clients at once; one more gets HTTP 503 on its upgrade.
+  std::size_t max_clients = 8;
 };
 
 /// What the server needs from the DDS side. Called on the network thread.

@@ -4,7 +4,7 @@
 # test/mcap does; package.json and package-lock.json are committed, node_modules is not).
 find_package(nlohmann_json REQUIRED)
 
-foreach(topic protocol session catalog cdr_check)
+foreach(topic protocol session catalog cdr_check auth)
   add_executable(test_bridge_${topic} test_bridge_${topic}.cpp)
   target_link_libraries(test_bridge_${topic} PRIVATE orchard_nav_bridge_core orchard_nav_warnings
                                                      nlohmann_json::nlohmann_json GTest::gtest_main)
@@ -27,6 +27,16 @@ target_compile_definitions(test_bridge_process PRIVATE
 add_dependencies(test_bridge_process orchard_nav_bridge)
 gtest_discover_tests(test_bridge_process DISCOVERY_TIMEOUT 120 TEST_PREFIX bridge.
                      PROPERTIES LABELS bridge TIMEOUT 90)
+
+add_executable(test_bridge_auth_process test_bridge_auth_process.cpp)
+target_link_libraries(test_bridge_auth_process PRIVATE orchard_nav_warnings GTest::gtest_main)
+target_include_directories(test_bridge_auth_process PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_compile_definitions(test_bridge_auth_process PRIVATE
+  BRIDGE_PATH="$<TARGET_FILE:orchard_nav_bridge>"
+  PARAMS_FILE="${PROJECT_SOURCE_DIR}/params/bridge.yaml")
+add_dependencies(test_bridge_auth_process orchard_nav_bridge)
+gtest_discover_tests(test_bridge_auth_process DISCOVERY_TIMEOUT 120 TEST_PREFIX bridge.
+                     PROPERTIES LABELS "bridge;security" TIMEOUT 90)
 
 # ---- against real clients (node); needs the npm packages of js/package-lock.json ----
 find_program(ORCHARD_NAV_NODE_EXECUTABLE NAMES node nodejs)

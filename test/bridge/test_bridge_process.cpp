@@ -45,7 +45,7 @@ TEST(BridgeProcess, ShippedParametersAreAcceptedAndSigtermEndsCleanly) {
   ASSERT_TRUE(listening) << test::readText(dir + "/log");
   EXPECT_EQ(bridge.stop(seconds(5)), 0) << test::readText(dir + "/log");
   EXPECT_NE(test::readText(dir + "/log")
-                .find("Foxglove WebSocket server on ws://0.0.0.0:" + std::to_string(port)),
+                .find("Foxglove WebSocket server on ws://127.0.0.1:" + std::to_string(port)),
             std::string::npos);
 }
 
