@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- The orchard_nav nodes' DDS permissions, in SROS2's policy format (version 0.2.0): one
      enclave per node process, each profile listing exactly the topics and services that node
-     opens with its shipped parameters and default names (DESIGN.md "Topics"). scripts/
+     opens with its shipped parameters and default names (docs/design.md, the topics table). scripts/
      make_keystore.sh turns it into signed permissions; `ros2 security create_permission
      KEYSTORE /orchard_nav/sim params/security/policy.xml` on a Jazzy machine does the same.
      Every participant also gets ros_discovery_info, as rmw_fastrtps needs it.
