@@ -1,12 +1,14 @@
 // The mission page end to end: orchard_nav_sim (open field), orchard_nav_track_controller
-// (autostart off, so only Start moves the robot) and orchard_nav_bridge as processes, and the
-// page in headless chromium (playwright-core) clicking four waypoints, dragging the third,
+// (autostart off, so only Start moves the robot) and orchard_nav_bridge (with a token) as
+// processes, and the page in headless chromium (playwright-core) logging in (a wrong token
+// first), then clicking four waypoints, dragging the third,
 // removing the fourth, setting the second speed to 0, publishing and pressing Start. This process
 // checks on DDS that the mission arrived as clicked and that the simulated robot drives, pauses at
 // the zero-speed waypoint and goes on.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 
 #include "../ros/child_process.hpp"
 #include "bridge_test_support.hpp"
@@ -103,9 +105,13 @@ TEST(BridgeMissionPage, ClickedMissionDrivesTheSimulatedRobotAndPausesAtTheZeroS
   test::ChildProcess controller({TRACK_CONTROLLER_PATH, "--ros-args", "--params-file",
                                  PARAMS_DIR "/track_controller.yaml", "-p", "autostart:=false"},
                                 env, dir + "/track_controller.log");
-  test::ChildProcess bridge({BRIDGE_PATH, "--ros-args", "--params-file", PARAMS_DIR "/bridge.yaml",
-                             "-p", "port:=" + std::to_string(port)},
-                            env, dir + "/bridge.log");
+  // With a token: the page must log in first (docs/bridge.md).
+  const std::string token = "mission-page-test-token-0123456789";
+  std::ofstream(dir + "/token") << token << "\n";
+  test::ChildProcess bridge(
+      {BRIDGE_PATH, "--ros-args", "--params-file", PARAMS_DIR "/bridge.yaml", "-p",
+       "port:=" + std::to_string(port), "-p", "auth_token_file:=" + dir + "/token"},
+      env, dir + "/bridge.log");
   Observer observer(domain);
   const auto logs = [&] {
     return "\n--- bridge\n" + test::readText(dir + "/bridge.log") + "\n--- track_controller\n" +
@@ -119,7 +125,7 @@ TEST(BridgeMissionPage, ClickedMissionDrivesTheSimulatedRobotAndPausesAtTheZeroS
   const std::string result_path = dir + "/page.json";
   test::ChildProcess page({NODE_PATH, BRIDGE_JS_DIR "/mission_page.mjs",
                            "http://127.0.0.1:" + std::to_string(port) + "/", result_path,
-                           CHROMIUM_PATH, dir + "/mission_page.png"},
+                           CHROMIUM_PATH, dir + "/mission_page.png", token},
                           {}, dir + "/page.log");
   int status = -1;
   observer.spinUntil(
@@ -132,6 +138,11 @@ TEST(BridgeMissionPage, ClickedMissionDrivesTheSimulatedRobotAndPausesAtTheZeroS
   ASSERT_EQ(status, 0) << r.dump(1) << "\n" << test::readText(dir + "/page.log") << logs();
 
   // What the page showed.
+  EXPECT_EQ(r["loginPage"], "/login.html") << "without the cookie the page should ask to log in";
+  EXPECT_EQ(r["wrongTokenRefused"], true);
+  EXPECT_EQ(r["afterLogin"], "/");
+  EXPECT_NE(test::readText(dir + "/bridge.log").find("mission page login refused"),
+            std::string::npos);
   EXPECT_EQ(r["rowClasses"], json({"", "stop", ""}));
   ASSERT_EQ(r["afterEdit"].size(), 3u) << "the fourth waypoint should be removed";
   EXPECT_NEAR(r["afterEdit"][2][0].get<double>(), kClicked[2].x, kClickTolerance) << "dragged";

@@ -18,8 +18,7 @@ endforeach()
 
 if(security_have_nodes)
   add_executable(test_security_graph secured_graph_test.cpp secured_stack_test.cpp)
-  target_include_directories(test_security_graph PRIVATE ${PROJECT_SOURCE_DIR}/test/ros
-                                                         ${PROJECT_SOURCE_DIR}/test/reliability)
+  target_include_directories(test_security_graph PRIVATE ${PROJECT_SOURCE_DIR}/test/ros)
   target_compile_definitions(test_security_graph PRIVATE
     SIM_PATH="$<TARGET_FILE:orchard_nav_sim_node>"
     PERCEPTION_PATH="$<TARGET_FILE:orchard_nav_perception_node>"

@@ -4,7 +4,6 @@
 #pragma once
 
 #include <gtest/gtest.h>
-#include <stdlib.h>
 
 #include <filesystem>
 #include <fstream>
@@ -44,14 +43,6 @@ class Keystores : public ::testing::Environment {
   }
 
   void SetUp() override {
-    // Children inherit this environment: no ROS_DOMAIN_ID or ROS_SECURITY_* of the developer's
-    // shell shadows the ones a test gives its child.
-    for (const char* v :
-         {"ROS_DOMAIN_ID", "ROS_SECURITY_ENABLE", "ROS_SECURITY_STRATEGY", "ROS_SECURITY_KEYSTORE",
-          "ROS_SECURITY_ENCLAVE_OVERRIDE", "ROS_SECURITY_LOG_FILE", "ROS_SECURITY_LOG_PUBLISH",
-          "ROS_SECURITY_LOG_VERBOSITY"}) {
-      ::unsetenv(v);
-    }
     fs::remove_all(root());
     fs::create_directories(root());
     const std::string script = std::string(SOURCE_DIR) + "/scripts/make_keystore.sh ";

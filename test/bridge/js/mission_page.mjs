@@ -7,7 +7,7 @@
 import fs from "node:fs";
 import { chromium } from "playwright-core";
 
-const [pageUrl, resultPath, chromiumPath, screenshotPath] = process.argv.slice(2);
+const [pageUrl, resultPath, chromiumPath, screenshotPath, token] = process.argv.slice(2);
 // World points [m, odom frame] the operator clicks; the third is then dragged to DRAG_TO and the
 // fourth removed, so the mission is (1.5, 0), (3.0, 0.5), (4.5, 0.5), as the C++ test expects.
 const CLICKS = [{ x: 1.5, y: 0.0 }, { x: 3.0, y: 0.5 }, { x: 4.0, y: 1.5 }, { x: 6.0, y: -1.0 }];
@@ -25,6 +25,18 @@ async function main() {
     page.on("console", (m) => { if (m.type() === "error") result.consoleErrors.push(m.text()); });
     page.on("pageerror", (e) => result.consoleErrors.push(String(e)));
     await page.goto(pageUrl);
+    if (token) {
+      // The bridge runs with a token: the page redirects to the login form; a wrong token is
+      // refused, the right one sets the cookie the page and its WebSocket then carry.
+      await page.waitForSelector("#login", { timeout: 10000 });
+      result.loginPage = new URL(page.url()).pathname;
+      await page.fill("#token", "wrong-" + token);
+      await Promise.all([page.waitForNavigation(), page.click("#login-button")]);
+      result.wrongTokenRefused = await page.isVisible("#login-failed");
+      await page.fill("#token", token);
+      await Promise.all([page.waitForNavigation(), page.click("#login-button")]);
+      result.afterLogin = new URL(page.url()).pathname;
+    }
 
     // Connected, odometry arriving and the controller's services offered.
     await page.waitForFunction(() => window.mission?.state.robot !== null &&
