@@ -4,6 +4,8 @@
 // script subscribes, publishes and calls through the bridge and reports what it saw.
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include <cmath>
 
 #include "../ros/child_process.hpp"
@@ -87,18 +89,23 @@ TEST(BridgeFoxgloveClient, SubscribesPublishesCallsAndSurvivesBadInput) {
   const int port = test::freeTcpPort();
   const std::string dir = test::scratchDir("bridge_client");
   const std::vector<std::string> env = {"ROS_DOMAIN_ID=" + std::to_string(domain)};
+  // With a token, given as the Foxglove app gives it: in the URL's query (the upgrade without
+  // it is refused: test_bridge_auth_process.cpp).
+  const std::string token = "foxglove-client-test-token-42";
+  std::ofstream(dir + "/token") << token << "\n";
   test::ChildProcess bridge({BRIDGE_PATH, "--ros-args", "-p", "port:=" + std::to_string(port), "-p",
-                             "max_message_bytes:=" + std::to_string(kMaxMessageBytes)},
+                             "max_message_bytes:=" + std::to_string(kMaxMessageBytes), "-p",
+                             "auth_token_file:=" + dir + "/token"},
                             env, dir + "/bridge.log");
   Robot robot(domain);
   ASSERT_TRUE(robot.spinUntil([&] { return test::tcpListening(port); }, seconds(15)))
       << test::readText(dir + "/bridge.log");
 
   const std::string result_path = dir + "/result.json";
-  test::ChildProcess client(
-      {NODE_PATH, BRIDGE_JS_DIR "/foxglove_client.mjs", "ws://127.0.0.1:" + std::to_string(port),
-       result_path, std::to_string(kMaxMessageBytes)},
-      {}, dir + "/client.log");
+  test::ChildProcess client({NODE_PATH, BRIDGE_JS_DIR "/foxglove_client.mjs",
+                             "ws://127.0.0.1:" + std::to_string(port) + "/?token=" + token,
+                             result_path, std::to_string(kMaxMessageBytes)},
+                            {}, dir + "/client.log");
   const int status = robot.spinUntilExit(client, seconds(50));
   const json r = test::readJson(result_path);
   ASSERT_EQ(status, 0) << r.dump(1) << "\n" << test::readText(dir + "/client.log");

@@ -188,7 +188,12 @@ async function main() {
   sdk.close();
 
   // 9. The mission page over HTTP on the same port; nothing outside the web root.
-  const http = url.replace("ws://", "http://");
+  // The pages need the token too (the bridge may run with one): as a Bearer header.
+  const wsUrl = new URL(url);
+  const http = `http://${wsUrl.host}`;
+  const token = wsUrl.searchParams.get("token");
+  const headers = token ? { Authorization: `Bearer ${token}` } : {};
+  const fetch = (u) => globalThis.fetch(u, { headers });
   const index = await fetch(`${http}/`);
   result.httpIndex = { status: index.status, type: index.headers.get("content-type"), hasTitle: (await index.text()).includes("orchard_nav mission") };
   result.httpMissing = (await fetch(`${http}/no_such_file.js`)).status;
