@@ -39,7 +39,7 @@ endif()
 # new part is picked up by existing build trees).
 set(ORCHARD_NAV_ALL_PARTS geometry controller planner perception sim evaluation mcap
                           msgs ros components runner closed_loop apps bridge interop reliability
-                          project)
+                          project security)
 if(NOT ORCHARD_NAV_PARTS)
   set(ORCHARD_NAV_PARTS ${ORCHARD_NAV_ALL_PARTS})
 endif()

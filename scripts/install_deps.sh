@@ -55,6 +55,8 @@ packages=(
   clang
   # the MCAP reader test runs the official @mcap/core reader (npm, added below)
   nodejs
+  # scripts/make_keystore.sh (SROS2 keystores: certificates, S/MIME signing, the policy file)
+  openssl libxml2-utils
   # checks of the deployment files (test/interop): shell scripts and the compose file
   shellcheck docker-compose
 )

@@ -18,7 +18,9 @@ int runComponents(const std::string& process_name, const std::vector<ComponentSp
   // path (signal_watcher.hpp: race-free by construction).
   ros::SignalWatcher signals;
   try {
-    ros::Context context;
+    ros::ContextOptions options;
+    options.enclave = args.enclave;
+    ros::Context context(options);
     const ros::ShutdownBinding binding(signals, context.executor());
     std::vector<std::unique_ptr<AnyComponent>> components;
     for (const ComponentSpec& spec : specs) {
