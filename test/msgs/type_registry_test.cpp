@@ -1,5 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "orchard_nav/msgs/type_registry.hpp"
 
 namespace orchard_nav::msgs {
@@ -19,6 +23,60 @@ TEST(TypeHash, MatchesRos2JazzyVectors) {
             "RIHS01_8ffef65ee2d088c63b1e8fcd31e800ba9fc8dbe0ee15ca60d1676de5218087a7");
   EXPECT_EQ(types.typeHash("rmw_dds_common/msg/ParticipantEntitiesInfo"),
             "RIHS01_91a0593bacdcc50ea9bdcf849a938b128412cc1ea821245c663bcd26f83c295e");
+}
+
+// rcl_interfaces (parameter services and /parameter_events): the hashes rosidl_generator_c
+// emits in Jazzy's rcl_interfaces *__description.c files (their own get_type_hash and the
+// EXPECTED_HASH of referenced types). No published value was found for the _Response
+// messages of the six services other than SetParametersAtomically; they follow from the
+// message hashes pinned here by the same algorithm.
+TEST(TypeHash, MatchesRos2JazzyRclInterfaces) {
+  const TypeRegistry& types = builtinTypes();
+  const std::vector<std::pair<std::string, std::string>> published = {
+      {"builtin_interfaces/msg/Time",
+       "b106235e25a4c5ed35098aa0a61a3ee9c9b18d197f398b0e4206cea9acf9c197"},
+      {"service_msgs/msg/ServiceEventInfo",
+       "41bcbbe07a75c9b52bc96bfd5c24d7f0fc0a08c0cb7921b3373c5732345a6f45"},
+      {"rcl_interfaces/msg/ParameterValue",
+       "115fc089a387e23c7ecd3525c9189c379109119d6ab82e8dfbde0fdf6a7f9b68"},
+      {"rcl_interfaces/msg/Parameter",
+       "ddfe6442cffc462317adb5c92536a7b6dd55858c5c3e1e328165a6b73c2831af"},
+      {"rcl_interfaces/msg/ParameterEvent",
+       "043e627780fcad87a22d225bc2a037361dba713fca6a6b9f4b869a5aa0393204"},
+      {"rcl_interfaces/msg/FloatingPointRange",
+       "e6af23a23c177fee5f3075c8b1e435162a9b63c863d78c06017460b49684262d"},
+      {"rcl_interfaces/msg/IntegerRange",
+       "f7b7fdc0f65f07702e099218e13288c3963bcb9345bde78b560e6cd19800fc5a"},
+      {"rcl_interfaces/msg/ParameterDescriptor",
+       "52175dbfda6c51153101d33d2a9da05743f66f02d5ab2ca9ec4709b46b73d704"},
+      {"rcl_interfaces/msg/SetParametersResult",
+       "cfcc0fb0371ee5159b403960ef4300f8f9d2f1fd6117c8666b7f9654d528a9b1"},
+      {"rcl_interfaces/srv/GetParameters",
+       "bf9803d5c74cf989a5de3e0c2e99444599a627c7ff75f97b8c05b01003675cbc"},
+      {"rcl_interfaces/srv/GetParameters_Request",
+       "135a9e1c3d7cebef792f6687d7ddf99949b21a0bd9a320d863a9110a3f5cf4d6"},
+      {"rcl_interfaces/srv/GetParameterTypes",
+       "da199c878688b3e530bdfe3ca8f74cb9fa0c303101e980a9e8f260e25e1c80ca"},
+      {"rcl_interfaces/srv/GetParameterTypes_Request",
+       "87d7ec5ef545d4daa289d500025d31fb2437bc8b8365ca367161c4dac4be33fd"},
+      {"rcl_interfaces/srv/ListParameters",
+       "3e6062bfbb27bfb8730d4cef2558221f51a11646d78e7bb30a1e83afac3aad9d"},
+      {"rcl_interfaces/srv/ListParameters_Request",
+       "a1b0b5d6b967a5b8ac5bc8563c3ea678f349e312a6a4967227c5a96bc5ce38df"},
+      {"rcl_interfaces/srv/DescribeParameters",
+       "845b484d71eb0673dae682f2e3ba3c4851a65a3dcfb97bddd82c5b57e91e4cff"},
+      {"rcl_interfaces/srv/DescribeParameters_Request",
+       "05dd1c2bc87dec2627105c8070d6f9725c781a4f2ab852975bf105462b82b644"},
+      {"rcl_interfaces/srv/SetParametersAtomically",
+       "0e192ef259c07fc3c07a13191d27002222e65e00ccec653ca05e856f79285fcd"},
+      {"rcl_interfaces/srv/SetParametersAtomically_Request",
+       "db0bd950ed5ed867a0e90b225e44dea382d762c0762ff3e0ee842190042a59e5"},
+      {"rcl_interfaces/srv/SetParametersAtomically_Response",
+       "31b1a38c5b0b9d893ee24da45f69638f4561c78461d82d52750f429b534502b8"},
+  };
+  for (const auto& [type, hash] : published) {
+    EXPECT_EQ(types.typeHash(type), "RIHS01_" + hash) << type;
+  }
 }
 
 TEST(TypeHash, JsonHasPythonSeparatorsAndNoDefaults) {
