@@ -48,6 +48,7 @@ PerceptionComponent::PerceptionComponent(ros::Context& context, ros::NodeOptions
   node_.finishParameters();
   pipeline_.emplace(params_);
   poses_.emplace(pose_buffer_params_);
+  enableLiveTuning();
   createEndpoints();
   const auto& m = params_.mounting;
   node_.logger().info(

@@ -38,6 +38,7 @@ PlannerComponent::PlannerComponent(ros::Context& context, ros::NodeOptions optio
   declareParameters();
   node_.finishParameters();
   planner_.emplace(params_);
+  enableLiveTuning();
   createEndpoints();
   node_.logger().info(
       "planning on " + node_.resolve("plan") + " or " + node_.resolve("waypoints") + " with " +

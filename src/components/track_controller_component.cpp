@@ -43,6 +43,7 @@ TrackControllerComponent::TrackControllerComponent(ros::Context& context, ros::N
   declareParameters();
   node_.finishParameters();
   controller_.emplace(params_);
+  enableLiveTuning();
   createEndpoints();
   node_.logger().info(
       "following " + node_.resolve("local_plan") + " or " + node_.resolve("waypoints") + " + " +

@@ -86,6 +86,11 @@ void TrackController::setSteering(Mode mode, double lookahead_distance) {
   params_ = changed;
 }
 
+void TrackController::setParameters(const Parameters& params) {
+  params.validate();
+  params_ = params;
+}
+
 ServiceResult TrackController::start() { return request(Request::kStart); }
 ServiceResult TrackController::stop() { return request(Request::kStop); }
 ServiceResult TrackController::reset() { return request(Request::kReset); }
@@ -270,7 +275,9 @@ Command TrackController::drive(const Pose2D& pose) {
     state_ = State::kGoto;
   }
 
-  const double v_profile = route.approachSpeed(target_);
+  // The route capped its speeds at max_speed when it was loaded; a cap lowered since then by
+  // setParameters() applies from this cycle on.
+  const double v_profile = std::min(route.approachSpeed(target_), params_.max_speed);
   double v = v_profile;
   if (params_.goal_slowdown_distance > 0.0 && v_profile > params_.v_min) {
     const double ratio = std::min(remaining / params_.goal_slowdown_distance, 1.0);

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "orchard_nav/ros/parameter_services.hpp"
+
 namespace orchard_nav::ros {
 namespace {
 
@@ -48,6 +50,7 @@ Node::Node(Context& context, NodeOptions options)
 }
 
 Node::~Node() {
+  parameter_services_.reset();
   clock_subscription_.reset();
   if (finished_) context_.removeNode(ns_, name_);
 }
@@ -57,6 +60,7 @@ void Node::finishParameters() {
   parameters_.checkAllDeclared();
   context_.addNode(ns_, name_);
   finished_ = true;
+  parameter_services_ = std::make_unique<ParameterServices>(*this, parameters_);
   if (clock_->isSimTime()) {
     clock_subscription_ = createSubscription<rosgraph_msgs::msg::Clock>(
         "/clock", Qos::bestEffortLatest(),

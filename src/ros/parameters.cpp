@@ -305,4 +305,63 @@ void ParameterStore::checkAllDeclared() const {
   }
 }
 
+void ParameterStore::setDynamic(const std::vector<std::string>& names) {
+  for (const std::string& name : names) {
+    bool found = false;
+    for (auto& [d, value] : declared_) {
+      if (d.name == name) {
+        d.dynamic = true;
+        found = true;
+      }
+    }
+    if (!found) {
+      throw ParameterError("node '" + node_ + "': dynamic parameter '" + name +
+                           "' is not declared");
+    }
+  }
+}
+
+const std::pair<ParameterDescriptor, ParameterValue>* ParameterStore::find(
+    const std::string& name) const {
+  for (const auto& entry : declared_) {
+    if (entry.first.name == name) return &entry;
+  }
+  return nullptr;
+}
+
+std::variant<ParameterValue, std::string> ParameterStore::check(const std::string& name,
+                                                                const ParameterValue& value) const {
+  const auto* entry = find(name);
+  if (entry == nullptr) return "parameter '" + name + "' is not declared by node '" + node_ + "'";
+  const ParameterDescriptor& d = entry->first;
+  if (!d.dynamic) {
+    return "parameter '" + name + "' is read-only: it cannot change while the node runs";
+  }
+  const auto coerced = coerce(value, false, d.default_value);
+  if (!coerced || !valueInRange(*coerced, d)) {
+    return "parameter '" + name + "': expected " + typeName(d.default_value) + rangeText(d) +
+           ", got " + typeName(value) + " " + toYaml(value);
+  }
+  return *coerced;
+}
+
+SetParametersOutcome ParameterStore::set(const ParameterChanges& changes) {
+  ParameterChanges accepted;
+  for (const auto& [name, value] : changes) {
+    auto checked = check(name, value);
+    if (const auto* reason = std::get_if<std::string>(&checked)) return {false, *reason};
+    accepted.emplace_back(name, std::get<ParameterValue>(std::move(checked)));
+  }
+  if (change_handler_) {
+    const std::string reason = change_handler_(accepted);
+    if (!reason.empty()) return {false, reason};
+  }
+  for (const auto& [name, value] : accepted) {
+    for (auto& entry : declared_) {
+      if (entry.first.name == name) entry.second = value;
+    }
+  }
+  return {true, ""};
+}
+
 }  // namespace orchard_nav::ros

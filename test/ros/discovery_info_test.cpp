@@ -40,11 +40,15 @@ TEST(DiscoveryInfo, ListsNodeNamesWithTheirEndpointGids) {
           received = true;
         }
       });
-  // The snapshot with both nodes and all three endpoints (transient local: late joiners get it).
+  // The snapshot with both nodes and all their endpoints (transient local: late joiners get
+  // it). Every node also has its parameter interface: six service reply writers and request
+  // readers, and the /parameter_events writer.
+  constexpr std::size_t kParameterWriters = 7, kParameterReaders = 6;
   const auto complete = [&] {
     if (!received) return false;
     const auto& nodes = latest.node_entities_info_seq();
-    return nodes[0].writer_gid_seq().size() + nodes[1].writer_gid_seq().size() == 2;
+    return nodes[0].writer_gid_seq().size() + nodes[1].writer_gid_seq().size() ==
+           2 + 2 * kParameterWriters;
   };
   theirs.executor().spinUntil(complete, std::chrono::seconds(10));
   ASSERT_TRUE(complete());
@@ -59,7 +63,7 @@ TEST(DiscoveryInfo, ListsNodeNamesWithTheirEndpointGids) {
     } else {
       EXPECT_EQ(node.node_name().to_string(), "track_controller");
       EXPECT_TRUE(contains(node.writer_gid_seq(), cmd->gid()));
-      EXPECT_TRUE(node.reader_gid_seq().empty());
+      EXPECT_EQ(node.reader_gid_seq().size(), kParameterReaders);
     }
   }
   // The GID is the endpoint's GUID: prefix of the participant, then the entity id.

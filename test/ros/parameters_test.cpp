@@ -122,6 +122,75 @@ TEST(Parameters, NodeKeysMatchAsRos2Does) {
   EXPECT_FALSE(parameterKeyMatches("/**/planner", "/robot/controller"));
 }
 
+double valueOf(const ParameterStore& store, const std::string& name) {
+  return std::get<double>(store.find(name)->second);
+}
+
+TEST(ParameterSet, AcceptsADynamicValueInRangeAndAnIntegerForADouble) {
+  ParameterStore store("/planner", RosArgs{});
+  declarePlanner(store);
+  store.setDynamic({"horizon"});
+  EXPECT_TRUE(store.set({{"horizon", 8.0}}).successful);
+  EXPECT_EQ(valueOf(store, "horizon"), 8.0);
+  EXPECT_TRUE(store.set({{"horizon", std::int64_t{9}}}).successful);
+  EXPECT_EQ(valueOf(store, "horizon"), 9.0);
+}
+
+TEST(ParameterSet, RefusalsNameTheParameterAndChangeNothing) {
+  ParameterStore store("/planner", RosArgs{});
+  declarePlanner(store);
+  store.setDynamic({"horizon", "mode"});
+  const auto out_of_range = store.set({{"horizon", 50.0}});
+  EXPECT_FALSE(out_of_range.successful);
+  EXPECT_EQ(out_of_range.reason, "parameter 'horizon': expected double in [1, 30], got double 50");
+  const auto read_only = store.set({{"rate_hz", 5.0}});
+  EXPECT_FALSE(read_only.successful);
+  EXPECT_NE(read_only.reason.find("'rate_hz' is read-only"), std::string::npos);
+  const auto unknown = store.set({{"no_such", 1.0}});
+  EXPECT_FALSE(unknown.successful);
+  EXPECT_NE(unknown.reason.find("'no_such' is not declared"), std::string::npos);
+  const auto wrong_type = store.set({{"horizon", std::string("far")}});
+  EXPECT_FALSE(wrong_type.successful);
+  EXPECT_NE(wrong_type.reason.find("expected double"), std::string::npos);
+  EXPECT_FALSE(store.set({{"mode", std::string("unclipped_p2p")}}).successful) << "not a choice";
+  // All or none: the good value before the bad one is not applied either.
+  EXPECT_FALSE(store.set({{"horizon", 7.0}, {"rate_hz", 5.0}}).successful);
+  EXPECT_EQ(valueOf(store, "horizon"), 6.0);
+  EXPECT_EQ(valueOf(store, "rate_hz"), 10.0);
+  EXPECT_EQ(std::get<std::string>(store.find("mode")->second), "pure_pursuit");
+}
+
+TEST(ParameterSet, TheChangeHandlerSeesTheWholeChangeAndMayRefuseIt) {
+  ParameterStore store("/planner", RosArgs{});
+  declarePlanner(store);
+  store.setDynamic({"horizon", "limits.vmax"});
+  ParameterChanges seen;
+  store.setChangeHandler([&seen](const ParameterChanges& changes) {
+    seen = changes;
+    for (const auto& [name, value] : changes) {
+      if (name == "horizon" && std::get<double>(value) > 20.0) return std::string("too far");
+    }
+    return std::string();
+  });
+  EXPECT_TRUE(store.set({{"horizon", 10.0}, {"limits.vmax", std::int64_t{1}}}).successful);
+  ASSERT_EQ(seen.size(), 2u);
+  EXPECT_EQ(std::get<double>(seen[1].second), 1.0) << "coerced before the handler sees it";
+  const auto refused = store.set({{"limits.vmax", 0.5}, {"horizon", 25.0}});
+  EXPECT_FALSE(refused.successful);
+  EXPECT_EQ(refused.reason, "too far");
+  EXPECT_EQ(valueOf(store, "horizon"), 10.0);
+  EXPECT_EQ(valueOf(store, "limits.vmax"), 1.0);
+}
+
+TEST(ParameterSet, OnlyDeclaredParametersCanBeMadeDynamic) {
+  ParameterStore store("/planner", RosArgs{});
+  declarePlanner(store);
+  EXPECT_NE(errorOf([&] {
+              store.setDynamic({"horizon", "no_such"});
+            }).find("'no_such'"),
+            std::string::npos);
+}
+
 TEST(RosArgs, RejectsUnknownAndMalformedArguments) {
   EXPECT_THROW(parseRosArgs({"--ros-args", "--bogus"}), std::invalid_argument);
   EXPECT_THROW(parseRosArgs({"--ros-args", "-r", "no_assignment"}), std::invalid_argument);

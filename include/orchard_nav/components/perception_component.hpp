@@ -71,6 +71,10 @@ class PerceptionComponent {
   struct Endpoints;  // publisher, subscriptions, timer
 
   void declareParameters();
+  /// Marks the crop box, voxel size and the like dynamic and applies accepted set_parameters
+  /// requests (perception_live_tuning.cpp).
+  void enableLiveTuning();
+  std::string applyParameterChanges(const ros::ParameterChanges& changes);
   void createEndpoints();
 
   void onOdometry(const nav_msgs::msg::Odometry& msg);

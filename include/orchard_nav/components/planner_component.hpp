@@ -70,6 +70,10 @@ class PlannerComponent {
   struct Endpoints;  // publishers, subscriptions, timer
 
   void declareParameters();
+  /// Marks the tunable parameters dynamic and applies accepted set_parameters requests
+  /// (planner_live_tuning.cpp).
+  void enableLiveTuning();
+  std::string applyParameterChanges(const ros::ParameterChanges& changes);
   void createEndpoints();
 
   void onOdometry(const nav_msgs::msg::Odometry& msg);

@@ -81,6 +81,10 @@ class TrackControllerComponent {
   struct Endpoints;  // publishers, subscriptions, services, timer
 
   void declareParameters();
+  /// Marks the tunable parameters dynamic and applies accepted set_parameters requests
+  /// (track_controller_live_tuning.cpp).
+  void enableLiveTuning();
+  std::string applyParameterChanges(const ros::ParameterChanges& changes);
   void createEndpoints();
 
   void onOdometry(const nav_msgs::msg::Odometry& msg);

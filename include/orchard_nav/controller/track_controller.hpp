@@ -90,6 +90,13 @@ class TrackController {
   /// (0, 100].
   void setSteering(Mode mode, double lookahead_distance);
 
+  /// Replaces every parameter from the next update() on (live tuning between two cycles); the
+  /// mission, its resampling, the FSM state and any running pause are kept. A lower max_speed
+  /// caps the next command; v_nom and a raised max_speed shape the next mission's speed profile
+  /// (the current one was capped when it was set).
+  /// @throws std::invalid_argument (nothing changes) if `params.validate()` does.
+  void setParameters(const Parameters& params);
+
   /// Releases a hold set by stop() or autostart off and drives the held mission.
   /// success = false with the reason when there is no mission to drive (Idle, Finished).
   ServiceResult start();

@@ -43,6 +43,8 @@ class Timer {
   Executor::TimerId id_;
 };
 
+class ParameterServices;
+
 class Node {
  public:
   /// @throws ParameterError for unreadable parameter files; std::invalid_argument for an
@@ -61,8 +63,9 @@ class Node {
   Executor& executor() { return context_.executor(); }
   ParameterStore& parameters() { return parameters_; }
 
-  /// Checks that every given parameter was declared, then announces the node (and subscribes
-  /// /clock with use_sim_time). @throws ParameterError naming the file and key.
+  /// Checks that every given parameter was declared, then announces the node, serves the six
+  /// parameter services and /parameter_events (and subscribes /clock with use_sim_time).
+  /// @throws ParameterError naming the file and key.
   void finishParameters();
 
   /// The resolved, remapped ROS name for a topic or service name.
@@ -85,10 +88,11 @@ class Node {
 
   template <typename Service>
   std::shared_ptr<ServiceServer<Service>> createService(
-      const std::string& name, typename ServiceServer<Service>::Handler handler) {
+      const std::string& name, typename ServiceServer<Service>::Handler handler,
+      const Qos& qos = Qos::services()) {
     requireFinished();
     return std::make_shared<ServiceServer<Service>>(context_, ns_, name_, resolve(name),
-                                                    std::move(handler));
+                                                    std::move(handler), qos);
   }
 
   template <typename Service>
@@ -113,6 +117,7 @@ class Node {
   std::unique_ptr<Clock> clock_;
   bool finished_ = false;
   std::shared_ptr<Subscription<rosgraph_msgs::msg::Clock>> clock_subscription_;
+  std::unique_ptr<ParameterServices> parameter_services_;
 };
 
 }  // namespace orchard_nav::ros

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -38,6 +39,18 @@ struct ParameterDescriptor {
   std::optional<double> min;  ///< numbers (and each element of numeric arrays)
   std::optional<double> max;
   std::vector<std::string> choices;  ///< strings: allowed values, empty = any
+  /// Whether set_parameters may change it while the node runs (between cycles); otherwise it
+  /// is read_only in its rcl_interfaces descriptor.
+  bool dynamic = false;
+};
+
+/// A proposed change of parameter values: name and new value, in request order.
+using ParameterChanges = std::vector<std::pair<std::string, ParameterValue>>;
+
+/// The outcome of a set request, as rcl_interfaces/msg/SetParametersResult carries it.
+struct SetParametersOutcome {
+  bool successful = false;
+  std::string reason;  ///< names the parameter and what was expected when not successful
 };
 
 /// The parameters of one node: the values given for it, and its declarations.
@@ -65,6 +78,28 @@ class ParameterStore {
   /// @throws ParameterError naming the first given parameter that no declaration claimed.
   void checkAllDeclared() const;
 
+  /// Marks declared parameters as changeable at run time.
+  /// @throws ParameterError for a name that is not declared.
+  void setDynamic(const std::vector<std::string>& names);
+
+  /// Called with every change that passed the per-parameter checks, before it is committed.
+  /// Returns an empty string to accept (the node then applies the values between cycles), or
+  /// the reason to refuse the whole change (e.g. the core's cross-field validation).
+  using ChangeHandler = std::function<std::string(const ParameterChanges&)>;
+  void setChangeHandler(ChangeHandler handler) { change_handler_ = std::move(handler); }
+
+  /// The declaration and current value of `name`, or nullptr.
+  const std::pair<ParameterDescriptor, ParameterValue>* find(const std::string& name) const;
+
+  /// Checks one proposed value: declared, dynamic, of the declared type (an integer is taken
+  /// for a double) and in range. Returns the value to store, or the reason it is refused.
+  std::variant<ParameterValue, std::string> check(const std::string& name,
+                                                  const ParameterValue& value) const;
+
+  /// Applies all of `changes` or none: each is checked, then the change handler sees them all.
+  /// A refused request changes nothing.
+  SetParametersOutcome set(const ParameterChanges& changes);
+
   /// The declared parameters with their values, in declaration order.
   const std::vector<std::pair<ParameterDescriptor, ParameterValue>>& declared() const {
     return declared_;
@@ -79,6 +114,7 @@ class ParameterStore {
   std::string node_;
   std::map<std::string, Given> given_;
   std::vector<std::pair<ParameterDescriptor, ParameterValue>> declared_;
+  ChangeHandler change_handler_;
 };
 
 /// Whether a parameter-file node key (`/**`, `planner`, `/ns/planner`, `/**/planner`) applies

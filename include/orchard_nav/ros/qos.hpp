@@ -26,6 +26,11 @@ struct Qos {
   }
   /// rmw_qos_profile_services_default: reliable, volatile, keep last 10.
   static Qos services() { return {Reliability::kReliable, Durability::kVolatile, 10}; }
+  /// rmw_qos_profile_parameters, which rclcpp's ParameterService uses for the six parameter
+  /// services: reliable, volatile, keep last 1000.
+  static Qos parameters() { return {Reliability::kReliable, Durability::kVolatile, 1000}; }
+  /// rmw_qos_profile_parameter_events (/parameter_events): reliable, volatile, keep last 1000.
+  static Qos parameterEvents() { return {Reliability::kReliable, Durability::kVolatile, 1000}; }
   /// A best-effort subscription to any publisher of the topic (a reliable writer matches a
   /// best-effort reader), keeping the newest sample only.
   static Qos bestEffortLatest() { return {Reliability::kBestEffort, Durability::kVolatile, 1}; }

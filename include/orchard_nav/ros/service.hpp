@@ -31,18 +31,18 @@ class ServiceServer {
   using Handler = std::function<void(const Request&, Response&)>;
 
   ServiceServer(Context& context, const std::string& node_ns, const std::string& node_name,
-                const std::string& resolved_name, Handler handler)
+                const std::string& resolved_name, Handler handler, const Qos& qos = Qos::services())
       : state_(std::make_shared<State>(context.executor(), std::move(handler))),
         reply_listener_(state_),
         request_listener_(state_),
         reply_(
             context, node_ns, node_name, serviceReplyToDds(resolved_name),
             eprosima::fastdds::dds::TypeSupport(new typename MessageTraits<Response>::PubSubType()),
-            MessageTraits<Response>::kName, Qos::services(), &reply_listener_),
+            MessageTraits<Response>::kName, qos, &reply_listener_),
         request_(
             context, node_ns, node_name, serviceRequestToDds(resolved_name),
             eprosima::fastdds::dds::TypeSupport(new typename MessageTraits<Request>::PubSubType()),
-            MessageTraits<Request>::kName, Qos::services(), &request_listener_) {
+            MessageTraits<Request>::kName, qos, &request_listener_) {
     state_->writer = &reply_.writer();
   }
   ~ServiceServer() {

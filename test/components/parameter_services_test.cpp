@@ -1,0 +1,546 @@
+// The six parameter services and /parameter_events of our nodes, used the way `ros2 param`
+// uses them, by a client written directly on Fast DDS (ros2_param_client.hpp): a node started
+// as its own process, and the nodes inside orchard_nav_container, each under its own name.
+#include <gtest/gtest.h>
+#include <stdlib.h>
+
+#include <algorithm>
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "../reliability/domain_lease.hpp"
+#include "child_process.hpp"
+#include "ros2_param_client.hpp"
+#include "track_controller_harness.hpp"
+#include "yaml-cpp/yaml.h"
+
+namespace orchard_nav::test {
+namespace {
+
+using std::chrono::milliseconds;
+using std::chrono::seconds;
+namespace msg = rcl_interfaces::msg;
+namespace srv = rcl_interfaces::srv;
+
+constexpr std::uint8_t kBool = 1, kInteger = 2, kDouble = 3, kString = 4;
+constexpr milliseconds kCallTimeout(5000);
+
+msg::Parameter doubleParameter(const std::string& name, double value) {
+  msg::Parameter p;
+  p.name(name);
+  p.value().type(kDouble);
+  p.value().double_value(value);
+  return p;
+}
+
+msg::Parameter stringParameter(const std::string& name, const std::string& value) {
+  msg::Parameter p;
+  p.name(name);
+  p.value().type(kString);
+  p.value().string_value(value);
+  return p;
+}
+
+/// The node's processes get their domain from the environment (set once, not appended twice).
+class ParameterServicesTest : public ::testing::Test {
+ protected:
+  void SetUp() override { setenv("ROS_DOMAIN_ID", std::to_string(lease_.id()).c_str(), 1); }
+  DomainLease lease_;
+};
+
+/// Collects /parameter_events on the test's participant.
+class EventReader {
+ public:
+  explicit EventReader(RawParticipant& p)
+      : reader_(p.reader(p.topic("rt/parameter_events",
+                                 dds::TypeSupport(new msg::ParameterEventPubSubType())))) {}
+
+  std::vector<msg::ParameterEvent> take() {
+    msg::ParameterEvent event;
+    dds::SampleInfo info;
+    while (reader_->take_next_sample(&event, &info) == ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data) events_.push_back(event);
+    }
+    return events_;
+  }
+
+  /// Waits until an event of `node` satisfies `pred`.
+  template <typename Pred>
+  std::optional<msg::ParameterEvent> waitFor(const std::string& node, Pred pred,
+                                             milliseconds timeout) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < deadline) {
+      for (const auto& e : take()) {
+        if (e.node() == node && pred(e)) return e;
+      }
+      std::this_thread::sleep_for(milliseconds(20));
+    }
+    return std::nullopt;
+  }
+
+ private:
+  dds::DataReader* reader_;
+  std::vector<msg::ParameterEvent> events_;
+};
+
+std::optional<msg::ParameterValue> getOne(Ros2ParamClient& client, const std::string& name) {
+  srv::GetParameters_Request request;
+  request.names({name});
+  const auto response = client.get.call(request, kCallTimeout);
+  if (!response || response->values().size() != 1) return std::nullopt;
+  return response->values()[0];
+}
+
+std::optional<msg::SetParametersResult> setOne(Ros2ParamClient& client, const msg::Parameter& p) {
+  srv::SetParameters_Request request;
+  request.parameters({p});
+  const auto response = client.set.call(request, kCallTimeout);
+  if (!response || response->results().size() != 1) return std::nullopt;
+  return response->results()[0];
+}
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+// `ros2 param dump`, re-implemented from ros2param's dump verb (Jazzy): list, get, then
+// yaml.dump({fq_name: {'ros__parameters': nested}}, default_flow_style=False), where dotted names
+// nest as maps, keys are sorted (PyYAML's default), lists are block sequences not indented under
+// their key, floats are Python's repr (with ".0" inserted before an exponent without a point).
+std::string pythonFloat(double x) {
+  if (std::isnan(x)) return ".nan";
+  if (std::isinf(x)) return x > 0 ? ".inf" : "-.inf";
+  char buf[64];
+  const auto end =
+      std::to_chars(buf, buf + sizeof(buf), std::abs(x), std::chars_format::scientific).ptr;
+  const std::string sci(buf, end);  // shortest round trip: "d.ddde+XX"
+  const auto e = sci.find('e');
+  std::string digits = sci.substr(0, e);
+  digits.erase(std::remove(digits.begin(), digits.end(), '.'), digits.end());
+  const int exponent = std::stoi(sci.substr(e + 1));
+  std::string out;
+  if (exponent >= -4 && exponent < 16) {  // Python's repr switches to exponents outside this
+    if (exponent >= 0) {
+      if (digits.size() < static_cast<std::size_t>(exponent + 1)) digits.resize(exponent + 1, '0');
+      out = digits.substr(0, exponent + 1) + "." + digits.substr(exponent + 1);
+      if (out.back() == '.') out += "0";
+    } else {
+      out = "0." + std::string(static_cast<std::size_t>(-exponent - 1), '0') + digits;
+    }
+  } else {
+    char exp[16];
+    std::snprintf(exp, sizeof(exp), "e%c%02d", exponent < 0 ? '-' : '+', std::abs(exponent));
+    out = digits.substr(0, 1) + "." + (digits.size() > 1 ? digits.substr(1) : "0") + exp;
+  }
+  return (x < 0 ? "-" : "") + out;
+}
+
+std::string pythonYamlScalar(const msg::ParameterValue& v) {
+  switch (v.type()) {
+    case kBool:
+      return v.bool_value() ? "true" : "false";
+    case kInteger:
+      return std::to_string(v.integer_value());
+    case kDouble:
+      return pythonFloat(v.double_value());
+    default: {
+      const std::string& s = v.string_value();  // our strings are frame ids and mode names
+      return s.empty() ? "''" : s;
+    }
+  }
+}
+
+struct DumpTree {
+  std::map<std::string, DumpTree> children;
+  std::optional<msg::ParameterValue> value;
+};
+
+void writeDump(const std::map<std::string, DumpTree>& level, int indent, std::ostream& out) {
+  for (const auto& [key, node] : level) {  // std::map: sorted, as sort_keys=True
+    out << std::string(indent, ' ') << key << ":";
+    if (!node.value) {
+      out << "\n";
+      writeDump(node.children, indent + 2, out);
+      continue;
+    }
+    const msg::ParameterValue& v = *node.value;
+    const auto list = [&](const auto& items, auto format) {
+      if (items.empty()) {
+        out << " []\n";
+        return;
+      }
+      out << "\n";
+      for (const auto& item : items)
+        out << std::string(indent, ' ') << "- " << format(item) << "\n";
+    };
+    if (v.type() == 7) {
+      list(v.integer_array_value(), [](std::int64_t i) { return std::to_string(i); });
+    } else if (v.type() == 8) {
+      list(v.double_array_value(), [](double d) { return pythonFloat(d); });
+    } else if (v.type() == 9) {
+      list(v.string_array_value(), [](const std::string& t) { return t; });
+    } else {
+      out << " " << pythonYamlScalar(v) << "\n";
+    }
+  }
+}
+
+/// Lists and gets every parameter of `node`, as `ros2 param dump` does.
+std::map<std::string, msg::ParameterValue> fetchAll(Ros2ParamClient& client) {
+  srv::ListParameters_Request list_request;
+  const auto list = client.list.call(list_request, kCallTimeout);
+  if (!list) return {};
+  std::vector<std::string> names = list->result().names();
+  std::sort(names.begin(), names.end());
+  srv::GetParameters_Request get_request;
+  get_request.names(names);
+  const auto values = client.get.call(get_request, kCallTimeout);
+  if (!values || values->values().size() != names.size()) return {};
+  std::map<std::string, msg::ParameterValue> out;
+  for (std::size_t i = 0; i < names.size(); ++i) out[names[i]] = values->values()[i];
+  return out;
+}
+
+std::string ros2ParamDump(const std::string& fq_name,
+                          const std::map<std::string, msg::ParameterValue>& values) {
+  DumpTree root;
+  for (const auto& [name, value] : values) {
+    DumpTree* node = &root;
+    std::size_t start = 0;
+    for (std::size_t dot; (dot = name.find('.', start)) != std::string::npos; start = dot + 1) {
+      node = &node->children[name.substr(start, dot - start)];
+    }
+    node->children[name.substr(start)].value = value;
+  }
+  std::ostringstream out;
+  out << fq_name << ":\n  ros__parameters:\n";
+  writeDump(root.children, 4, out);
+  return out.str();
+}
+
+TEST(Ros2ParamDumpFormat, FloatsAsPythonRepr) {
+  EXPECT_EQ(pythonFloat(0.6), "0.6");
+  EXPECT_EQ(pythonFloat(10.0), "10.0");
+  EXPECT_EQ(pythonFloat(4194304.0), "4194304.0");
+  EXPECT_EQ(pythonFloat(1e-05), "1.0e-05");
+  EXPECT_EQ(pythonFloat(2.5e-07), "2.5e-07");
+  EXPECT_EQ(pythonFloat(1e16), "1.0e+16");
+  EXPECT_EQ(pythonFloat(-0.25), "-0.25");
+  EXPECT_EQ(pythonFloat(0.0001), "0.0001");
+}
+
+TEST_F(ParameterServicesTest, ADumpLoadedBackWithParamsFileGivesTheSameValues) {
+  RawParticipant participant(lease_.id());
+  Ros2ParamClient client(participant, "/perception");
+  std::map<std::string, msg::ParameterValue> before;
+  {
+    ChildProcess node({PERCEPTION_PATH, "--ros-args", "--params-file", PERCEPTION_PARAMS, "-p",
+                       "voxel_size:=0.15", "-p", "crop.max_x:=17.5"},
+                      {});
+    ASSERT_TRUE(client.waitForServices(seconds(20)));
+    before = fetchAll(client);
+    EXPECT_EQ(node.stop(), 0);
+  }
+  ASSERT_GT(before.size(), 20u);
+  ASSERT_EQ(before.count("crop.max_x"), 1u);
+  EXPECT_DOUBLE_EQ(before.at("crop.max_x").double_value(), 17.5);
+  EXPECT_EQ(before.at("sensor_frame").string_value(), "os_sensor");
+  const std::string dump = ros2ParamDump("/perception", before);
+  ASSERT_NE(dump.find("\n    crop:\n      max_x: 17.5\n"), std::string::npos) << dump;
+  const std::string path =
+      ::testing::TempDir() + "perception_dump_" + std::to_string(lease_.id()) + ".yaml";
+  std::ofstream(path) << dump;
+
+  // Wait until the first node's services are gone, then start one from the dump alone.
+  const auto gone = std::chrono::steady_clock::now() + seconds(10);
+  while (client.get.available() && std::chrono::steady_clock::now() < gone) {
+    std::this_thread::sleep_for(milliseconds(50));
+  }
+  ChildProcess node({PERCEPTION_PATH, "--ros-args", "--params-file", path}, {});
+  ASSERT_TRUE(client.waitForServices(seconds(20)));
+  const auto after = fetchAll(client);
+  ASSERT_EQ(after.size(), before.size()) << dump;
+  for (const auto& [name, value] : before) {
+    ASSERT_EQ(after.count(name), 1u) << name;
+    const auto& v = after.at(name);
+    EXPECT_EQ(v.type(), value.type()) << name;
+    EXPECT_EQ(v.bool_value(), value.bool_value()) << name;
+    EXPECT_EQ(v.integer_value(), value.integer_value()) << name;
+    EXPECT_EQ(v.double_value(), value.double_value()) << name;  // exact: repr round-trips
+    EXPECT_EQ(v.string_value(), value.string_value()) << name;
+  }
+  EXPECT_EQ(node.stop(), 0);
+}
+
+TEST_F(ParameterServicesTest, Ros2ParamVerbsOnATrackControllerProcess) {
+  RawParticipant participant(lease_.id());
+  EventReader events(participant);
+  Ros2ParamClient client(participant, "/track_controller");
+  ChildProcess node({TRACK_CONTROLLER_PATH}, {});
+  ASSERT_TRUE(client.waitForServices(seconds(20))) << "all six parameter services";
+
+  // The start-up event lists every declared parameter with its value.
+  const auto startup = events.waitFor(
+      "/track_controller", [](const auto& e) { return !e.new_parameters().empty(); }, seconds(10));
+  ASSERT_TRUE(startup.has_value()) << "the start-up ParameterEvent";
+  const auto& initial = startup->new_parameters();
+  const auto v_nom_entry = std::find_if(initial.begin(), initial.end(),
+                                        [](const auto& p) { return p.name() == "v_nom"; });
+  ASSERT_NE(v_nom_entry, initial.end());
+  EXPECT_EQ(v_nom_entry->value().type(), kDouble);
+  EXPECT_DOUBLE_EQ(v_nom_entry->value().double_value(), 0.6);
+
+  // list: every parameter, use_sim_time among them.
+  srv::ListParameters_Request list_request;
+  list_request.depth(0);
+  const auto list = client.list.call(list_request, kCallTimeout);
+  ASSERT_TRUE(list.has_value());
+  const auto& names = list->result().names();
+  for (const char* name : {"use_sim_time", "v_nom", "rate_hz", "mode", "max_waypoints"}) {
+    EXPECT_NE(std::find(names.begin(), names.end(), name), names.end()) << name;
+  }
+  EXPECT_EQ(names.size(), initial.size());
+
+  // get and get_parameter_types.
+  const auto v_nom = getOne(client, "v_nom");
+  ASSERT_TRUE(v_nom.has_value());
+  EXPECT_DOUBLE_EQ(v_nom->double_value(), 0.6);
+  srv::GetParameterTypes_Request types_request;
+  types_request.names({"use_sim_time", "max_waypoints", "v_nom", "mode", "no_such"});
+  const auto types = client.get_types.call(types_request, kCallTimeout);
+  ASSERT_TRUE(types.has_value());
+  EXPECT_EQ(types->types(), (std::vector<std::uint8_t>{kBool, kInteger, kDouble, kString, 0}));
+
+  // describe: ranges, read_only, choices.
+  srv::DescribeParameters_Request describe_request;
+  describe_request.names({"v_nom", "rate_hz", "mode", "max_waypoints"});
+  const auto described = client.describe.call(describe_request, kCallTimeout);
+  ASSERT_TRUE(described.has_value());
+  ASSERT_EQ(described->descriptors().size(), 4u);
+  const auto& d_v_nom = described->descriptors()[0];
+  EXPECT_EQ(d_v_nom.name(), "v_nom");
+  EXPECT_EQ(d_v_nom.type(), kDouble);
+  EXPECT_FALSE(d_v_nom.read_only());
+  ASSERT_EQ(d_v_nom.floating_point_range().size(), 1u);
+  EXPECT_DOUBLE_EQ(d_v_nom.floating_point_range()[0].from_value(), 0.0);
+  EXPECT_DOUBLE_EQ(d_v_nom.floating_point_range()[0].to_value(), 10.0);
+  EXPECT_FALSE(d_v_nom.description().empty());
+  EXPECT_TRUE(described->descriptors()[1].read_only()) << "rate_hz sizes the timer";
+  EXPECT_TRUE(contains(described->descriptors()[2].additional_constraints(), "pure_pursuit"));
+  ASSERT_EQ(described->descriptors()[3].integer_range().size(), 1u);
+  EXPECT_EQ(described->descriptors()[3].integer_range()[0].from_value(), 1);
+
+  // set in range: accepted, read back, announced.
+  const auto accepted = setOne(client, doubleParameter("v_nom", 0.5));
+  ASSERT_TRUE(accepted.has_value());
+  EXPECT_TRUE(accepted->successful()) << accepted->reason();
+  EXPECT_DOUBLE_EQ(getOne(client, "v_nom")->double_value(), 0.5);
+  const auto changed = events.waitFor(
+      "/track_controller",
+      [](const auto& e) {
+        return e.changed_parameters().size() == 1 && e.changed_parameters()[0].name() == "v_nom";
+      },
+      seconds(5));
+  ASSERT_TRUE(changed.has_value()) << "a changed_parameters event for v_nom";
+  EXPECT_DOUBLE_EQ(changed->changed_parameters()[0].value().double_value(), 0.5);
+
+  // Refused requests name the parameter and the expectation, and change nothing.
+  const auto out_of_range = setOne(client, doubleParameter("v_nom", 20.0));
+  ASSERT_TRUE(out_of_range.has_value());
+  EXPECT_FALSE(out_of_range->successful());
+  EXPECT_TRUE(contains(out_of_range->reason(), "v_nom")) << out_of_range->reason();
+  EXPECT_TRUE(contains(out_of_range->reason(), "[0, 10]")) << out_of_range->reason();
+  const auto cross_field = setOne(client, doubleParameter("v_min", 0.55));  // v_min > v_nom
+  ASSERT_TRUE(cross_field.has_value());
+  EXPECT_FALSE(cross_field->successful());
+  EXPECT_TRUE(contains(cross_field->reason(), "v_min")) << cross_field->reason();
+  const auto read_only = setOne(client, doubleParameter("rate_hz", 20.0));
+  ASSERT_TRUE(read_only.has_value());
+  EXPECT_FALSE(read_only->successful());
+  EXPECT_TRUE(contains(read_only->reason(), "read-only")) << read_only->reason();
+  const auto wrong_type = setOne(client, stringParameter("v_align", "fast"));
+  ASSERT_TRUE(wrong_type.has_value());
+  EXPECT_FALSE(wrong_type->successful());
+  EXPECT_TRUE(contains(wrong_type->reason(), "expected double")) << wrong_type->reason();
+  const auto unknown = setOne(client, doubleParameter("no_such_parameter", 1.0));
+  ASSERT_TRUE(unknown.has_value());
+  EXPECT_FALSE(unknown->successful());
+  EXPECT_DOUBLE_EQ(getOne(client, "v_nom")->double_value(), 0.5);
+  EXPECT_DOUBLE_EQ(getOne(client, "v_min")->double_value(), 0.15);
+  EXPECT_DOUBLE_EQ(getOne(client, "rate_hz")->double_value(), 10.0);
+  EXPECT_DOUBLE_EQ(getOne(client, "v_align")->double_value(), 0.25);
+
+  // Atomically: one bad value refuses all of them; a good set applies all of them.
+  srv::SetParametersAtomically_Request atomic;
+  atomic.parameters({doubleParameter("v_align", 0.2), doubleParameter("reach_radius", 99.0)});
+  const auto refused = client.set_atomically.call(atomic, kCallTimeout);
+  ASSERT_TRUE(refused.has_value());
+  EXPECT_FALSE(refused->result().successful());
+  EXPECT_TRUE(contains(refused->result().reason(), "reach_radius")) << refused->result().reason();
+  EXPECT_DOUBLE_EQ(getOne(client, "v_align")->double_value(), 0.25);
+  EXPECT_DOUBLE_EQ(getOne(client, "reach_radius")->double_value(), 0.15);
+  atomic.parameters({doubleParameter("v_align", 0.2), doubleParameter("reach_radius", 0.3)});
+  const auto applied = client.set_atomically.call(atomic, kCallTimeout);
+  ASSERT_TRUE(applied.has_value());
+  EXPECT_TRUE(applied->result().successful()) << applied->result().reason();
+  EXPECT_DOUBLE_EQ(getOne(client, "v_align")->double_value(), 0.2);
+  EXPECT_DOUBLE_EQ(getOne(client, "reach_radius")->double_value(), 0.3);
+
+  // As rclcpp: a get or describe naming an undeclared parameter answers nothing.
+  srv::GetParameters_Request bad_get;
+  bad_get.names({"v_nom", "no_such"});
+  const auto empty = client.get.call(bad_get, kCallTimeout);
+  ASSERT_TRUE(empty.has_value());
+  EXPECT_TRUE(empty->values().empty());
+  EXPECT_EQ(node.stop(), 0);
+}
+
+TEST_F(ParameterServicesTest, ADrivingControllerTakesALowerSpeedLimitOnTheNextCycles) {
+  RawParticipant participant(lease_.id());
+  Ros2ParamClient client(participant, "/track_controller");
+  ChildProcess node({TRACK_CONTROLLER_PATH}, {});
+  Tester tester(lease_.id());
+  ASSERT_TRUE(tester.waitForController(seconds(20)));
+  ASSERT_TRUE(client.waitForServices(seconds(20)));
+  tester.sendWaypoints(30, 0.5f);
+  ASSERT_TRUE(tester.waitForMotion(milliseconds(5000)));
+  double fastest = 0.0;
+  for (const auto& t : tester.nextTwists(5)) fastest = std::max(fastest, t.linear().x());
+  EXPECT_GT(fastest, 0.45) << "driving at the waypoints' 0.5 m/s before the change";
+
+  srv::SetParametersAtomically_Request slower;
+  slower.parameters({doubleParameter("v_nom", 0.3), doubleParameter("max_speed", 0.3)});
+  const auto reply = client.set_atomically.call(slower, kCallTimeout);
+  ASSERT_TRUE(reply.has_value());
+  ASSERT_TRUE(reply->result().successful()) << reply->result().reason();
+  // Commands already on the wire when the reply was written may still arrive; every command
+  // of a later cycle respects the new cap.
+  tester.spinFor(milliseconds(150));
+  const auto after = tester.nextTwists(5);
+  ASSERT_EQ(after.size(), 5u);
+  for (const auto& t : after) {
+    EXPECT_LE(t.linear().x(), 0.3 + 1e-9);
+    EXPECT_GT(t.linear().x(), 0.0) << "still driving";
+  }
+  EXPECT_EQ(node.stop(), 0);
+}
+
+TEST_F(ParameterServicesTest, EveryNodeOfTheContainerServesItsOwnParameters) {
+  RawParticipant participant(lease_.id());
+  Ros2ParamClient perception(participant, "/perception");
+  Ros2ParamClient planner(participant, "/planner");
+  Ros2ParamClient controller(participant, "/track_controller");
+  ChildProcess container({CONTAINER_PATH, "--nodes", "perception,planner,track_controller"}, {});
+  ASSERT_TRUE(perception.waitForServices(seconds(30)));
+  ASSERT_TRUE(planner.waitForServices(seconds(10)));
+  ASSERT_TRUE(controller.waitForServices(seconds(10)));
+
+  // Each answers for itself.
+  EXPECT_TRUE(getOne(perception, "voxel_size").has_value());
+  EXPECT_FALSE(getOne(perception, "v_nom").has_value());
+  EXPECT_TRUE(getOne(planner, "lambda_smoothness").has_value());
+  EXPECT_TRUE(getOne(controller, "v_nom").has_value());
+
+  // A dotted perception name lists under its prefix.
+  srv::ListParameters_Request crop;
+  crop.prefixes({"crop"});
+  crop.depth(0);
+  const auto listed = perception.list.call(crop, kCallTimeout);
+  ASSERT_TRUE(listed.has_value());
+  EXPECT_EQ(listed->result().names().size(), 6u);
+  EXPECT_EQ(listed->result().prefixes(), std::vector<std::string>{"crop"});
+
+  // Live changes on two nodes of one process; the third is untouched.
+  // The core's cross-field rule holds: the speed limit may not fall below nominal_speed (0.6).
+  const auto below_nominal = setOne(planner, doubleParameter("max_speed", 0.5));
+  ASSERT_TRUE(below_nominal.has_value());
+  EXPECT_FALSE(below_nominal->successful());
+  EXPECT_TRUE(contains(below_nominal->reason(), "nominal_speed")) << below_nominal->reason();
+  EXPECT_DOUBLE_EQ(getOne(planner, "max_speed")->double_value(), 1.0);
+  const auto planner_set = setOne(planner, doubleParameter("max_speed", 0.8));
+  ASSERT_TRUE(planner_set.has_value());
+  EXPECT_TRUE(planner_set->successful()) << planner_set->reason();
+  EXPECT_DOUBLE_EQ(getOne(planner, "max_speed")->double_value(), 0.8);
+  const auto voxel = setOne(perception, doubleParameter("voxel_size", 0.2));
+  ASSERT_TRUE(voxel.has_value());
+  EXPECT_TRUE(voxel->successful()) << voxel->reason();
+  EXPECT_DOUBLE_EQ(getOne(controller, "max_speed")->double_value(), 1.0);
+  const auto read_only = setOne(planner, doubleParameter("robot_width", 2.0));
+  ASSERT_TRUE(read_only.has_value());
+  EXPECT_FALSE(read_only->successful());
+  EXPECT_EQ(container.stop(), 0);
+}
+
+void flattenKeys(const YAML::Node& map, const std::string& prefix, std::set<std::string>& out) {
+  for (const auto& entry : map) {
+    const std::string key = prefix + entry.first.as<std::string>();
+    if (entry.second.IsMap()) {
+      flattenKeys(entry.second, key + ".", out);
+    } else {
+      out.insert(key);
+    }
+  }
+}
+
+/// The dynamic parameters docs/parameters.md lists for `node` (its table row).
+std::set<std::string> documentedDynamic(const std::string& node) {
+  std::ifstream in(std::string(SOURCE_DIR) + "/docs/parameters.md");
+  const std::regex name("`([a-z_.]+)`");
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("| " + node + " |", 0) != 0) continue;
+    const std::size_t start = node.size() + 4;
+    const std::string cell = line.substr(start, line.find(" |", start) - start);
+    std::set<std::string> out;
+    for (std::sregex_iterator it(cell.begin(), cell.end(), name), end; it != end; ++it) {
+      out.insert((*it)[1]);
+    }
+    return out;
+  }
+  return {"(no row for " + node + ")"};
+}
+
+TEST_F(ParameterServicesTest, ParameterFilesDeclarationsAndTheDocsTableAgree) {
+  RawParticipant participant(lease_.id());
+  const std::vector<std::string> nodes = {"perception", "planner", "sim", "track_controller"};
+  std::vector<std::unique_ptr<Ros2ParamClient>> clients;
+  for (const auto& n : nodes)
+    clients.push_back(std::make_unique<Ros2ParamClient>(participant, "/" + n));
+  ChildProcess container({CONTAINER_PATH, "--nodes", "perception,planner,sim,track_controller"},
+                         {});
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const std::string& node = nodes[i];
+    Ros2ParamClient& client = *clients[i];
+    ASSERT_TRUE(client.waitForServices(seconds(30))) << node;
+    const auto values = fetchAll(client);
+    std::vector<std::string> names;
+    for (const auto& [name, value] : values) names.push_back(name);
+    srv::DescribeParameters_Request request;
+    request.names(names);
+    const auto described = client.describe.call(request, kCallTimeout);
+    ASSERT_TRUE(described.has_value()) << node;
+    ASSERT_EQ(described->descriptors().size(), names.size()) << node;
+    std::set<std::string> declared, dynamic;
+    for (const auto& d : described->descriptors()) {
+      if (d.name() != "use_sim_time") declared.insert(d.name());
+      if (!d.read_only()) dynamic.insert(d.name());
+      EXPECT_FALSE(d.description().empty()) << node << " " << d.name();
+    }
+    std::set<std::string> in_file;
+    const YAML::Node file = YAML::LoadFile(std::string(SOURCE_DIR) + "/params/" + node + ".yaml");
+    flattenKeys(file[node]["ros__parameters"], "", in_file);
+    EXPECT_EQ(in_file, declared) << "params/" << node << ".yaml against the node's declarations";
+    EXPECT_EQ(documentedDynamic(node), dynamic) << "docs/parameters.md against " << node;
+  }
+  EXPECT_EQ(container.stop(), 0);
+}
+
+}  // namespace
+}  // namespace orchard_nav::test

@@ -1,0 +1,20 @@
+# The parameter services and /parameter_events of the node executables and the container, used
+# by a client written directly on Fast DDS (what `ros2 param` does).
+if(TARGET orchard_nav_track_controller AND TARGET orchard_nav_container
+   AND TARGET orchard_nav_perception_node)
+  add_executable(test_components_parameter_services parameter_services_test.cpp)
+  target_include_directories(test_components_parameter_services PRIVATE
+    ${PROJECT_SOURCE_DIR}/test/ros)
+  target_link_libraries(test_components_parameter_services PRIVATE
+    orchard_nav_ros orchard_nav_warnings GTest::gtest_main)
+  target_compile_definitions(test_components_parameter_services PRIVATE
+    TRACK_CONTROLLER_PATH="$<TARGET_FILE:orchard_nav_track_controller>"
+    CONTAINER_PATH="$<TARGET_FILE:orchard_nav_container>"
+    PERCEPTION_PATH="$<TARGET_FILE:orchard_nav_perception_node>"
+    PERCEPTION_PARAMS="${PROJECT_SOURCE_DIR}/params/perception.yaml"
+    SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(test_components_parameter_services orchard_nav_track_controller
+    orchard_nav_container orchard_nav_perception_node)
+  gtest_discover_tests(test_components_parameter_services DISCOVERY_TIMEOUT 120
+    PROPERTIES TIMEOUT 120 LABELS dds)
+endif()
