@@ -16,8 +16,8 @@
 #include <set>
 #include <sstream>
 
-#include "../reliability/domain_lease.hpp"
 #include "child_process.hpp"
+#include "domain_lease.hpp"
 #include "ros2_param_client.hpp"
 #include "track_controller_harness.hpp"
 #include "yaml-cpp/yaml.h"

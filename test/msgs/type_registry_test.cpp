@@ -27,9 +27,11 @@ TEST(TypeHash, MatchesRos2JazzyVectors) {
 
 // rcl_interfaces (parameter services and /parameter_events): the hashes rosidl_generator_c
 // emits in Jazzy's rcl_interfaces *__description.c files (their own get_type_hash and the
-// EXPECTED_HASH of referenced types). No published value was found for the _Response
-// messages of the six services other than SetParametersAtomically; they follow from the
-// message hashes pinned here by the same algorithm.
+// EXPECTED_HASH of referenced types). A service's hash covers its _Request, _Response and _Event
+// descriptions, so the four service hashes below also vouch for GetParameters_Response,
+// GetParameterTypes_Response, ListParameters_Response (and ListParametersResult) and
+// DescribeParameters_Response. No published value was found for SetParameters (service,
+// request, response) and ParameterType; they are computed by the same code from the same text.
 TEST(TypeHash, MatchesRos2JazzyRclInterfaces) {
   const TypeRegistry& types = builtinTypes();
   const std::vector<std::pair<std::string, std::string>> published = {
