@@ -5,6 +5,8 @@
 
 #include "orchard_nav/ros/time.hpp"
 
+#include "orchard_nav/ros/parameter_services.hpp"
+
 namespace orchard_nav::ros {
 namespace {
 
@@ -51,6 +53,7 @@ Node::Node(Context& context, NodeOptions options)
 }
 
 Node::~Node() {
+  parameter_services_.reset();
   clock_subscription_.reset();
   if (finished_) context_.removeNode(ns_, name_);
 }
@@ -60,6 +63,7 @@ void Node::finishParameters() {
   parameters_.checkAllDeclared();
   context_.addNode(ns_, name_);
   finished_ = true;
+  parameter_services_ = std::make_unique<ParameterServices>(*this, parameters_);
   if (clock_->isSimTime()) {
     clock_subscription_ = createSubscription<rosgraph_msgs::msg::Clock>(
         "/clock", Qos::bestEffortLatest(),
