@@ -29,6 +29,17 @@ planner:
     astar_resolution: 0.10         # cell size of the OctoMap occupancy and the A* grid [m], [0.02, 1]
     clearance_margin: 0.10         # optimiser's buffer over d_safe: collision set and A* keep d_safe + this where there is room, so the curve (which cuts its control polygon) still passes the d_safe post-check [m], [0, 1]
     window_margin: 3.0             # margin around the initial trajectory for obstacles and A* [m], [0.5, 50]
+    # --- Fused obstacle map (rolling planar OctoMap, log-odds; cell = astar_resolution) ---
+    map_window_radius: 12.0        # half side of the square window kept around the sensor [m], >= horizon + window_margin + 1
+    map_prob_hit: 0.7              # P(occupied | hit), (0.5, 1)
+    map_prob_miss: 0.4             # P(occupied | a ray passed through), (0, 0.5): a return seen once is cleared by 3 clouds seeing through it
+    map_clamp_min: 0.12            # lower probability clamp, (0, 0.5)
+    map_clamp_max: 0.9             # upper clamp, (0.5, 1): any cell is cleared by at most 6 see-through clouds (no trail)
+    map_point_spacing: 0.01        # sub-grid of the points kept per cell [m], (0, astar_resolution]
+    map_miss_height_tolerance: 0.10  # a ray clears a cell only within its hit heights +- this [m], >= 0
+    sensor_x: 0.3                  # sensor origin in base_link (rays of the fused map) [m] (the simulator's LiDAR, as perception.yaml mounting)
+    sensor_y: 0.0
+    sensor_z: 0.9
     # --- Optimiser (L-BFGS) ---
     max_iterations: 200            # iteration cap per L-BFGS solve, [1, 100000]
     max_solve_time: 0.02           # wall-time cap of one cycle's optimisation, retries included [s], (0, 10]

@@ -1,9 +1,13 @@
 // Replanning cost of LocalPlanner on the paper's orchard scene (4.5 m row, trees every 1.5 m, one
-// obstacle on the path): the robot drives the plan closed loop at 10 Hz and every cycle is one
-// benchmark iteration. Reported as counters (microseconds): p50/p99 of the whole replan, of the
-// front-end (everything but L-BFGS) and of the optimisation, all wall time; p50/p99 of the thread's
-// CPU time per replan (wall time minus preemption on a shared machine); mean L-BFGS iterations and
-// evaluations; cold against hot start; growth with horizon length and cloud size.
+// obstacle on the path): the robot drives the plan closed loop at 10 Hz, every cycle is one cloud
+// (the scene's, fused into the map from the sensor at the robot) and one replan, and is one
+// benchmark iteration. Reported as counters (microseconds): p50/p99 of the replan (plan() alone,
+// querying the map), of the front-end (everything but L-BFGS) and of the optimisation, all wall
+// time; p50/p99 of the thread's CPU time per replan (wall time minus preemption on a shared
+// machine); p50/p99 of the map update per cloud (fusion, k-d tree; the A* occupancy is built
+// lazily inside the first replan that needs it); mean L-BFGS iterations and evaluations; plan
+// quality (the smallest clearance to the cloud over all plans, the mean of each plan's peak
+// curvature and its length); cold against hot start; growth with horizon length and cloud size.
 //
 //   bench_planner_replan --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
@@ -11,6 +15,7 @@
 #include <time.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <vector>
 
@@ -20,17 +25,32 @@
 namespace orchard_nav::planner {
 namespace {
 
-/// The requests of one closed-loop drive past the obstacle (perfect tracking of each plan).
-std::vector<PlanningRequest> driveSequence(const Parameters& params, const scenes::Scene& scene) {
+/// One cycle of the drive: the robot's request (no points: the planner reads its map) and the
+/// sensor origin from which the scene's cloud is fused before it.
+struct Cycle {
+  PlanningRequest request;
+  Eigen::Vector3d sensor;
+};
+
+PlanningRequest requestAt(const scenes::Scene& scene, const Pose2D& pose, double speed,
+                          double time) {
+  PlanningRequest r = scenes::makeRequest(scene, pose.x, pose.y, pose.theta, speed, time);
+  r.obstacle_points.clear();
+  return r;
+}
+
+/// The cycles of one closed-loop drive past the obstacle (perfect tracking of each plan).
+std::vector<Cycle> driveSequence(const Parameters& params, const scenes::Scene& scene) {
   LocalPlanner planner(params);
-  std::vector<PlanningRequest> out;
+  std::vector<Cycle> out;
   Pose2D pose{0.0, 0.0, 0.0};
   double speed = 0.6;
   double time = 0.0;
   while (pose.x < 12.0 && time < 60.0) {
-    PlanningRequest req = scenes::makeRequest(scene, pose.x, pose.y, pose.theta, speed, time);
-    const PlanningResult r = planner.plan(req);
-    out.push_back(std::move(req));
+    Cycle cycle{requestAt(scene, pose, speed, time), params.sensorOrigin(pose)};
+    planner.updateMap(scene.cloud, cycle.sensor);
+    const PlanningResult r = planner.plan(cycle.request);
+    out.push_back(std::move(cycle));
     if (!r.ok()) break;
     const Eigen::Vector2d p = r.trajectory->value(0.1);
     const Eigen::Vector2d v = r.trajectory->derivative(0.1, 1);
@@ -39,6 +59,31 @@ std::vector<PlanningRequest> driveSequence(const Parameters& params, const scene
     time += 0.1;
   }
   return out;
+}
+
+/// Plan quality: smallest clearance to the cloud, peak curvature, length (sampled every 0.02 s).
+struct Quality {
+  double clearance = INFINITY;
+  double peak_curvature = 0.0;
+  double length = 0.0;
+};
+
+Quality qualityOf(const UniformBSpline& curve, const ObstacleIndex& cloud) {
+  Quality q;
+  Eigen::Vector2d last = curve.value(0.0);
+  for (double t = 0.0; t <= curve.duration(); t += 0.02) {
+    const Eigen::Vector2d p = curve.value(t);
+    const Eigen::Vector2d v = curve.derivative(t, 1), a = curve.derivative(t, 2);
+    q.clearance = std::min(q.clearance, cloud.nearestDistance(p));
+    const double speed = v.norm();
+    if (speed > 0.05) {
+      q.peak_curvature = std::max(
+          q.peak_curvature, std::abs(v.x() * a.y() - v.y() * a.x()) / (speed * speed * speed));
+    }
+    q.length += (p - last).norm();
+    last = p;
+  }
+  return q;
 }
 
 /// CPU time of this thread [us]: unlike wall time it excludes preemption by other processes.
@@ -57,15 +102,25 @@ double percentile(std::vector<double> v, double q) {
 
 void runReplan(benchmark::State& state, const Parameters& params, const scenes::Scene& scene,
                bool hot) {
-  const std::vector<PlanningRequest> sequence = driveSequence(params, scene);
+  const std::vector<Cycle> sequence = driveSequence(params, scene);
+  std::vector<Eigen::Vector2d> planar;
+  for (const auto& p : scene.cloud) planar.emplace_back(p.x(), p.y());
+  ObstacleIndex cloud_index;
+  cloud_index.build(planar);
   LocalPlanner planner(params);
-  std::vector<double> total, front, opt, cpu;
+  std::vector<double> total, front, opt, cpu, map;
   double iterations = 0.0, evaluations = 0.0, failures = 0.0, points = 0.0;
+  double min_clearance = INFINITY, curvature = 0.0, length = 0.0, plans = 0.0;
   std::size_t k = 0;
   for (auto _ : state) {
     if (!hot) planner.resetHotStart();
+    const Cycle& cycle = sequence[k];
+    const auto m0 = std::chrono::steady_clock::now();
+    planner.updateMap(scene.cloud, cycle.sensor);
+    map.push_back(
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - m0).count());
     const double c0 = threadCpuMicros();
-    const PlanningResult r = planner.plan(sequence[k]);
+    const PlanningResult r = planner.plan(cycle.request);
     cpu.push_back(threadCpuMicros() - c0);
     benchmark::DoNotOptimize(r.samples.data());
     k = (k + 1) % sequence.size();
@@ -76,6 +131,15 @@ void runReplan(benchmark::State& state, const Parameters& params, const scenes::
     evaluations += r.stats.evaluations;
     failures += r.ok() ? 0.0 : 1.0;
     points += r.stats.obstacle_points;
+    if (r.ok()) {
+      state.PauseTiming();
+      const Quality q = qualityOf(*r.trajectory, cloud_index);
+      state.ResumeTiming();
+      min_clearance = std::min(min_clearance, q.clearance);
+      curvature += q.peak_curvature;
+      length += q.length;
+      plans += 1.0;
+    }
   }
   const double n = static_cast<double>(total.size());
   state.counters["p50_us"] = percentile(total, 0.50);
@@ -86,10 +150,15 @@ void runReplan(benchmark::State& state, const Parameters& params, const scenes::
   state.counters["fe_p99_us"] = percentile(front, 0.99);
   state.counters["opt_p50_us"] = percentile(opt, 0.50);
   state.counters["opt_p99_us"] = percentile(opt, 0.99);
+  state.counters["map_p50_us"] = percentile(map, 0.50);
+  state.counters["map_p99_us"] = percentile(map, 0.99);
   state.counters["iters"] = iterations / n;
   state.counters["evals"] = evaluations / n;
   state.counters["fail_rate"] = failures / n;
-  state.counters["cloud_pts"] = points / n;
+  state.counters["map_pts"] = points / n;
+  state.counters["clear_min"] = min_clearance;
+  state.counters["curv_mean"] = plans > 0.0 ? curvature / plans : 0.0;
+  state.counters["len_mean"] = plans > 0.0 ? length / plans : 0.0;
 }
 
 void BM_ReplanHot(benchmark::State& state) {
@@ -101,12 +170,22 @@ void BM_ReplanCold(benchmark::State& state) {
 void BM_ReplanHorizon(benchmark::State& state) {
   Parameters params;
   params.horizon = static_cast<double>(state.range(0));
+  params.map_window_radius = params.horizon + params.window_margin + 1.0;
   runReplan(state, params, scenes::rowWithObstacle(6.0), true);
 }
 void BM_ReplanCloudSize(benchmark::State& state) {
   // Points per trunk ring (5 rings per trunk); the obstacle gets twice as many.
   runReplan(state, Parameters{}, scenes::rowWithObstacle(6.0, static_cast<int>(state.range(0))),
             true);
+}
+
+void BM_ReplanStoppingRule(benchmark::State& state) {
+  // L-BFGS stops when ||grad J|| <= 10^-k max(1, ||x||) or the cost fell by less than 10^-k
+  // over 3 iterations: iterations against plan quality.
+  Parameters params;
+  params.gradient_tolerance = std::pow(10.0, -static_cast<double>(state.range(0)));
+  params.relative_cost_tolerance = params.gradient_tolerance;
+  runReplan(state, params, scenes::rowWithObstacle(6.0), true);
 }
 
 BENCHMARK(BM_ReplanHot)->Iterations(2000)->Unit(benchmark::kMicrosecond);
@@ -118,6 +197,7 @@ BENCHMARK(BM_ReplanHorizon)
     ->Arg(16)
     ->Iterations(1000)
     ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ReplanStoppingRule)->DenseRange(2, 6)->Iterations(1000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ReplanCloudSize)
     ->Arg(8)
     ->Arg(16)

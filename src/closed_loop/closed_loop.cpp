@@ -89,7 +89,6 @@ ClosedLoopResult runClosedLoop(const ClosedLoopConfig& config, const ProgressCal
     request.speed = odom->twist.vx;
     request.time = odom->stamp;
     request.path = config.task_path;
-    request.obstacle_points = obstacles;
     const planner::PlanningResult r = planner.plan(request);
     const std::string status = planner::toString(r.status);
     ++result.planner_status_counts[status];
@@ -130,13 +129,15 @@ ClosedLoopResult runClosedLoop(const ClosedLoopConfig& config, const ProgressCal
     bool new_cloud = false;
     if (auto scan = simulator.scan()) {
       const perception::ProcessResult out = pipeline.process(scan->cloud, poses);
-      if (out.ok()) {
+      if (out.ok() && odom) {
+        // As the planner node: fused from the sensor origin at the latest odometry pose.
         obstacles.clear();
         obstacles.reserve(out.points.size());
         for (const auto& q : out.points) obstacles.emplace_back(q.x, q.y, q.z);
+        planner.updateMap(obstacles, config.planner.sensorOrigin(odom->pose));
         have_cloud = true;
         new_cloud = true;
-      } else {
+      } else if (!out.ok()) {
         ++result.perception_failures;
       }
     }

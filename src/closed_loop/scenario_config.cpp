@@ -119,6 +119,9 @@ ClosedLoopConfig configFromScenario(const runner::Scenario& s, int trial) {
   c.perception.mounting.roll = c.sim.lidar.mount_roll;
   c.perception.mounting.pitch = c.sim.lidar.mount_pitch;
   c.perception.mounting.yaw = c.sim.lidar.mount_yaw;
+  c.planner.sensor_x = c.sim.lidar.mount_x;  // the rays of the planner's fused map
+  c.planner.sensor_y = c.sim.lidar.mount_y;
+  c.planner.sensor_z = c.sim.lidar.mount_z;
   const int points = std::max(2, static_cast<int>(std::ceil(s.task.length / s.task.spacing)) + 1);
   for (int i = 0; i < points; ++i) {
     const double along = s.task.length * i / (points - 1);

@@ -114,7 +114,18 @@ void PlannerComponent::onCloud(const sensor_msgs::msg::PointCloud2& msg) {
                                             std::to_string(cloud.non_finite + cloud.points.size()) +
                                             " points with a non-finite coordinate");
   }
-  request_.obstacle_points = std::move(cloud.points);
+  if (!odom_received_) {
+    warnings_.warn("cloud before odom",
+                   node_.resolve("obstacle_points") +
+                       ": no odometry yet for the sensor origin: cloud not fused");
+    return;
+  }
+  // Fused once per cloud, from the sensor at the latest odometry pose (the cloud is a few ms
+  // old: < 1 cm of travel at 1.5 m/s, below the map's 0.1 m cell); the replans only query it.
+  if (!planner_->updateMap(cloud.points, params_.sensorOrigin(robot_pose_))) {
+    warnings_.reject("obstacle_points", "cloud refused by the planner's map (too many points)");
+    return;
+  }
   const double t = now();
   cloud_received_ = t;
   if (!last_cycle_ || t - *last_cycle_ >= kMinCycleFraction / settings_.rate_hz) planCycle();
@@ -349,6 +360,27 @@ void PlannerComponent::declareParameters() {
       "reuse the previous solution only if it passes this close to the robot [m], > 0", 0.0, 100.0);
   c.output_spacing = real("output_spacing", d.output_spacing,
                           "arc-length spacing of the /local_plan poses [m]", 0.01, 2.0);
+  c.map_window_radius =
+      real("map_window_radius", d.map_window_radius,
+           "half side of the fused map's square window [m], >= horizon + window_margin + 1", 1.0,
+           1000.0);
+  c.map_prob_hit =
+      real("map_prob_hit", d.map_prob_hit, "fused map P(occupied | hit), (0.5, 1)", 0.5, 1.0);
+  c.map_prob_miss = real("map_prob_miss", d.map_prob_miss,
+                         "fused map P(occupied | ray through), (0, 0.5)", 0.0, 0.5);
+  c.map_clamp_min = real("map_clamp_min", d.map_clamp_min,
+                         "fused map lower probability clamp, (0, 0.5)", 0.0, 0.5);
+  c.map_clamp_max = real("map_clamp_max", d.map_clamp_max,
+                         "fused map upper probability clamp, (0.5, 1)", 0.5, 1.0);
+  c.map_point_spacing =
+      real("map_point_spacing", d.map_point_spacing,
+           "sub-grid of the points kept per map cell [m], (0, astar_resolution]", 0.0, 1.0);
+  c.map_miss_height_tolerance =
+      real("map_miss_height_tolerance", d.map_miss_height_tolerance,
+           "a ray clears a cell only within its hit heights +- this [m], >= 0", 0.0, 10.0);
+  c.sensor_x = real("sensor_x", d.sensor_x, "sensor origin in base_link, x [m]", -100.0, 100.0);
+  c.sensor_y = real("sensor_y", d.sensor_y, "sensor origin in base_link, y [m]", -100.0, 100.0);
+  c.sensor_z = real("sensor_z", d.sensor_z, "sensor origin in base_link, z [m]", -100.0, 100.0);
   c.max_obstacle_points = integer("max_obstacle_points", d.max_obstacle_points,
                                   "most obstacle points the planner accepts per cycle", 1, 1e9);
   c.max_path_points = integer("max_path_points", d.max_path_points,

@@ -1,4 +1,4 @@
-# Smooth-Planner core library (no DDS): B-spline, front-end (k-d tree, OctoMap, A*), cost terms,
+# Smooth-Planner core library (no DDS): B-spline, fused OctoMap, front-end (k-d tree, A*), cost terms,
 # L-BFGS optimiser and the LocalPlanner cycle.
 find_package(octomap REQUIRED)
 
@@ -8,6 +8,7 @@ add_library(orchard_nav_planner STATIC
   collision_check.cpp
   cost_terms.cpp
   front_end.cpp
+  fused_obstacle_map.cpp
   grid_astar.cpp
   hot_start.cpp
   inflated_occupancy.cpp
@@ -15,6 +16,7 @@ add_library(orchard_nav_planner STATIC
   obstacle_index.cpp
   parameters.cpp
   reference_trajectory.cpp
+  replan_steps.cpp
   trajectory_optimizer.cpp
   trajectory_output.cpp
   uniform_bspline.cpp)

@@ -32,16 +32,19 @@ FrontEnd::FrontEnd(double safe_distance, double resolution, double clearance_mar
   }
 }
 
-void FrontEnd::beginCycle(const std::vector<Eigen::Vector2d>* window_points,
-                          const Eigen::Vector2d& lo, const Eigen::Vector2d& hi,
-                          const Eigen::Vector2d& origin) {
-  if (!current_sides_.empty()) previous_sides_ = std::move(current_sides_);
-  current_sides_.clear();
-  origin_ = origin;
-  points_ = window_points;
+void FrontEnd::setObstacles(const std::vector<Eigen::Vector2d>* points, const Eigen::Vector2d& lo,
+                            const Eigen::Vector2d& hi) {
+  points_ = points;
   lo_ = lo;
   hi_ = hi;
   built_ = false;
+}
+
+void FrontEnd::beginCycle(const Eigen::Vector2d& origin) {
+  if (!current_sides_.empty()) previous_sides_ = std::move(current_sides_);
+  current_sides_.clear();
+  origin_ = origin;
+  occupancy_.setQueryOffset(origin_);
 }
 
 const InflatedOccupancy& FrontEnd::occupancy() {
@@ -49,6 +52,7 @@ const InflatedOccupancy& FrontEnd::occupancy() {
     static const std::vector<Eigen::Vector2d> kNone;
     occupancy_.build(points_ != nullptr ? *points_ : kNone, lo_, hi_, resolution_,
                      safe_distance_ + clearance_margin_);
+    occupancy_.setQueryOffset(origin_);
     built_ = true;
   }
   return occupancy_;

@@ -1,43 +1,19 @@
 #include "orchard_nav/planner/inflated_occupancy.hpp"
 
-#include <octomap/OcTree.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
 namespace orchard_nav::planner {
-namespace {
-
-/// Height of the single z slice the planar cloud is projected onto (window-local frame).
-constexpr double kSliceZ = 0.0;
-
-}  // namespace
-
-struct InflatedOccupancy::Impl {
-  std::unique_ptr<octomap::OcTree> tree;
-};
-
-InflatedOccupancy::InflatedOccupancy() : impl_(std::make_unique<Impl>()) {}
-InflatedOccupancy::~InflatedOccupancy() = default;
-
-std::size_t InflatedOccupancy::occupiedVoxels() const {
-  if (!impl_->tree) return 0;
-  std::size_t n = 0;
-  for (auto it = impl_->tree->begin_leafs(), end = impl_->tree->end_leafs(); it != end; ++it) {
-    if (impl_->tree->isNodeOccupied(*it)) ++n;
-  }
-  return n;
-}
 
 Eigen::Vector2i InflatedOccupancy::cellOf(const Eigen::Vector2d& p) const {
-  const Eigen::Vector2d local = (p - origin_) / resolution_;
+  const Eigen::Vector2d local = (p + offset_ - origin_) / resolution_;
   return {static_cast<int>(std::floor(local.x())), static_cast<int>(std::floor(local.y()))};
 }
 
 Eigen::Vector2d InflatedOccupancy::centreOf(const Eigen::Vector2i& cell) const {
-  return origin_ + (cell.cast<double>() + Eigen::Vector2d::Constant(0.5)) * resolution_;
+  return origin_ - offset_ + (cell.cast<double>() + Eigen::Vector2d::Constant(0.5)) * resolution_;
 }
 
 void InflatedOccupancy::build(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& lo,
@@ -53,11 +29,7 @@ void InflatedOccupancy::build(const std::vector<Eigen::Vector2d>& points, const 
   if (!std::isfinite(inflation_radius) || inflation_radius < 0.0) {
     throw std::invalid_argument("InflatedOccupancy: inflation_radius must be finite and >= 0");
   }
-  if (!impl_->tree || impl_->tree->getResolution() != resolution) {
-    impl_->tree = std::make_unique<octomap::OcTree>(resolution);
-  } else {
-    impl_->tree->clear();
-  }
+  offset_ = Eigen::Vector2d::Zero();
   resolution_ = resolution;
   origin_ = lo;
   inflation_radius_ = inflation_radius;
@@ -66,19 +38,15 @@ void InflatedOccupancy::build(const std::vector<Eigen::Vector2d>& points, const 
   const std::size_t cells = static_cast<std::size_t>(width_) * height_;
   seen_.assign(cells, 0);
 
-  // 1. Occupancy into the OctoMap, each planar cell inserted once (the dense `seen_` mask only
-  //    avoids repeated tree descents for the many points of one voxel).
-  octomap::OcTree& tree = *impl_->tree;
+  // 1. Occupied cells, counted once each.
+  occupied_cells_ = 0;
   for (const Eigen::Vector2d& p : points) {
     const Eigen::Vector2i c = cellOf(p);
     if (!inside(c)) continue;
     std::uint8_t& s = seen_[static_cast<std::size_t>(c.y()) * width_ + c.x()];
     if (s != 0) continue;
     s = 1;
-    const Eigen::Vector2d centre = centreOf(c) - origin_;
-    octomap::OcTreeKey key;
-    if (!tree.coordToKeyChecked(centre.x(), centre.y(), kSliceZ, key)) continue;
-    tree.updateNode(key, true, /*lazy_eval=*/true);
+    ++occupied_cells_;
   }
 
   // 2. Clearance, lazily: the distinct planar points (the rings of a trunk seen at several
@@ -97,7 +65,8 @@ void InflatedOccupancy::build(const std::vector<Eigen::Vector2d>& points, const 
   bucket_height_ = static_cast<int>(std::ceil((hi.y() - lo.y()) / bucket_size_)) + 3;
   const auto bucket_of = [this](const Eigen::Vector2d& p) {
     const Eigen::Vector2d b = (p - bucket_origin_) / bucket_size_;
-    return Eigen::Vector2i(static_cast<int>(std::floor(b.x())), static_cast<int>(std::floor(b.y())));
+    return Eigen::Vector2i(static_cast<int>(std::floor(b.x())),
+                           static_cast<int>(std::floor(b.y())));
   };
   const std::size_t buckets = static_cast<std::size_t>(bucket_width_) * bucket_height_;
   std::vector<int> count(buckets + 1, 0);
@@ -123,7 +92,7 @@ double InflatedOccupancy::clearance(const Eigen::Vector2i& cell) const {
   if (!inside(cell)) return 0.0;
   double& cached = clearance_[static_cast<std::size_t>(cell.y()) * width_ + cell.x()];
   if (!std::isnan(cached)) return cached;
-  const Eigen::Vector2d c = centreOf(cell);
+  const Eigen::Vector2d c = centreOf(cell) + offset_;
   const Eigen::Vector2d b = (c - bucket_origin_) / bucket_size_;
   const int bx = static_cast<int>(std::floor(b.x())), by = static_cast<int>(std::floor(b.y()));
   double best = std::numeric_limits<double>::infinity();

@@ -10,6 +10,7 @@
 #include "orchard_nav/planner/cost_terms.hpp"
 #include "orchard_nav/planner/hot_start.hpp"
 #include "orchard_nav/planner/reference_trajectory.hpp"
+#include "orchard_nav/planner/replan_steps.hpp"
 #include "orchard_nav/planner/trajectory_optimizer.hpp"
 #include "orchard_nav/planner/trajectory_output.hpp"
 
@@ -21,31 +22,6 @@ using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
-
-/// Unit gradient of the obstacle distance at q by central differences (0 where it is flat).
-Eigen::Vector2d distanceGradient(const ObstacleIndex& obstacles, const Eigen::Vector2d& q) {
-  constexpr double h = 0.01;
-  const Eigen::Vector2d dx(h, 0.0), dy(0.0, h);
-  const Eigen::Vector2d g(obstacles.nearestDistance(q + dx) - obstacles.nearestDistance(q - dx),
-                          obstacles.nearestDistance(q + dy) - obstacles.nearestDistance(q - dy));
-  const double norm = g.norm();
-  return norm > 1e-12 ? Eigen::Vector2d(g / norm) : Eigen::Vector2d::Zero();
-}
-
-/// Below this speed [m/s] the start state gets a forward acceleration instead, so that the curve
-/// still leaves along the heading.
-constexpr double kStandstillSpeed = 0.05;
-
-/// Escaping from rest: share of the away-from-obstacle direction added to the leaving direction.
-constexpr double kEscapeAwayShare = 0.3;
-
-/// The start's tangential acceleration closes the gap to the path speed in this time [s], at
-/// most this share of a_max.
-constexpr double kSpeedRecoveryTime = 1.0;
-constexpr double kSpeedRecoveryShare = 0.5;
-
-/// A collision left on the curve far ahead: the plan brakes to rest this much before it [m].
-constexpr double kStopBeforeCollision = 0.3;
 
 /// Escaping: retries allowed beyond Parameters::max_retries.
 constexpr int kEscapeExtraRetries = 4;
@@ -113,9 +89,80 @@ std::optional<std::string> validateRequest(const PlanningRequest& r, const Param
   return std::nullopt;
 }
 
+namespace {
+
+FusedMapSettings mapSettings(const Parameters& P) {
+  FusedMapSettings s;
+  s.resolution = P.astar_resolution;
+  s.window_radius = P.map_window_radius;
+  s.prob_hit = P.map_prob_hit;
+  s.prob_miss = P.map_prob_miss;
+  s.clamp_min = P.map_clamp_min;
+  s.clamp_max = P.map_clamp_max;
+  s.point_spacing = P.map_point_spacing;
+  s.miss_height_tolerance = P.map_miss_height_tolerance;
+  return s;
+}
+
+}  // namespace
+
 LocalPlanner::LocalPlanner(const Parameters& params)
     : params_((params.validate(), params)),
-      front_end_(params.safeDistance(), params.astar_resolution, params.clearance_margin) {}
+      front_end_(params.safeDistance(), params.astar_resolution, params.clearance_margin),
+      map_(mapSettings(params)) {
+  front_end_.setObstacles(&map_obstacles_.points(), map_.windowLow(), map_.windowHigh());
+  front_end_on_map_ = true;
+}
+
+bool LocalPlanner::updateMap(const std::vector<Eigen::Vector3f>& points,
+                             const Eigen::Vector3d& sensor_origin) {
+  if (points.size() > static_cast<std::size_t>(params_.max_obstacle_points) ||
+      !sensor_origin.allFinite()) {
+    return false;
+  }
+  map_.integrate(points, sensor_origin);
+  map_obstacles_.build(map_.occupiedPoints());
+  front_end_.setObstacles(&map_obstacles_.points(), map_.windowLow(), map_.windowHigh());
+  front_end_on_map_ = true;
+  return true;
+}
+
+void LocalPlanner::clearMap() {
+  map_.clear();
+  map_obstacles_.build({});
+  front_end_.setObstacles(&map_obstacles_.points(), map_.windowLow(), map_.windowHigh());
+  front_end_on_map_ = true;
+}
+
+ObstacleIndex& LocalPlanner::cycleObstacles(const PlanningRequest& request,
+                                            const Eigen::Vector2d& origin,
+                                            const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
+  if (request.obstacle_points.empty() && request.obstacle_points_2d.empty()) {
+    if (!front_end_on_map_) {
+      front_end_.setObstacles(&map_obstacles_.points(), map_.windowLow(), map_.windowHigh());
+      front_end_on_map_ = true;
+    }
+    map_obstacles_.setQueryOffset(origin);
+    return map_obstacles_;
+  }
+  // The request's own points (and the map's) within the planning window, for this cycle only.
+  const Eigen::Vector2d window_lo = lo + origin, window_hi = hi + origin;
+  std::vector<Eigen::Vector2d> points;
+  points.reserve(map_obstacles_.points().size() + request.obstacle_points.size() +
+                 request.obstacle_points_2d.size());
+  auto keep = [&](const Eigen::Vector2d& q) {
+    if ((q.array() >= window_lo.array()).all() && (q.array() <= window_hi.array()).all())
+      points.push_back(q);
+  };
+  for (const auto& q : map_obstacles_.points()) keep(q);
+  for (const auto& q : request.obstacle_points) keep(q.head<2>().cast<double>());
+  for (const auto& q : request.obstacle_points_2d) keep(q);
+  request_obstacles_.build(std::move(points));
+  request_obstacles_.setQueryOffset(origin);
+  front_end_.setObstacles(&request_obstacles_.points(), window_lo, window_hi);
+  front_end_on_map_ = false;
+  return request_obstacles_;
+}
 
 PlanningResult LocalPlanner::plan(const PlanningRequest& request) {
   const auto t0 = Clock::now();
@@ -148,6 +195,28 @@ PlanningResult LocalPlanner::plan(const PlanningRequest& request) {
   return result;
 }
 
+std::optional<replan::PreviousAtNow> LocalPlanner::previousAtNow(
+    const PlanningRequest& request, const Eigen::Vector2d& origin) const {
+  if (!params_.hot_start || !previous_ || request.time < previous_->start_time) return std::nullopt;
+  const double elapsed = request.time - previous_->start_time;
+  if (elapsed >= previous_->spline.duration()) return std::nullopt;
+  if ((previous_->spline.value(elapsed) - origin).norm() > params_.hot_start_max_deviation) {
+    return std::nullopt;
+  }
+  return replan::PreviousAtNow{&previous_->spline, elapsed};
+}
+
+PlanningResult LocalPlanner::accept(PlanningResult result, const Eigen::Matrix2Xd& q,
+                                    const PlanningRequest& request,
+                                    std::vector<TrajectorySample> samples) {
+  result.samples = std::move(samples);
+  Eigen::Matrix2Xd world = q;
+  world.colwise() += Eigen::Vector2d(request.pose.x, request.pose.y);
+  result.trajectory = UniformBSpline(world, params_.spline_degree, params_.knot_interval);
+  previous_ = PreviousSolution{*result.trajectory, request.time};
+  return result;
+}
+
 PlanningResult LocalPlanner::planValidated(const PlanningRequest& request) {
   const Parameters& P = params_;
   const int p = P.spline_degree;
@@ -170,7 +239,6 @@ PlanningResult LocalPlanner::planValidated(const PlanningRequest& request) {
   if (window.reaches_path_end && window.remaining_length <= P.output_spacing) {
     return stop(PlanStatus::kGoalReached, "end of the task path reached");
   }
-
   // Local window: the planned part of the path and the robot, with a margin.
   Eigen::Vector2d lo = Eigen::Vector2d::Zero();
   Eigen::Vector2d hi = Eigen::Vector2d::Zero();
@@ -180,140 +248,59 @@ PlanningResult LocalPlanner::planValidated(const PlanningRequest& request) {
   }
   lo.array() -= P.window_margin;
   hi.array() += P.window_margin;
-  std::vector<Eigen::Vector2d> local_points;
-  local_points.reserve(request.obstacle_points.size() + request.obstacle_points_2d.size());
-  auto keep = [&](const Eigen::Vector2d& q) {
-    if ((q.array() >= lo.array()).all() && (q.array() <= hi.array()).all())
-      local_points.push_back(q);
-  };
-  for (const auto& q : request.obstacle_points) keep(q.head<2>().cast<double>() - origin);
-  for (const auto& q : request.obstacle_points_2d) keep(q - origin);
-  result.stats.obstacle_points = static_cast<int>(local_points.size());
-  obstacles_.build(std::move(local_points));
-  front_end_.beginCycle(&obstacles_.points(), lo, hi, origin);
+  ObstacleIndex& obstacles = cycleObstacles(request, origin, lo, hi);
+  result.stats.obstacle_points = static_cast<int>(obstacles.points().size());
+  front_end_.beginCycle(origin);
 
-  // Step 0: a start within d_safe (+ tolerance) but clear of the footprint escapes: the plan must
-  // keep min(d_safe, d_start - tolerance), never closer than now, until it is out of d_safe.
-  const double d_start = obstacles_.nearestDistance(Eigen::Vector2d::Zero());
-  const double tolerance = std::max(kEscapeTolerance, 2.0 * P.check_min_step);
-  double start_clearance = d_safe;
-  if (d_start < d_safe + tolerance) {
-    const double r = P.circumscribedRadius();
-    if (d_start <= r + tolerance) {
-      std::ostringstream os;
-      os << "robot is " << d_start << " m from an obstacle, within its circumscribed radius " << r
-         << " m + " << tolerance << " m (d_safe = " << d_safe << " m)";
-      return stop(PlanStatus::kStartInCollision, os.str());
-    }
-    start_clearance = std::min(d_safe, d_start - tolerance);
-  }
-  result.stats.start_clearance = start_clearance;
+  // Step 0: the start's clearance.
+  const replan::StartCheck start_check = replan::checkStart(obstacles, P, kEscapeTolerance);
+  if (start_check.in_collision) return stop(PlanStatus::kStartInCollision, start_check.reason);
+  result.stats.start_clearance = start_check.clearance;
 
-  const Eigen::Vector2d heading(std::cos(request.pose.theta), std::sin(request.pose.theta));
-  BoundaryState start;
-  // The normal acceleration (hence the curvature) the previous plan has now, so that consecutive
-  // plans join with continuous curvature: with a = 0 every plan would leave straight along the
-  // heading and a tracker that follows only the first decimetres of each plan would never start
-  // turning (EGO-Planner likewise starts from the previous trajectory's state). The tangential
-  // part steers the speed back to the task path's: with 0 every plan would start at the measured
-  // speed with zero slope, the tracker would follow that, and a robot slowed down once (by a
-  // detour) would never speed up again. Clamped to a_max.
-  // The previous solution serves (start state here, initial guess below) while the robot is on it.
-  const bool previous_usable =
-      P.hot_start && previous_ && request.time >= previous_->start_time &&
-      request.time - previous_->start_time < previous_->spline.duration() &&
-      (previous_->spline.value(request.time - previous_->start_time) - origin).norm() <=
-          P.hot_start_max_deviation;
-  // The start speed, likewise, is the previous plan's while the robot follows it: taken from
-  // odometry, a tracker that lags (actuator lag) would make each plan start slower than the last.
-  double v_start = v0;
-  Eigen::Vector2d a = Eigen::Vector2d::Zero();
-  if (previous_usable) {
-    const double elapsed = request.time - previous_->start_time;
-    const Eigen::Vector2d normal(-heading.y(), heading.x());
-    v_start = previous_->spline.derivative(elapsed, 1).norm();
-    a = normal.dot(previous_->spline.derivative(elapsed, 2)) * normal;
-  }
-  a += std::clamp((window.speeds.front() - v_start) / kSpeedRecoveryTime, -kSpeedRecoveryShare,
-                  kSpeedRecoveryShare) *
-       P.max_acceleration * heading;
-  start.velocity = v_start * heading;
-  if (a.norm() > P.max_acceleration) a *= P.max_acceleration / a.norm();
-  start.acceleration = a;
-  if (v0 < kStandstillSpeed) {
-    // From rest the curve leaves along this acceleration. Escaping (step 0), a heading towards
-    // the obstacle is bent onto its tangent and a little away (the tracker turns in place first),
-    // since straight ahead would come closer than the start.
-    Eigen::Vector2d leave = heading;
-    if (start_clearance < d_safe) {
-      const Eigen::Vector2d away = distanceGradient(obstacles_, Eigen::Vector2d::Zero());
-      const double towards = std::min(0.0, leave.dot(away));
-      const Eigen::Vector2d bent = leave - towards * away + kEscapeAwayShare * away;
-      if (bent.norm() > 1e-9) leave = bent.normalized();
-    }
-    start.acceleration = 0.5 * P.max_acceleration * leave;
-  }
-  auto is_free = [&](const Eigen::Vector2d& q) { return obstacles_.nearestDistance(q) >= d_safe; };
-  std::optional<ReferenceTrajectory> reference = buildReference(window, start, P, is_free);
+  // Step 1: Phi_0 from the start state (the previous solution serves, for the start state here
+  // and the initial guess below, while the robot is on it).
+  const std::optional<replan::PreviousAtNow> previous = previousAtNow(request, origin);
+  const BoundaryState start =
+      replan::startState(request.pose.theta, request.speed, window.speeds.front(), previous,
+                         start_check.escaping, obstacles, P);
+  auto is_free = [&](const Eigen::Vector2d& q) { return obstacles.nearestDistance(q) >= d_safe; };
+  const std::optional<ReferenceTrajectory> reference = buildReference(window, start, P, is_free);
   if (!reference) return stop(PlanStatus::kBlocked, "no collision-free end point on the task path");
   const Eigen::Matrix2Xd& q_ref = reference->spline.controlPoints();
   const int n = static_cast<int>(q_ref.cols());
 
-  // Front-end on Phi_0.
-  // Escaping (step 0): the control points of the first segments join the collision set from the
-  // start, so that they get anchors on the guiding path, which keeps the margin where there is
-  // room, instead of being pulled back to the task path past the obstacle they are beside.
-  std::vector<bool> escape_forced;
-  if (start_clearance < d_safe) {
-    escape_forced.assign(n, false);
-    for (int i = p; i < std::min(n, 3 * p); ++i) escape_forced[i] = true;
-  }
-  FrontEndResult fe = front_end_.run(q_ref, p, p, obstacles_, {}, escape_forced);
+  // Steps 2-3: collision set, guiding path, anchors.
+  const FrontEndResult fe =
+      replan::frontEndOnReference(front_end_, q_ref, p, obstacles, start_check.escaping);
   result.stats.astar_expansions += fe.expansions;
   if (!fe.feasible) return stop(PlanStatus::kBlocked, fe.reason);
   std::vector<CollisionAnchor> anchors = fe.anchors;
   std::vector<bool> anchored(n, false);
   for (const auto& a : anchors) anchored[a.index] = true;
+  result.guide_path = replan::guidePath(q_ref, fe, origin);
 
-  // Guiding path for output: Phi_0's control polygon with the colliding runs replaced.
-  {
-    std::size_t run = 0;
-    for (int i = 0; i < n; ++i) {
-      if (run < fe.runs.size() && i == fe.runs[run].first) {
-        for (const auto& g : fe.guide_paths[run]) result.guide_path.push_back(g + origin);
-        i = fe.runs[run].second;
-        ++run;
-        continue;
-      }
-      result.guide_path.push_back(q_ref.col(i) + origin);
-    }
+  // Step 5: initial guess.
+  std::optional<Eigen::Matrix2Xd> shifted;
+  if (previous) {
+    shifted = shiftPreviousSolution(*previous->spline, previous->elapsed, origin, *reference)
+                  .controlPoints();
   }
+  result.stats.hot_started = shifted.has_value();
+  Eigen::Matrix2Xd q = replan::initialGuess(q_ref, anchors, shifted);
 
-  // Initial guess.
-  Eigen::Matrix2Xd q = q_ref;
-  if (previous_usable) {
-    q = shiftPreviousSolution(previous_->spline, request.time - previous_->start_time, origin,
-                              *reference)
-            .controlPoints();
-    result.stats.hot_started = true;
-  }
-  if (!result.stats.hot_started) {
-    for (const auto& a : anchors) q.col(a.index) = a.anchor;
-  }
-
-  // Optimise, check, retry.
+  // Steps 4-6: optimise, post-check, retry; the fallback when retries run out.
   CostWeights weights{P.lambda_smoothness, P.lambda_collision, P.lambda_feasibility,
                       P.lambda_curvature,  P.lambda_path,      P.lambda_clearance};
   const SmoothnessCost smoothness(P.knot_interval);
   const FeasibilityCost feasibility(P.knot_interval, P.max_speed, P.max_acceleration,
                                     P.lambda_velocity, P.lambda_acceleration);
   const CurvatureCost curvature(P.curvature_max);
-  const ClearanceCost clearance(obstacles_, p, d_safe + P.clearance_margin);
+  const ClearanceCost clearance(obstacles, p, d_safe + P.clearance_margin);
   const Eigen::VectorXd accel_weights = startAccelerationWeights(p, P.knot_interval);
   double budget = P.max_solve_time;
   // Escaping (step 0) the curve must bend away within the first segments, which takes a few
   // more anchor updates than an ordinary detour (still within the time budget).
-  const int retry_limit = P.max_retries + (start_clearance < d_safe ? kEscapeExtraRetries : 0);
+  const int retry_limit = P.max_retries + (start_check.escaping ? kEscapeExtraRetries : 0);
   for (int attempt = 0;; ++attempt) {
     std::vector<bool> attracted(n);
     for (int i = 0; i < n; ++i) attracted[i] = !anchored[i];
@@ -331,19 +318,15 @@ PlanningResult LocalPlanner::planValidated(const PlanningRequest& request) {
     result.stats.evaluations += rep.evaluations;
     result.stats.retries = attempt;
 
-    UniformBSpline spline(q, p, P.knot_interval);
+    const UniformBSpline spline(q, p, P.knot_interval);
     const std::optional<double> hit =
-        firstCollisionTime(spline, obstacles_, d_safe, P.check_min_step, start_clearance);
+        firstCollisionTime(spline, obstacles, d_safe, P.check_min_step, start_check.clearance);
     if (!hit) {
       result.status = PlanStatus::kSuccess;
       result.stats.colliding_points = static_cast<int>(anchors.size());
-      result.samples =
-          sampleTrajectory(spline, origin, request.time, P.output_spacing, request.pose.theta);
-      Eigen::Matrix2Xd world = q;
-      world.colwise() += origin;
-      result.trajectory = UniformBSpline(world, p, P.knot_interval);
-      previous_ = PreviousSolution{*result.trajectory, request.time};
-      return result;
+      return accept(
+          std::move(result), q, request,
+          sampleTrajectory(spline, origin, request.time, P.output_spacing, request.pose.theta));
     }
     if (attempt >= retry_limit || budget <= 0.0) {
       std::ostringstream os;
@@ -352,39 +335,20 @@ PlanningResult LocalPlanner::planValidated(const PlanningRequest& request) {
          << ", y = " << at.y() << ") after " << attempt << " retries";
       // A collision farther ahead than the robot needs to brake does not stop it now: it follows
       // the clear part and brakes before the collision unless a later cycle resolves it.
-      std::vector<TrajectorySample> clear =
-          sampleTrajectory(spline, origin, request.time, P.output_spacing, request.pose.theta);
-      double s_hit = 0.0;
-      for (std::size_t k = 1; k < clear.size() && clear[k].t - request.time < *hit; ++k) {
-        s_hit += std::hypot(clear[k].x - clear[k - 1].x, clear[k].y - clear[k - 1].y);
-      }
-      const double s_stop = s_hit - kStopBeforeCollision;
-      if (s_stop > v0 * v0 / (2.0 * P.max_acceleration) + kStopBeforeCollision) {
-        result.status = PlanStatus::kCollisionAhead;
-        result.reason = os.str() + "; braking to rest " + std::to_string(s_stop) + " m ahead";
-        result.samples = brakeToStopAt(clear, s_stop, P.max_acceleration);
-        Eigen::Matrix2Xd world = q;
-        world.colwise() += origin;
-        result.trajectory = UniformBSpline(world, p, P.knot_interval);
-        previous_ = PreviousSolution{*result.trajectory, request.time};
-        return result;
-      }
-      return stop(PlanStatus::kCollisionUnresolved, os.str());
+      std::optional<replan::BrakingPlan> braking = replan::brakeBeforeCollision(
+          sampleTrajectory(spline, origin, request.time, P.output_spacing, request.pose.theta),
+          request.time, *hit, v0, P.max_acceleration);
+      if (!braking) return stop(PlanStatus::kCollisionUnresolved, os.str());
+      result.status = PlanStatus::kCollisionAhead;
+      result.reason =
+          os.str() + "; braking to rest " + std::to_string(braking->stop_distance) + " m ahead";
+      return accept(std::move(result), q, request, std::move(braking->samples));
     }
     // Retry: the control points supporting the colliding segment join the collision set, and
-    // the anchors they already have move away from the obstacle by the clearance the curve
-    // lacks there (d_safe + margin - d(hit), along the distance gradient): an anchored point
-    // that fell short of its anchor would otherwise be pulled to the same place again.
-    const int segment = std::clamp(static_cast<int>(*hit / P.knot_interval), 0, n - p - 1);
-    const Eigen::Vector2d at_hit = spline.value(*hit);
-    const double lack = d_safe + P.clearance_margin - obstacles_.nearestDistance(at_hit);
-    const Eigen::Vector2d away = distanceGradient(obstacles_, at_hit);
-    for (auto& a : anchors) {
-      if (a.index >= segment && a.index <= segment + p && lack > 0.0) a.anchor += lack * away;
-    }
-    std::vector<bool> forced(n, false);
-    for (int i = segment; i <= segment + p; ++i) forced[i] = true;
-    FrontEndResult more = front_end_.run(q, p, p, obstacles_, anchored, forced);
+    // the anchors they already have move away from the obstacle.
+    const int segment = replan::pushAnchorsAway(anchors, spline, *hit, obstacles, P);
+    const FrontEndResult more =
+        front_end_.run(q, p, p, obstacles, anchored, replan::segmentSupport(n, segment, p));
     result.stats.astar_expansions += more.expansions;
     if (!more.feasible) return stop(PlanStatus::kBlocked, more.reason);
     for (const auto& a : more.anchors) {

@@ -57,9 +57,9 @@ double ObstacleIndex::nearestDistance(const Eigen::Vector2d& q, Eigen::Vector2d*
   double dist2 = 0.0;
   nanoflann::KNNResultSet<double, std::uint32_t> result(1);
   result.init(&index, &dist2);
-  const double query[2] = {q.x(), q.y()};
+  const double query[2] = {q.x() + offset_.x(), q.y() + offset_.y()};
   impl_->tree->findNeighbors(result, query, nanoflann::SearchParams());
-  if (nearest != nullptr) *nearest = impl_->data.points[index];
+  if (nearest != nullptr) *nearest = impl_->data.points[index] - offset_;
   return std::sqrt(dist2);
 }
 

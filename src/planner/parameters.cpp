@@ -38,6 +38,11 @@ double Parameters::circumscribedRadius() const {
 
 double Parameters::safeDistance() const { return circumscribedRadius() + safety_buffer; }
 
+Eigen::Vector3d Parameters::sensorOrigin(const Pose2D& pose) const {
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  return {pose.x + c * sensor_x - s * sensor_y, pose.y + s * sensor_x + c * sensor_y, sensor_z};
+}
+
 void Parameters::validate() const {
   requirePositive(robot_length, "robot_length");
   requirePositive(robot_width, "robot_width");
@@ -61,6 +66,22 @@ void Parameters::validate() const {
   requireRange(astar_resolution, "astar_resolution", 0.02, 1.0, false);
   requireRange(clearance_margin, "clearance_margin", 0.0, 1.0, false);
   requireRange(window_margin, "window_margin", 0.5, 50.0, false);
+  requireRange(map_window_radius, "map_window_radius", 1.0, 1000.0, false);
+  require(map_window_radius >= horizon + window_margin + 1.0, "map_window_radius",
+          ">= horizon + window_margin + 1 = " + std::to_string(horizon + window_margin + 1.0),
+          map_window_radius);
+  require(map_prob_hit > 0.5 && map_prob_hit < 1.0, "map_prob_hit", "in (0.5, 1)", map_prob_hit);
+  require(map_prob_miss > 0.0 && map_prob_miss < 0.5, "map_prob_miss", "in (0, 0.5)",
+          map_prob_miss);
+  require(map_clamp_min > 0.0 && map_clamp_min < 0.5, "map_clamp_min", "in (0, 0.5)",
+          map_clamp_min);
+  require(map_clamp_max > 0.5 && map_clamp_max < 1.0, "map_clamp_max", "in (0.5, 1)",
+          map_clamp_max);
+  requireRange(map_point_spacing, "map_point_spacing", 0.0, astar_resolution, true);
+  requireNonNegative(map_miss_height_tolerance, "map_miss_height_tolerance");
+  require(std::isfinite(sensor_x), "sensor_x", "finite", sensor_x);
+  require(std::isfinite(sensor_y), "sensor_y", "finite", sensor_y);
+  require(std::isfinite(sensor_z), "sensor_z", "finite", sensor_z);
   require(max_iterations >= 1 && max_iterations <= 100000, "max_iterations",
           "an integer in [1, 100000]", max_iterations);
   requireRange(max_solve_time, "max_solve_time", 0.0, 10.0, true);

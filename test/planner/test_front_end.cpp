@@ -32,12 +32,12 @@ TEST(ObstacleIndex, NearestDistanceMatchesBruteForce) {
   }
 }
 
-TEST(InflatedOccupancy, OneOctoMapVoxelPerOccupiedCellAndDiscInflation) {
-  // Two points in one 0.1 m cell and one in another: two voxels.
+TEST(InflatedOccupancy, CountsOccupiedCellsAndInflatesByExactDistance) {
+  // Two points in one 0.1 m cell and one in another: two cells.
   const std::vector<Eigen::Vector2d> pts{{1.01, 1.01}, {1.07, 1.09}, {2.55, 1.05}};
   InflatedOccupancy occ;
   occ.build(pts, {0.0, 0.0}, {4.0, 3.0}, 0.1, 0.5);
-  EXPECT_EQ(occ.occupiedVoxels(), 2u);
+  EXPECT_EQ(occ.occupiedCells(), 2u);
   // Voxel centre (1.05, 1.05): a cell centre 0.45 m away is blocked, 0.55 m away is free.
   EXPECT_TRUE(occ.blocked(occ.cellOf({1.05 + 0.45, 1.05})));
   EXPECT_FALSE(occ.blocked(occ.cellOf({1.05, 1.05 + 0.55})));
@@ -46,12 +46,12 @@ TEST(InflatedOccupancy, OneOctoMapVoxelPerOccupiedCellAndDiscInflation) {
   EXPECT_TRUE(occ.blocked(occ.cellOf({-1.0, 1.0})));
 }
 
-TEST(InflatedOccupancy, LargeOdometryCoordinatesStayInsideOctoMapKeyRange) {
+TEST(InflatedOccupancy, LargeOdometryCoordinatesWork) {
   // 5 km from the origin: more than OctoMap's +-3276.8 m key range at 0.1 m.
   const std::vector<Eigen::Vector2d> pts{{5000.05, -4000.05}};
   InflatedOccupancy occ;
   occ.build(pts, {4998.0, -4002.0}, {5002.0, -3998.0}, 0.1, 0.3);
-  EXPECT_EQ(occ.occupiedVoxels(), 1u);
+  EXPECT_EQ(occ.occupiedCells(), 1u);
   EXPECT_TRUE(occ.blocked(occ.cellOf({5000.05, -4000.05})));
 }
 
@@ -147,7 +147,8 @@ TEST(FrontEnd, AnchorsEveryCollidingControlPointOnceInOrderOnTau) {
   for (int i = 0; i < 41; ++i) q.col(i) = Eigen::Vector2d(0.3 * i, 0.0);
   const double d_safe = 0.725;
   FrontEnd fe(d_safe, 0.1, 0.1);
-  fe.beginCycle(&index.points(), {-3.0, -3.0}, {15.0, 3.0});
+  fe.setObstacles(&index.points(), {-3.0, -3.0}, {15.0, 3.0});
+  fe.beginCycle();
   const FrontEndResult r = fe.run(q, 3, 3, index, {});
   ASSERT_TRUE(r.feasible) << r.reason;
   // Colliding: |x - 6| < 0.25 + 0.725 -> x in (5.025, 6.975) -> i = 17..23 (x = 5.1 .. 6.9).
@@ -170,7 +171,8 @@ TEST(FrontEnd, BlockedRowIsInfeasibleWithAReason) {
   Eigen::Matrix2Xd q(2, 41);
   for (int i = 0; i < 41; ++i) q.col(i) = Eigen::Vector2d(0.3 * i, 0.0);
   FrontEnd fe(0.725, 0.1, 0.1);
-  fe.beginCycle(&index.points(), {-3.0, -3.0}, {15.0, 3.0});
+  fe.setObstacles(&index.points(), {-3.0, -3.0}, {15.0, 3.0});
+  fe.beginCycle();
   const FrontEndResult r = fe.run(q, 3, 3, index, {});
   EXPECT_FALSE(r.feasible);
   EXPECT_EQ(r.failure, FrontEndFailure::kNoGuidePath);

@@ -52,13 +52,15 @@ class FrontEnd {
   ///      A* never goes below safe_distance (Parameters::clearance_margin).
   FrontEnd(double safe_distance, double resolution, double clearance_margin);
 
-  /// Sets the obstacles and the window of this cycle (in a frame translated by `origin` from the
-  /// planning frame); the OctoMap is built lazily, only when a collision run needs A*. The detour
+  /// Sets the obstacles and the window (planning frame; the caller keeps `points` alive and
+  /// unchanged until the next call). The occupancy is built lazily, only when a collision run
+  /// needs A*, and then serves every cycle until the next call (once per map update).
+  void setObstacles(const std::vector<Eigen::Vector2d>* points, const Eigen::Vector2d& lo,
+                    const Eigen::Vector2d& hi);
+  /// Starts a cycle working in a frame translated by `origin` from the planning frame (the
+  /// control points given to run(), the A* paths and the anchors are in that frame). The detour
   /// sides found in the previous cycle are kept as A* preferences (hysteresis).
-  void beginCycle(const std::vector<Eigen::Vector2d>* window_points, const Eigen::Vector2d& lo,
-                  const Eigen::Vector2d& hi,
-                  const Eigen::Vector2d& origin = Eigen::Vector2d::Zero());
-
+  void beginCycle(const Eigen::Vector2d& origin = Eigen::Vector2d::Zero());
   /// Collision set and anchors for control points q.
   /// @param fixed_front, fixed_back  numbers of fixed points at each end; they cannot move, so they
   ///        are never part of the collision set (the dense post-check judges the curve itself).
@@ -70,7 +72,7 @@ class FrontEnd {
                      const ObstacleIndex& obstacles, const std::vector<bool>& anchored,
                      const std::vector<bool>& forced = {});
 
-  /// The occupancy of this cycle (built on first use).
+  /// The occupancy of the current obstacles, queried in this cycle's frame (built on first use).
   const InflatedOccupancy& occupancy();
   bool occupancyBuilt() const { return built_; }
 

@@ -1,10 +1,9 @@
-// The front-end's occupancy: obstacle points of the local window are stored in an OctoMap
-// (planar robot: every point is projected onto one z slice, so each occupied leaf is one planar
-// cell of size `resolution`), and a dense configuration-space layer holds, per cell, the exact
-// distance from the cell centre to the nearest cloud point (the way a Nav2 inflation layer turns
-// obstacles into robot-centre space). A cell is blocked when that clearance is below
-// `inflation_radius`. The OctoMap keys are taken relative to the window's lower corner, so
-// odometry coordinates of any size stay inside OctoMap's key range.
+// The front-end's occupancy: the obstacle points of the window (the fused OctoMap's occupied
+// cells, FusedObstacleMap) and a dense configuration-space layer holding, per cell, the exact
+// distance from the cell centre to the nearest of those points (the way a Nav2 inflation layer
+// turns obstacles into robot-centre space). A cell is blocked when that clearance is below
+// `inflation_radius`. Built once per map update (LocalPlanner::updateMap) and read by every
+// replan until the next, through a query offset (the replans work in a robot-centred frame).
 //
 // Why exact point distances and not discs around voxel centres: a voxel centre is up to
 // resolution * sqrt(2) / 2 (7 cm at 0.1 m) from the points it stands for, so disc inflation
@@ -17,22 +16,15 @@
 
 #include <Eigen/Core>
 #include <cstdint>
-#include <memory>
 #include <vector>
 
 namespace orchard_nav::planner {
 
 class InflatedOccupancy {
  public:
-  InflatedOccupancy();
-  ~InflatedOccupancy();
-  InflatedOccupancy(const InflatedOccupancy&) = delete;
-  InflatedOccupancy& operator=(const InflatedOccupancy&) = delete;
-
-  /// Rebuilds the OctoMap and the clearance layer over the window [lo, hi]. Points outside the
-  /// window are ignored for the OctoMap; points up to inflation_radius outside it still reach
-  /// the clearance of the cells inside. Cost O(points) here; clearance() is computed per cell
-  /// on first use.
+  /// Rebuilds the clearance layer over the window [lo, hi]; points up to inflation_radius
+  /// outside it still reach the clearance of the cells inside. Cost O(points log points) here;
+  /// clearance() is computed per cell on first use. Resets the query offset to zero.
   /// @pre lo < hi component-wise, window at most 2000 m wide, resolution in [0.01, 10],
   ///      inflation_radius >= 0, all finite (throws std::invalid_argument otherwise).
   void build(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& lo,
@@ -41,8 +33,11 @@ class InflatedOccupancy {
   int width() const { return width_; }
   int height() const { return height_; }
   double resolution() const { return resolution_; }
-  /// Number of occupied leaves in the OctoMap (one per occupied planar cell).
-  std::size_t occupiedVoxels() const;
+  /// Number of cells of the window holding at least one point.
+  std::size_t occupiedCells() const { return occupied_cells_; }
+  /// Positions given to cellOf() and returned by centreOf() are in a frame translated by
+  /// `offset` from the frame of build()'s points (as ObstacleIndex::setQueryOffset).
+  void setQueryOffset(const Eigen::Vector2d& offset) { offset_ = offset; }
 
   bool inside(const Eigen::Vector2i& cell) const {
     return cell.x() >= 0 && cell.y() >= 0 && cell.x() < width_ && cell.y() < height_;
@@ -59,9 +54,9 @@ class InflatedOccupancy {
   Eigen::Vector2d centreOf(const Eigen::Vector2i& cell) const;
 
  private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
   Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d offset_ = Eigen::Vector2d::Zero();
+  std::size_t occupied_cells_ = 0;
   double resolution_ = 0.1;
   int width_ = 0;
   int height_ = 0;

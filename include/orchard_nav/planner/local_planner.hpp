@@ -10,22 +10,27 @@
 //      from there on. Closer than r + kEscapeTolerance gives kStartInCollision.
 //   1. Phi_0: uniform B-spline along the next `horizon` of the task path, first p control points
 //      fixed by the robot state (leaves tangent to the heading), last p on the path.
-//   2. Collision set: control points with d_obs < d_safe (k-d tree over the projected cloud).
-//   3. Guiding path tau: A* on the OctoMap occupancy inflated by d_safe; one anchor per index.
+//   2. Collision set: control points with d_obs < d_safe (k-d tree over the fused map's points).
+//   3. Guiding path tau: A* on the fused map's occupancy inflated by d_safe; one anchor per index.
 //   4. J = lambda_s J_s + lambda_c J_c + lambda_k J_k (+ optional curvature extension).
 //   5. L-BFGS from the previous solution shifted to now (hot start) or from Phi_0 with the
 //      colliding points moved onto their anchors (cold start).
 //   6. Dense post-check; up to max_retries re-runs of 2-5 with a stronger lambda_c; otherwise a
 //      stopping trajectory with the reason - never a colliding trajectory.
+// Obstacles: a rolling OctoMap fused over clouds (FusedObstacleMap), updated once per cloud by
+// updateMap(), which also rebuilds the k-d tree and the A* occupancy; every plan() until the next
+// cloud only queries them. The optimiser sees only control points and anchors.
 // Not thread-safe: one planner per node, called from one thread.
 #pragma once
 
 #include <optional>
 
 #include "orchard_nav/planner/front_end.hpp"
+#include "orchard_nav/planner/fused_obstacle_map.hpp"
 #include "orchard_nav/planner/obstacle_index.hpp"
 #include "orchard_nav/planner/parameters.hpp"
 #include "orchard_nav/planner/planning_types.hpp"
+#include "orchard_nav/planner/replan_steps.hpp"
 #include "orchard_nav/planner/uniform_bspline.hpp"
 
 namespace orchard_nav::planner {
@@ -40,8 +45,18 @@ class LocalPlanner {
   /// @throws std::invalid_argument if params.validate() fails.
   explicit LocalPlanner(const Parameters& params);
 
-  /// One planning cycle. Never throws on bad input: an invalid request gives kInvalidInput with
-  /// the reason.
+  /// Fuses one obstacle cloud (planning frame) seen from `sensor_origin` (the sensor at the
+  /// cloud's stamp, e.g. Parameters::sensorOrigin of the robot pose then) into the map and
+  /// rebuilds what the replans query. Returns false, leaving the map unchanged, for a cloud
+  /// larger than max_obstacle_points or a non-finite origin (non-finite points are skipped).
+  bool updateMap(const std::vector<Eigen::Vector3f>& points, const Eigen::Vector3d& sensor_origin);
+  /// Forgets the fused map.
+  void clearMap();
+  const FusedObstacleMap& map() const { return map_; }
+
+  /// One planning cycle against the fused map, plus the request's own obstacle points if it
+  /// has any (for this cycle only, not fused). Never throws on bad input: an invalid request
+  /// gives kInvalidInput with the reason.
   PlanningResult plan(const PlanningRequest& request);
 
   /// Forgets the previous solution, so the next cycle starts cold (e.g. after a new task path).
@@ -56,11 +71,29 @@ class LocalPlanner {
     double start_time;
   };
 
+  /// Steps 0-6 (replan_steps.hpp) on a validated request.
   PlanningResult planValidated(const PlanningRequest& request);
+  /// The previous solution at request.time while the robot follows it (within
+  /// hot_start_max_deviation), else nullopt (and always nullopt without hot_start).
+  std::optional<replan::PreviousAtNow> previousAtNow(const PlanningRequest& request,
+                                                     const Eigen::Vector2d& origin) const;
+  /// Success or braking ahead: `result` with the samples and the trajectory of q (cycle frame),
+  /// which becomes the previous solution.
+  PlanningResult accept(PlanningResult result, const Eigen::Matrix2Xd& q,
+                        const PlanningRequest& request, std::vector<TrajectorySample> samples);
+
+  /// The obstacles of this cycle: the map's index, or (request with its own points) an index
+  /// over the map's and the request's points, built for this cycle.
+  ObstacleIndex& cycleObstacles(const PlanningRequest& request, const Eigen::Vector2d& origin,
+                                const Eigen::Vector2d& lo, const Eigen::Vector2d& hi);
 
   Parameters params_;
   FrontEnd front_end_;
-  ObstacleIndex obstacles_;
+  FusedObstacleMap map_;
+  ObstacleIndex map_obstacles_;
+  ObstacleIndex request_obstacles_;
+  /// Whether the front end holds the map's points (else the last request's).
+  bool front_end_on_map_ = false;
   std::optional<PreviousSolution> previous_;
 };
 

@@ -23,15 +23,23 @@ class ObstacleIndex {
   bool empty() const;
   const std::vector<Eigen::Vector2d>& points() const;
 
-  /// min_k ||q - o_k||, or +infinity when there are no points.
+  /// Queries are taken in a frame translated by `offset` from the points' frame: q stands for
+  /// the point q + offset, and a nearest point is returned as o_k - offset. Lets one index built
+  /// per cloud (planning frame) serve every replan in the robot-centred frame. Default zero.
+  void setQueryOffset(const Eigen::Vector2d& offset) { offset_ = offset; }
+  const Eigen::Vector2d& queryOffset() const { return offset_; }
+
+  /// min_k ||q + offset - o_k||, or +infinity when there are no points.
   double nearestDistance(const Eigen::Vector2d& q) const;
 
-  /// The same, and the nearest point o_k in *nearest (left unchanged when there are no points).
+  /// The same, and the nearest point o_k - offset in *nearest (left unchanged when there are no
+  /// points).
   double nearestDistance(const Eigen::Vector2d& q, Eigen::Vector2d* nearest) const;
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
+  Eigen::Vector2d offset_ = Eigen::Vector2d::Zero();
 };
 
 }  // namespace orchard_nav::planner

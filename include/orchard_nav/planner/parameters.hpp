@@ -3,6 +3,10 @@
 // Smooth-Planner paper; the others are documented choices for a Bunker-class tracked robot.
 #pragma once
 
+#include <Eigen/Core>
+
+#include "orchard_nav/geometry/pose2d.hpp"
+
 namespace orchard_nav::planner {
 
 struct Parameters {
@@ -75,6 +79,33 @@ struct Parameters {
   /// which obstacles are considered and A* searches [m]. Default 3.0. Range [0.5, 50].
   double window_margin = 3.0;
 
+  // --- Fused obstacle map (FusedObstacleMap: rolling planar OctoMap, cell = astar_resolution) ----
+  /// Half side of the square window around the sensor that the map keeps [m]. Must cover the
+  /// planning window: >= horizon + window_margin + 1 (1 m for the sensor mounting and the motion
+  /// between clouds). Default 12. Range [1, 1000].
+  double map_window_radius = 12.0;
+  /// P(occupied | hit) of OctoMap's sensor model. Default 0.7 (OctoMap's). Range (0.5, 1).
+  double map_prob_hit = 0.7;
+  /// P(occupied | a ray passed through). Default 0.4 (OctoMap's). Range (0, 0.5).
+  double map_prob_miss = 0.4;
+  /// Lower clamp of a cell's occupancy probability. Default 0.12 (OctoMap's). Range (0, 0.5).
+  double map_clamp_min = 0.12;
+  /// Upper clamp: bounds how many see-through clouds clear a long-seen cell (6 with the
+  /// defaults, so a moving obstacle leaves no trail). Default 0.9. Range (0.5, 1).
+  double map_clamp_max = 0.9;
+  /// Sub-grid on which the points of an occupied cell are kept (clearances exact to
+  /// spacing * sqrt(2) / 2) [m]. Default 0.01. Range (0, astar_resolution].
+  double map_point_spacing = 0.01;
+  /// A ray clears a cell only when its height there is within the cell's hit heights +- this
+  /// [m] (a ray above a low box proves nothing about it). Default 0.10. >= 0.
+  double map_miss_height_tolerance = 0.10;
+  /// Sensor origin in base_link [m], the start of the rays (the mounting of the LiDAR whose
+  /// /obstacle_points the planner fuses). Default (0.3, 0, 0.9): the simulator's LiDAR, as in
+  /// params/perception.yaml's mounting. Finite.
+  double sensor_x = 0.3;
+  double sensor_y = 0.0;
+  double sensor_z = 0.9;
+
   // --- Optimiser (L-BFGS, LBFGS++) ---------------------------------------------------------------
   /// Iteration cap per L-BFGS solve. Default 200. Range [1, 100000].
   int max_iterations = 200;
@@ -118,6 +149,9 @@ struct Parameters {
   /// r = sqrt((L/2)^2 + (W/2)^2), the footprint's circumscribed radius [m]: an obstacle farther
   /// than this from the centre cannot touch the robot in any heading.
   double circumscribedRadius() const;
+
+  /// The sensor origin in the planning frame for a robot at `pose` (planar robot: z = sensor_z).
+  Eigen::Vector3d sensorOrigin(const Pose2D& pose) const;
 
   /// Throws std::invalid_argument naming the first field out of range and what was expected.
   void validate() const;

@@ -1,0 +1,149 @@
+// The steps of one replan (replan_steps.hpp), each alone on hand-built inputs.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "orchard_nav/planner/replan_steps.hpp"
+#include "orchard_nav/planner/trajectory_output.hpp"
+
+namespace orchard_nav::planner::replan {
+namespace {
+
+ObstacleIndex indexOf(std::vector<Eigen::Vector2d> points) {
+  ObstacleIndex index;
+  index.build(std::move(points));
+  return index;
+}
+
+/// A straight B-spline along +x from x0 at `speed` (control points equally spaced).
+UniformBSpline straightCurve(double x0, double speed, int n, const Parameters& params) {
+  Eigen::Matrix2Xd q(2, n);
+  for (int i = 0; i < n; ++i) q.col(i) = Eigen::Vector2d(x0 + speed * params.knot_interval * i, 0);
+  return UniformBSpline(q, params.spline_degree, params.knot_interval);
+}
+
+TEST(ReplanSteps, CheckStartSeparatesFreeEscapingAndInCollision) {
+  const Parameters params;
+  const double d_safe = params.safeDistance(), r = params.circumscribedRadius();
+  const StartCheck free = checkStart(indexOf({{d_safe + 0.5, 0.0}}), params, 0.03);
+  EXPECT_FALSE(free.escaping);
+  EXPECT_FALSE(free.in_collision);
+  EXPECT_DOUBLE_EQ(free.clearance, d_safe);
+  const double between = 0.5 * (r + d_safe);
+  const StartCheck escaping = checkStart(indexOf({{0.0, between}}), params, 0.03);
+  EXPECT_TRUE(escaping.escaping);
+  EXPECT_FALSE(escaping.in_collision);
+  EXPECT_NEAR(escaping.clearance, between - 0.03, 1e-12);
+  const StartCheck touching = checkStart(indexOf({{r, 0.0}}), params, 0.03);
+  EXPECT_TRUE(touching.in_collision);
+  EXPECT_NE(touching.reason.find("circumscribed radius"), std::string::npos);
+}
+
+TEST(ReplanSteps, StartStateTakesThePreviousSpeedAndSteersToThePathSpeed) {
+  const Parameters params;
+  const ObstacleIndex none;
+  // Measured 0.5 m/s, path 1.5 m/s, no previous plan: v = 0.5 along the heading (+y), and the
+  // tangential acceleration is capped at a_max / 2.
+  const BoundaryState cold = startState(M_PI / 2, 0.5, 1.5, std::nullopt, false, none, params);
+  EXPECT_NEAR(cold.velocity.x(), 0.0, 1e-12);
+  EXPECT_NEAR(cold.velocity.y(), 0.5, 1e-12);
+  EXPECT_NEAR(cold.acceleration.y(), 0.5 * params.max_acceleration, 1e-12);
+  // Following a previous plan at 0.8 m/s: its speed, not the measured one.
+  const UniformBSpline previous = straightCurve(-1.0, 0.8, 12, params);
+  const BoundaryState hot =
+      startState(0.0, 0.5, 0.8, PreviousAtNow{&previous, 2.0}, false, none, params);
+  EXPECT_NEAR(hot.velocity.x(), 0.8, 1e-9);
+  EXPECT_NEAR(hot.acceleration.norm(), 0.0, 1e-9);
+}
+
+TEST(ReplanSteps, StartStateFromRestEscapingBendsAwayFromTheObstacle) {
+  const Parameters params;
+  const ObstacleIndex ahead = indexOf({{0.65, 0.05}});  // ahead, a little to the left
+  const BoundaryState plain = startState(0.0, 0.0, 0.6, std::nullopt, false, ahead, params);
+  EXPECT_NEAR(plain.acceleration.x(), 0.5 * params.max_acceleration, 1e-12);
+  EXPECT_NEAR(plain.acceleration.y(), 0.0, 1e-12);
+  const BoundaryState escaping = startState(0.0, 0.0, 0.6, std::nullopt, true, ahead, params);
+  const Eigen::Vector2d away = distanceGradient(ahead, Eigen::Vector2d::Zero());
+  EXPECT_LT(away.x(), 0.0);
+  EXPECT_GT(escaping.acceleration.dot(away), 0.0) << "not bent away from the obstacle";
+  EXPECT_LT(escaping.acceleration.y(), 0.0) << "should turn right, away from the left obstacle";
+}
+
+TEST(ReplanSteps, DistanceGradientPointsAwayFromTheNearestPoint) {
+  const ObstacleIndex one = indexOf({{1.0, 0.0}});
+  const Eigen::Vector2d g = distanceGradient(one, {0.0, 0.0});
+  EXPECT_NEAR(g.x(), -1.0, 1e-6);
+  EXPECT_NEAR(g.y(), 0.0, 1e-6);
+}
+
+TEST(ReplanSteps, FrontEndOnReferenceForcesTheFirstSegmentsOnlyWhenEscaping) {
+  const Parameters params;
+  FrontEnd front_end(params.safeDistance(), params.astar_resolution, params.clearance_margin);
+  const ObstacleIndex none = indexOf({});
+  front_end.setObstacles(&none.points(), {-5.0, -5.0}, {10.0, 5.0});
+  front_end.beginCycle();
+  const Eigen::Matrix2Xd q = straightCurve(0.0, 0.6, 12, params).controlPoints();
+  EXPECT_TRUE(frontEndOnReference(front_end, q, 3, none, false).anchors.empty());
+  const FrontEndResult escaping = frontEndOnReference(front_end, q, 3, none, true);
+  ASSERT_TRUE(escaping.feasible) << escaping.reason;
+  std::vector<int> indices;
+  for (const auto& a : escaping.anchors) indices.push_back(a.index);
+  EXPECT_EQ(indices, (std::vector<int>{3, 4, 5, 6, 7, 8}));  // p .. 3p - 1
+}
+
+TEST(ReplanSteps, GuidePathReplacesEachCollidingRunByItsAStarPath) {
+  Eigen::Matrix2Xd q(2, 6);
+  for (int i = 0; i < 6; ++i) q.col(i) = Eigen::Vector2d(i, 0.0);
+  FrontEndResult fe;
+  fe.runs = {{1, 4}};
+  fe.guide_paths = {{{1.0, 0.0}, {2.5, 1.0}, {4.0, 0.0}}};
+  const std::vector<Eigen::Vector2d> guide = guidePath(q, fe, {10.0, 20.0});
+  const std::vector<Eigen::Vector2d> expected{
+      {10.0, 20.0}, {11.0, 20.0}, {12.5, 21.0}, {14.0, 20.0}, {15.0, 20.0}};
+  ASSERT_EQ(guide.size(), expected.size());
+  for (std::size_t k = 0; k < guide.size(); ++k) EXPECT_TRUE(guide[k].isApprox(expected[k]));
+}
+
+TEST(ReplanSteps, InitialGuessIsTheShiftedPreviousOrTheAnchoredReference) {
+  Eigen::Matrix2Xd q = Eigen::Matrix2Xd::Zero(2, 5);
+  const std::vector<CollisionAnchor> anchors{{2, {1.0, 2.0}}};
+  const Eigen::Matrix2Xd cold = initialGuess(q, anchors, std::nullopt);
+  EXPECT_TRUE(cold.col(2).isApprox(Eigen::Vector2d(1.0, 2.0)));
+  EXPECT_TRUE(cold.col(1).isZero());
+  const Eigen::Matrix2Xd shifted = Eigen::Matrix2Xd::Constant(2, 5, 7.0);
+  EXPECT_TRUE(initialGuess(q, anchors, shifted).isApprox(shifted));
+}
+
+TEST(ReplanSteps, PushAnchorsAwayMovesOnlyTheSupportOfTheHitSegmentByTheLack) {
+  const Parameters params;
+  const UniformBSpline curve = straightCurve(0.0, 1.0, 12, params);
+  // An obstacle 0.5 m to the right of the curve at t = 2 s (segment 4 with Delta t = 0.5 s).
+  const Eigen::Vector2d at = curve.value(2.0);
+  const ObstacleIndex obstacle = indexOf({at + Eigen::Vector2d(0.0, -0.5)});
+  std::vector<CollisionAnchor> anchors{{2, {1.0, 0.0}}, {5, {2.5, 0.0}}, {9, {4.5, 0.0}}};
+  const int segment = pushAnchorsAway(anchors, curve, 2.0, obstacle, params);
+  EXPECT_EQ(segment, 4);
+  const double lack = params.safeDistance() + params.clearance_margin - 0.5;
+  EXPECT_NEAR(anchors[1].anchor.y(), lack, 1e-6);  // index 5 in 4 .. 7: pushed left
+  EXPECT_NEAR(anchors[1].anchor.x(), 2.5, 1e-6);
+  EXPECT_DOUBLE_EQ(anchors[0].anchor.y(), 0.0);  // index 2: untouched
+  EXPECT_DOUBLE_EQ(anchors[2].anchor.y(), 0.0);  // index 9: untouched
+  EXPECT_EQ(segmentSupport(10, 3, 3),
+            (std::vector<bool>{false, false, false, true, true, true, true, false, false, false}));
+}
+
+TEST(ReplanSteps, BrakeBeforeCollisionStopsShortOfAFarCollisionOnly) {
+  std::vector<TrajectorySample> samples;
+  for (int k = 0; k <= 100; ++k) samples.push_back({0.1 * k, 0.0, 0.0, 10.0 + 0.1 * k, 1.0});
+  // Collision at t = 5 s (s = 5 m): rest 0.3 m before it, 4.7 m ahead.
+  const auto braking = brakeBeforeCollision(samples, 10.0, 5.0, 1.0, 1.0);
+  ASSERT_TRUE(braking.has_value());
+  EXPECT_NEAR(braking->stop_distance, 4.7, 0.11);
+  EXPECT_NEAR(braking->samples.back().x, braking->stop_distance, 1e-6);
+  EXPECT_DOUBLE_EQ(braking->samples.back().v, 0.0);
+  // At 0.5 m ahead: closer than 1 m/s needs to brake (0.5 m) + 0.3 m: stop now.
+  EXPECT_FALSE(brakeBeforeCollision(samples, 10.0, 0.5, 1.0, 1.0).has_value());
+}
+
+}  // namespace
+}  // namespace orchard_nav::planner::replan
