@@ -1,6 +1,6 @@
-// Replanning cost of LocalPlanner on the paper's orchard scene (4.5 m row, trees every 1.5 m, one
-// obstacle on the path): the robot drives the plan closed loop at 10 Hz, every cycle is one cloud
-// (the scene's, fused into the map from the sensor at the robot) and one replan, and is one
+// Replanning cost of LocalPlanner on Smooth-Planner's orchard scene (4.5 m row, trees every 1.5 m,
+// one obstacle on the path): the robot drives the plan closed loop at 10 Hz, every cycle is one
+// cloud (the scene's, fused into the map from the sensor at the robot) and one replan, and is one
 // benchmark iteration. Reported as counters (microseconds): p50/p99 of the replan (plan() alone,
 // querying the map), of the front-end (everything but L-BFGS) and of the optimisation, all wall
 // time; p50/p99 of the thread's CPU time per replan (wall time minus preemption on a shared
