@@ -44,8 +44,11 @@ void requireSetting(bool ok, const char* name, const std::string& expected, doub
 
 /// One cloud point on its way into the map: the cell it hits and its sub-grid position.
 struct Hit {
+  /// Sort key: the cell's key in the high 32 bits, then the low 16 bits of the sub-grid x and y
+  /// (equal sub-grid positions of one cell are equal there, so sorting groups cells, and within
+  /// a cell, duplicates).
+  std::uint64_t order;
   octomap::OcTreeKey key;
-  std::int64_t qx, qy;  ///< position on the point_spacing sub-grid
   float x, y, z;
 };
 
@@ -179,8 +182,11 @@ void FusedObstacleMap::integrate(const std::vector<Eigen::Vector3f>& points,
     if (!q.allFinite() || !in_window(q.x(), q.y())) continue;
     Hit h;
     if (!tree.coordToKeyChecked(q.x() - anchor_.x(), q.y() - anchor_.y(), slice_z, h.key)) continue;
-    h.qx = static_cast<std::int64_t>(std::floor(q.x() * inv_spacing));
-    h.qy = static_cast<std::int64_t>(std::floor(q.y() * inv_spacing));
+    const auto qx = static_cast<std::int64_t>(std::floor(q.x() * inv_spacing));
+    const auto qy = static_cast<std::int64_t>(std::floor(q.y() * inv_spacing));
+    h.order =
+        static_cast<std::uint64_t>(h.key[0]) << 48 | static_cast<std::uint64_t>(h.key[1]) << 32 |
+        static_cast<std::uint64_t>(qx & 0xffff) << 16 | static_cast<std::uint64_t>(qy & 0xffff);
     h.x = q.x();
     h.y = q.y();
     h.z = q.z();
@@ -197,13 +203,8 @@ void FusedObstacleMap::integrate(const std::vector<Eigen::Vector3f>& points,
     for (const Ray& r : m.rays) sorted[static_cast<std::size_t>(fill[bearingBin(r.bearing)]++)] = r;
     m.rays.swap(sorted);
   }
-  const auto key_less = [](const Hit& a, const Hit& b) {
-    if (a.key[0] != b.key[0]) return a.key[0] < b.key[0];
-    if (a.key[1] != b.key[1]) return a.key[1] < b.key[1];
-    if (a.qx != b.qx) return a.qx < b.qx;
-    return a.qy < b.qy;
-  };
-  std::sort(m.hits.begin(), m.hits.end(), key_less);
+  std::sort(m.hits.begin(), m.hits.end(),
+            [](const Hit& a, const Hit& b) { return a.order < b.order; });
 
   // 2. Misses: occupied cells not hit now that a ray of this cloud passed through.
   m.hit_keys.clear();
@@ -269,8 +270,7 @@ void FusedObstacleMap::integrate(const std::vector<Eigen::Vector3f>& points,
       const Hit& h = m.hits[i];
       cell.z_low = std::min(cell.z_low, h.z);
       cell.z_high = std::max(cell.z_high, h.z);
-      const bool new_sub = i == 0 || !(m.hits[i - 1].key == key) || m.hits[i - 1].qx != h.qx ||
-                           m.hits[i - 1].qy != h.qy;
+      const bool new_sub = i == 0 || m.hits[i - 1].order != h.order;
       if (new_sub) cell.points.emplace_back(h.x, h.y);
     }
   }

@@ -123,6 +123,7 @@ bool LocalPlanner::updateMap(const std::vector<Eigen::Vector3f>& points,
   map_.integrate(points, sensor_origin);
   map_obstacles_.build(map_.occupiedPoints());
   front_end_.setObstacles(&map_obstacles_.points(), map_.windowLow(), map_.windowHigh());
+  front_end_.occupancy();  // built here, once per cloud, not inside the first replan needing A*
   front_end_on_map_ = true;
   return true;
 }
