@@ -4,8 +4,8 @@
 // benchmark iteration. Reported as counters (microseconds): p50/p99 of the replan (plan() alone,
 // querying the map), of the front-end (everything but L-BFGS) and of the optimisation, all wall
 // time; p50/p99 of the thread's CPU time per replan (wall time minus preemption on a shared
-// machine); p50/p99 of the map update per cloud (fusion, k-d tree; the A* occupancy is built
-// lazily inside the first replan that needs it); mean L-BFGS iterations and evaluations; plan
+// machine); p50/p99 of the map update per cloud (fusion, k-d tree, A* occupancy), wall and
+// thread CPU time; mean L-BFGS iterations and evaluations; plan
 // quality (the smallest clearance to the cloud over all plans, the mean of each plan's peak
 // curvature and its length); cold against hot start; growth with horizon length and cloud size.
 //
@@ -108,7 +108,7 @@ void runReplan(benchmark::State& state, const Parameters& params, const scenes::
   ObstacleIndex cloud_index;
   cloud_index.build(planar);
   LocalPlanner planner(params);
-  std::vector<double> total, front, opt, cpu, map;
+  std::vector<double> total, front, opt, cpu, map, map_cpu;
   double iterations = 0.0, evaluations = 0.0, failures = 0.0, points = 0.0;
   double min_clearance = INFINITY, curvature = 0.0, length = 0.0, plans = 0.0;
   std::size_t k = 0;
@@ -116,7 +116,9 @@ void runReplan(benchmark::State& state, const Parameters& params, const scenes::
     if (!hot) planner.resetHotStart();
     const Cycle& cycle = sequence[k];
     const auto m0 = std::chrono::steady_clock::now();
+    const double mc0 = threadCpuMicros();
     planner.updateMap(scene.cloud, cycle.sensor);
+    map_cpu.push_back(threadCpuMicros() - mc0);
     map.push_back(
         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - m0).count());
     const double c0 = threadCpuMicros();
@@ -152,6 +154,8 @@ void runReplan(benchmark::State& state, const Parameters& params, const scenes::
   state.counters["opt_p99_us"] = percentile(opt, 0.99);
   state.counters["map_p50_us"] = percentile(map, 0.50);
   state.counters["map_p99_us"] = percentile(map, 0.99);
+  state.counters["map_cpu_p50_us"] = percentile(map_cpu, 0.50);
+  state.counters["map_cpu_p99_us"] = percentile(map_cpu, 0.99);
   state.counters["iters"] = iterations / n;
   state.counters["evals"] = evaluations / n;
   state.counters["fail_rate"] = failures / n;
