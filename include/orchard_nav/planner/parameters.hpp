@@ -4,6 +4,10 @@
 // Smooth-Planner paper; the others are documented choices for a Bunker-class tracked robot.
 #pragma once
 
+#include <Eigen/Core>
+
+#include "orchard_nav/geometry/pose2d.hpp"
+
 namespace orchard_nav::planner {
 
 struct Parameters {
@@ -76,17 +80,48 @@ struct Parameters {
   /// which obstacles are considered and A* searches [m]. Default 3.0. Range [0.5, 50].
   double window_margin = 3.0;
 
+  // --- Fused obstacle map (FusedObstacleMap: rolling planar OctoMap, cell = astar_resolution) ----
+  /// Half side of the square window around the sensor that the map keeps [m]. Must cover the
+  /// planning window: >= horizon + window_margin + 1 (1 m for the sensor mounting and the motion
+  /// between clouds). Default 12. Range [1, 1000].
+  double map_window_radius = 12.0;
+  /// P(occupied | hit) of OctoMap's sensor model. Default 0.7 (OctoMap's). Range (0.5, 1).
+  double map_prob_hit = 0.7;
+  /// P(occupied | a ray passed through). Default 0.4 (OctoMap's). Range (0, 0.5).
+  double map_prob_miss = 0.4;
+  /// Lower clamp of a cell's occupancy probability. Default 0.12 (OctoMap's). Range (0, 0.5).
+  double map_clamp_min = 0.12;
+  /// Upper clamp: bounds how many see-through clouds clear a long-seen cell (6 with the
+  /// defaults, so a moving obstacle leaves no trail). Default 0.9. Range (0.5, 1).
+  double map_clamp_max = 0.9;
+  /// Sub-grid on which the points of an occupied cell are kept (clearances exact to
+  /// spacing * sqrt(2) / 2) [m]. Default 0.01. Range (0, astar_resolution].
+  double map_point_spacing = 0.01;
+  /// A ray clears a cell only when its height there is within the cell's hit heights +- this
+  /// [m] (a ray above a low box proves nothing about it). Default 0.10. >= 0.
+  double map_miss_height_tolerance = 0.10;
+  /// Sensor origin in base_link [m], the start of the rays (the mounting of the LiDAR whose
+  /// /obstacle_points the planner fuses). Default (0.3, 0, 0.9): the simulator's LiDAR, as in
+  /// params/perception.yaml's mounting. Finite.
+  double sensor_x = 0.3;
+  double sensor_y = 0.0;
+  double sensor_z = 0.9;
+
   // --- Optimiser (L-BFGS, LBFGS++) ---------------------------------------------------------------
   /// Iteration cap per L-BFGS solve. Default 200. Range [1, 100000].
   int max_iterations = 200;
   /// Wall-time cap of the whole optimisation of one cycle, retries included [s]. Default 0.02.
   /// Range (0, 10].
   double max_solve_time = 0.02;
-  /// Stop when ||grad J|| <= gradient_tolerance * max(1, ||x||). Default 1e-5. Range (0, 1).
-  double gradient_tolerance = 1e-5;
-  /// Stop when the cost decreased by less than this fraction over 3 iterations. Default 1e-6.
-  /// Range [0, 1).
-  double relative_cost_tolerance = 1e-6;
+  /// Stop when ||grad J|| <= gradient_tolerance * max(1, ||x||). Default 1e-3: on the
+  /// benchmark's drive (bench_planner_replan, BM_ReplanStoppingRule) 1e-5 / 1e-6 took 45 hot
+  /// iterations and 1e-3 / 1e-3 takes 13 for the same plans (smallest clearance 0.744 m both,
+  /// peak curvature 0.665 vs 0.652 1/m, length 8.311 vs 8.311 m); the dense post-check, not the
+  /// gradient, guarantees clearance. Range (0, 1).
+  double gradient_tolerance = 1e-3;
+  /// Stop when the cost decreased by less than this fraction over 3 iterations (the plan stops
+  /// improving). Default 1e-3 (with gradient_tolerance). Range [0, 1).
+  double relative_cost_tolerance = 1e-3;
 
   // --- Post-check and retries --------------------------------------------------------------------
   /// Extra optimisations when the dense post-check still finds a collision. Default 2. [0, 10].
@@ -119,6 +154,9 @@ struct Parameters {
   /// r = sqrt((L/2)^2 + (W/2)^2), the footprint's circumscribed radius [m]: an obstacle farther
   /// than this from the centre cannot touch the robot in any heading.
   double circumscribedRadius() const;
+
+  /// The sensor origin in the planning frame for a robot at `pose` (planar robot: z = sensor_z).
+  Eigen::Vector3d sensorOrigin(const Pose2D& pose) const;
 
   /// Throws std::invalid_argument naming the first field out of range and what was expected.
   void validate() const;
