@@ -27,9 +27,9 @@ struct PlannerComponent::Endpoints {
   std::shared_ptr<ros::Publisher<nav_msgs::msg::Path>> guide_path;
   std::shared_ptr<ros::Subscription<nav_msgs::msg::Odometry>> odom;
   std::shared_ptr<ros::Subscription<sensor_msgs::msg::PointCloud2>> cloud;
-  std::shared_ptr<ros::Subscription<nav_msgs::msg::Path>> plan;
-  std::shared_ptr<ros::Subscription<geometry_msgs::msg::PoseArray>> waypoints;
-  std::shared_ptr<ros::Subscription<std_msgs::msg::Float32MultiArray>> waypoint_speeds;
+  std::shared_ptr<ros::AnyDurabilitySubscription<nav_msgs::msg::Path>> plan;
+  std::shared_ptr<ros::AnyDurabilitySubscription<geometry_msgs::msg::PoseArray>> waypoints;
+  std::shared_ptr<ros::AnyDurabilitySubscription<std_msgs::msg::Float32MultiArray>> waypoint_speeds;
   std::unique_ptr<ros::Timer> timer;
 };
 
@@ -67,17 +67,15 @@ void PlannerComponent::createEndpoints() {
   e.cloud = node_.createSubscription<sensor_msgs::msg::PointCloud2>(
       "obstacle_points", ros::Qos::bestEffortLatest(),
       [this](const std::shared_ptr<const sensor_msgs::msg::PointCloud2>& m) { onCloud(*m); });
-  e.plan = node_.createSubscription<nav_msgs::msg::Path>(
-      "plan", ros::Qos::latched(),
-      [this](const std::shared_ptr<const nav_msgs::msg::Path>& m) { onPlan(*m); });
-  e.waypoints = node_.createSubscription<geometry_msgs::msg::PoseArray>(
-      "waypoints", ros::Qos::latched(),
-      [this](const std::shared_ptr<const geometry_msgs::msg::PoseArray>& m) {
+  e.plan = node_.createAnyDurabilitySubscription<nav_msgs::msg::Path>(
+      "plan", 1, [this](const std::shared_ptr<const nav_msgs::msg::Path>& m) { onPlan(*m); });
+  e.waypoints = node_.createAnyDurabilitySubscription<geometry_msgs::msg::PoseArray>(
+      "waypoints", 1, [this](const std::shared_ptr<const geometry_msgs::msg::PoseArray>& m) {
         pending_poses_ = m;
         tryFormWaypointPath();
       });
-  e.waypoint_speeds = node_.createSubscription<std_msgs::msg::Float32MultiArray>(
-      "waypoint_speeds", ros::Qos::latched(),
+  e.waypoint_speeds = node_.createAnyDurabilitySubscription<std_msgs::msg::Float32MultiArray>(
+      "waypoint_speeds", 1,
       [this](const std::shared_ptr<const std_msgs::msg::Float32MultiArray>& m) {
         pending_speeds_ = m;
         tryFormWaypointPath();

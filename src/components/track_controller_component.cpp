@@ -32,8 +32,8 @@ struct TrackControllerComponent::Endpoints {
   std::shared_ptr<ros::Publisher<std_msgs::msg::String>> status;
   std::shared_ptr<ros::Subscription<nav_msgs::msg::Odometry>> odom;
   std::shared_ptr<ros::Subscription<nav_msgs::msg::Path>> local_plan;
-  std::shared_ptr<ros::Subscription<geometry_msgs::msg::PoseArray>> waypoints;
-  std::shared_ptr<ros::Subscription<std_msgs::msg::Float32MultiArray>> waypoint_speeds;
+  std::shared_ptr<ros::AnyDurabilitySubscription<geometry_msgs::msg::PoseArray>> waypoints;
+  std::shared_ptr<ros::AnyDurabilitySubscription<std_msgs::msg::Float32MultiArray>> waypoint_speeds;
   std::shared_ptr<ros::ServiceServer<ros::TriggerService>> start, stop, reset;
   std::unique_ptr<ros::Timer> timer;
 };
@@ -151,14 +151,13 @@ void TrackControllerComponent::createEndpoints() {
   e.local_plan = node_.createSubscription<nav_msgs::msg::Path>(
       "local_plan", ros::Qos::defaults(1),
       [this](const std::shared_ptr<const nav_msgs::msg::Path>& m) { onLocalPlan(*m); });
-  e.waypoints = node_.createSubscription<geometry_msgs::msg::PoseArray>(
-      "waypoints", ros::Qos::latched(),
-      [this](const std::shared_ptr<const geometry_msgs::msg::PoseArray>& m) {
+  e.waypoints = node_.createAnyDurabilitySubscription<geometry_msgs::msg::PoseArray>(
+      "waypoints", 1, [this](const std::shared_ptr<const geometry_msgs::msg::PoseArray>& m) {
         pending_poses_ = m;
         onWaypoints(*m);
       });
-  e.waypoint_speeds = node_.createSubscription<std_msgs::msg::Float32MultiArray>(
-      "waypoint_speeds", ros::Qos::latched(),
+  e.waypoint_speeds = node_.createAnyDurabilitySubscription<std_msgs::msg::Float32MultiArray>(
+      "waypoint_speeds", 1,
       [this](const std::shared_ptr<const std_msgs::msg::Float32MultiArray>& m) {
         pending_speeds_ = m;
         onWaypointSpeeds(*m);

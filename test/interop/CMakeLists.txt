@@ -55,7 +55,8 @@ orchard_nav_add_cyclone_types(orchard_nav_test_interop_types TYPES
   geometry_msgs/msg/Vector3 geometry_msgs/msg/Twist geometry_msgs/msg/Point
   geometry_msgs/msg/Quaternion geometry_msgs/msg/Pose geometry_msgs/msg/PoseArray
   geometry_msgs/msg/PoseWithCovariance geometry_msgs/msg/TwistWithCovariance
-  nav_msgs/msg/Odometry)
+  nav_msgs/msg/Odometry
+  std_msgs/msg/MultiArrayDimension std_msgs/msg/MultiArrayLayout std_msgs/msg/Float32MultiArray)
 
 add_executable(orchard_nav_test_foreign_controller foreign_controller.c)
 # cyclone_program.h: the helpers it shares with the Cyclone interop peer.
@@ -77,3 +78,30 @@ target_compile_definitions(test_interop_node_swap PRIVATE
 add_dependencies(test_interop_node_swap orchard_nav_test_foreign_controller orchard_nav_sim_node)
 gtest_discover_tests(test_interop_node_swap DISCOVERY_TIMEOUT 120
                      PROPERTIES TIMEOUT 60 LABELS dds)
+
+# 6. A mission from volatile Cyclone DDS writers (as `ros2 topic pub`) moves our sim through our
+# track_controller: the subscriptions of /waypoints and /waypoint_speeds hear volatile writers.
+if(TARGET orchard_nav_track_controller)
+  add_executable(orchard_nav_test_volatile_mission volatile_mission.c)
+  target_include_directories(orchard_nav_test_volatile_mission PRIVATE
+    ${PROJECT_SOURCE_DIR}/test/ros/cyclone)
+  set_target_properties(orchard_nav_test_volatile_mission PROPERTIES C_STANDARD 99
+                                                                     C_STANDARD_REQUIRED ON)
+  target_link_libraries(orchard_nav_test_volatile_mission
+    PRIVATE orchard_nav_test_interop_types orchard_nav_warnings)
+
+  add_executable(test_interop_volatile_mission volatile_mission_test.cpp)
+  target_include_directories(test_interop_volatile_mission PRIVATE
+    ${PROJECT_SOURCE_DIR}/test/ros ${PROJECT_SOURCE_DIR}/test/reliability)
+  target_link_libraries(test_interop_volatile_mission
+    PRIVATE orchard_nav_ros orchard_nav_warnings GTest::gtest_main)
+  target_compile_definitions(test_interop_volatile_mission PRIVATE
+    VOLATILE_MISSION_PATH="$<TARGET_FILE:orchard_nav_test_volatile_mission>"
+    SIM_PATH="$<TARGET_FILE:orchard_nav_sim_node>"
+    TRACK_CONTROLLER_PATH="$<TARGET_FILE:orchard_nav_track_controller>"
+    PARAMS_DIR="${PROJECT_SOURCE_DIR}/params")
+  add_dependencies(test_interop_volatile_mission orchard_nav_test_volatile_mission
+                   orchard_nav_sim_node orchard_nav_track_controller)
+  gtest_discover_tests(test_interop_volatile_mission DISCOVERY_TIMEOUT 120
+                       PROPERTIES TIMEOUT 90 LABELS dds)
+endif()

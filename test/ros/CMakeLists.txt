@@ -1,5 +1,6 @@
 # DDS-free parts of the layer.
-add_executable(test_ros_parameters parameters_test.cpp names_test.cpp node_test.cpp)
+add_executable(test_ros_parameters parameters_test.cpp names_test.cpp node_test.cpp
+                                   sample_deduplicator_test.cpp)
 target_link_libraries(test_ros_parameters PRIVATE orchard_nav_ros orchard_nav_warnings GTest::gtest_main)
 target_compile_definitions(test_ros_parameters PRIVATE
   TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -16,5 +17,12 @@ target_compile_definitions(test_ros_two_process PRIVATE
   ECHO_PEER_PATH="$<TARGET_FILE:orchard_nav_test_echo_peer>")
 add_dependencies(test_ros_two_process orchard_nav_test_echo_peer)
 gtest_discover_tests(test_ros_two_process DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 120 LABELS dds)
+
+# A subscription that hears volatile and transient-local publishers (two participants, loopback).
+add_executable(test_ros_any_durability any_durability_test.cpp)
+target_include_directories(test_ros_any_durability PRIVATE ${PROJECT_SOURCE_DIR}/test/reliability)
+target_link_libraries(test_ros_any_durability PRIVATE orchard_nav_ros orchard_nav_warnings
+                                                  GTest::gtest_main)
+gtest_discover_tests(test_ros_any_durability DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 60 LABELS dds)
 
 add_subdirectory(cyclone)

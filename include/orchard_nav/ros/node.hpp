@@ -14,6 +14,7 @@
 #include <memory>
 #include <string>
 
+#include "orchard_nav/ros/any_durability_subscription.hpp"
 #include "orchard_nav/ros/context.hpp"
 #include "orchard_nav/ros/endpoint.hpp"
 #include "orchard_nav/ros/logger.hpp"
@@ -81,6 +82,18 @@ class Node {
     requireFinished();
     return std::make_shared<Subscription<Message>>(context_, ns_, name_, topicToDds(resolve(topic)),
                                                    qos, std::move(callback));
+  }
+
+  /// A reliable subscription that hears volatile and transient-local publishers alike, with
+  /// the latched sample of an earlier transient-local publisher (see
+  /// any_durability_subscription.hpp): /plan, /waypoints, /waypoint_speeds.
+  template <typename Message>
+  std::shared_ptr<AnyDurabilitySubscription<Message>> createAnyDurabilitySubscription(
+      const std::string& topic, std::int32_t depth,
+      typename AnyDurabilitySubscription<Message>::Callback callback) {
+    requireFinished();
+    return std::make_shared<AnyDurabilitySubscription<Message>>(
+        context_, ns_, name_, topicToDds(resolve(topic)), depth, std::move(callback));
   }
 
   template <typename Service>
