@@ -2,7 +2,7 @@
 # publishers, subscriptions, services, ros_discovery_info.
 add_library(orchard_nav_ros STATIC
   ros_args.cpp names.cpp parameters.cpp logger.cpp executor.cpp context.cpp endpoint.cpp
-  node.cpp signal_watcher.cpp raw_endpoint.cpp)
+  node.cpp signal_watcher.cpp raw_endpoint.cpp rosout.cpp)
 target_include_directories(orchard_nav_ros PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(orchard_nav_ros
   PUBLIC orchard_nav_msgs orchard_nav_msgdefs yaml-cpp Threads::Threads

@@ -41,6 +41,8 @@ void applyCommon(const Qos& qos, const std::string& type_hash, bool shared_memor
                               : dds::VOLATILE_DURABILITY_QOS;
   out.history().kind = dds::KEEP_LAST_HISTORY_QOS;
   out.history().depth = qos.depth;
+  if (qos.lifespan_s > 0.0)
+    out.lifespan().duration = eprosima::fastrtps::Duration_t(qos.lifespan_s);
   // As rmw_fastrtps: unbounded types need payloads that grow; data sharing only with SHM.
   out.endpoint().history_memory_policy =
       eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;

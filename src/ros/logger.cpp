@@ -1,7 +1,10 @@
 #include "orchard_nav/ros/logger.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <cstdlib>
+#include <stdexcept>
 
 namespace orchard_nav::ros {
 namespace {
@@ -22,15 +25,27 @@ const char* levelName(LogLevel level) {
   return "INFO";
 }
 
-bool debugEnabled() {
-  static const bool enabled = [] {
-    const char* v = std::getenv("ORCHARD_NAV_LOG_DEBUG");
-    return v != nullptr && std::string(v) == "1";
-  }();
-  return enabled;
+}  // namespace
+
+LogLevel parseLogLevel(const std::string& text) {
+  std::string lower = text;
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  for (LogLevel level :
+       {LogLevel::kDebug, LogLevel::kInfo, LogLevel::kWarn, LogLevel::kError, LogLevel::kFatal}) {
+    std::string name = levelName(level);
+    std::transform(name.begin(), name.end(), name.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (lower == name) return level;
+  }
+  throw std::invalid_argument("log level '" + text +
+                              "': expected debug, info, warn, error or fatal");
 }
 
-}  // namespace
+LogLevel Logger::defaultThreshold() {
+  const char* v = std::getenv("ORCHARD_NAV_LOG_DEBUG");
+  return v != nullptr && std::string(v) == "1" ? LogLevel::kDebug : LogLevel::kInfo;
+}
 
 std::string Logger::format(LogLevel level, std::int64_t stamp_ns, const std::string& name,
                            const std::string& message) {
@@ -40,17 +55,33 @@ std::string Logger::format(LogLevel level, std::int64_t stamp_ns, const std::str
   return std::string("[") + levelName(level) + "] [" + stamp + "] [" + name + "]: " + message;
 }
 
-void Logger::log(LogLevel level, const std::string& message) const {
-  if (level == LogLevel::kDebug && !debugEnabled()) return;
+void Logger::setSink(std::shared_ptr<LogSink> sink) {
+  std::lock_guard<std::mutex> lock(sink_mutex_);
+  sink_ = std::move(sink);
+}
+
+void Logger::log(LogLevel level, LogText message) const {
+  if (level < threshold_) return;
   const auto now = std::chrono::duration_cast<std::chrono::nanoseconds>(
                        std::chrono::system_clock::now().time_since_epoch())
                        .count();
-  const std::string line = format(level, now, name_, message) + "\n";
-  std::fwrite(line.data(), 1, line.size(), stderr);  // one write: lines of threads don't mix
+  if (console_) {
+    const std::string line = format(level, now, name_, message.text) + "\n";
+    std::fwrite(line.data(), 1, line.size(), stderr);  // one write: lines of threads don't mix
+  }
+  std::shared_ptr<LogSink> sink;
+  {
+    std::lock_guard<std::mutex> lock(sink_mutex_);
+    sink = sink_;
+  }
+  if (sink) {
+    sink->write(LogRecord{now, level, name_, std::move(message.text), message.file,
+                          message.function, static_cast<std::uint32_t>(std::max(0, message.line))});
+  }
 }
 
 bool Logger::logThrottled(LogLevel level, const std::string& key, std::chrono::milliseconds period,
-                          const std::string& message) {
+                          LogText message) {
   const auto now = std::chrono::steady_clock::now();
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -58,7 +89,7 @@ bool Logger::logThrottled(LogLevel level, const std::string& key, std::chrono::m
     if (it != last_.end() && now - it->second < period) return false;
     last_[key] = now;
   }
-  log(level, message);
+  log(level, std::move(message));
   return true;
 }
 

@@ -29,6 +29,13 @@ std::string loggerName(const std::string& ns, const std::string& name) {
   return out;
 }
 
+// rcl: `--log-level NAME:=LEVEL` for this logger, else `--log-level LEVEL`, else the default.
+LogLevel loggerThreshold(const RosArgs& args, const std::string& logger_name) {
+  const auto it = args.logger_levels.find(logger_name);
+  if (it != args.logger_levels.end()) return it->second;
+  return args.log_level.value_or(Logger::defaultThreshold());
+}
+
 std::string fqName(const std::string& ns, const std::string& name) {
   return ns == "/" ? "/" + name : ns + "/" + name;
 }
@@ -40,7 +47,8 @@ Node::Node(Context& context, NodeOptions options)
       options_(std::move(options)),
       name_(remappedNodeName(options_)),
       ns_(remappedNamespace(options_)),
-      logger_(loggerName(ns_, name_)),
+      logger_(loggerName(ns_, name_), loggerThreshold(options_.args, loggerName(ns_, name_)),
+              options_.args.stdout_logs),
       parameters_(fqName(ns_, name_), options_.args) {
   const bool use_sim_time =
       parameters_.declare<bool>("use_sim_time", false, "follow /clock instead of the system clock");
@@ -49,6 +57,8 @@ Node::Node(Context& context, NodeOptions options)
 
 Node::~Node() {
   clock_subscription_.reset();
+  logger_.setSink(nullptr);
+  rosout_.reset();
   if (finished_) context_.removeNode(ns_, name_);
 }
 
@@ -57,6 +67,10 @@ void Node::finishParameters() {
   parameters_.checkAllDeclared();
   context_.addNode(ns_, name_);
   finished_ = true;
+  if (options_.args.rosout_logs) {
+    rosout_ = makeRosoutPublisher(context_, ns_, name_);
+    logger_.setSink(rosout_);
+  }
   if (clock_->isSimTime()) {
     clock_subscription_ = createSubscription<rosgraph_msgs::msg::Clock>(
         "/clock", Qos::bestEffortLatest(),

@@ -58,10 +58,32 @@ RosArgs parseRosArgs(const std::vector<std::string>& args) {
     } else if (arg == "--params-file") {
       out.params_files.push_back(value());
     } else if (arg == "--log-level") {
-      value();
+      const std::string& level = value();
+      const auto assign = level.find(":=");
+      if (assign == std::string::npos) {
+        out.log_level = parseLogLevel(level);
+      } else if (assign == 0) {
+        throw std::invalid_argument("'--log-level " + level + "': empty logger name");
+      } else {
+        out.logger_levels[level.substr(0, assign)] = parseLogLevel(level.substr(assign + 2));
+      }
+    } else if (arg == "--disable-rosout-logs" || arg == "--enable-rosout-logs") {
+      out.rosout_logs = arg == "--enable-rosout-logs";
+    } else if (arg == "--disable-stdout-logs" || arg == "--enable-stdout-logs") {
+      out.stdout_logs = arg == "--enable-stdout-logs";
+    } else if (arg == "--disable-external-lib-logs" || arg == "--enable-external-lib-logs") {
+      continue;
+    } else if (arg == "-e" || arg == "--enclave") {
+      out.enclave = value();
+      if (out.enclave.empty() || out.enclave.front() != '/') {
+        throw std::invalid_argument("'" + arg + " " + out.enclave +
+                                    "': an enclave is an absolute name such as /orchard/planner");
+      }
     } else {
-      throw std::invalid_argument("unknown --ros-args argument '" + arg +
-                                  "' (supported: -r, -p, --params-file, --log-level)");
+      throw std::invalid_argument(
+          "unknown --ros-args argument '" + arg +
+          "' (supported: -r, -p, --params-file, --log-level, --enable-/--disable-rosout-logs, "
+          "--enable-/--disable-stdout-logs, --enable-/--disable-external-lib-logs, -e)");
     }
   }
   return out;

@@ -1,6 +1,6 @@
 # DDS-free parts of the layer.
 add_executable(test_ros_parameters parameters_test.cpp names_test.cpp node_test.cpp
-                                   sample_deduplicator_test.cpp)
+                                   sample_deduplicator_test.cpp ros_args_test.cpp)
 target_link_libraries(test_ros_parameters PRIVATE orchard_nav_ros orchard_nav_warnings GTest::gtest_main)
 target_compile_definitions(test_ros_parameters PRIVATE
   TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -24,5 +24,11 @@ target_include_directories(test_ros_any_durability PRIVATE ${PROJECT_SOURCE_DIR}
 target_link_libraries(test_ros_any_durability PRIVATE orchard_nav_ros orchard_nav_warnings
                                                   GTest::gtest_main)
 gtest_discover_tests(test_ros_any_durability DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 60 LABELS dds)
+
+# /rosout: records, late reader, --log-level, --disable-rosout-logs (two participants).
+add_executable(test_ros_rosout rosout_test.cpp)
+target_include_directories(test_ros_rosout PRIVATE ${PROJECT_SOURCE_DIR}/test/reliability)
+target_link_libraries(test_ros_rosout PRIVATE orchard_nav_ros orchard_nav_warnings GTest::gtest_main)
+gtest_discover_tests(test_ros_rosout DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 60 LABELS dds)
 
 add_subdirectory(cyclone)

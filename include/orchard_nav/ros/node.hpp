@@ -21,6 +21,7 @@
 #include "orchard_nav/ros/names.hpp"
 #include "orchard_nav/ros/parameters.hpp"
 #include "orchard_nav/ros/ros_args.hpp"
+#include "orchard_nav/ros/rosout.hpp"
 #include "orchard_nav/ros/service.hpp"
 
 namespace orchard_nav::ros {
@@ -62,8 +63,9 @@ class Node {
   Executor& executor() { return context_.executor(); }
   ParameterStore& parameters() { return parameters_; }
 
-  /// Checks that every given parameter was declared, then announces the node (and subscribes
-  /// /clock with use_sim_time). @throws ParameterError naming the file and key.
+  /// Checks that every given parameter was declared, then announces the node, starts its
+  /// /rosout publisher (unless `--disable-rosout-logs`) and subscribes /clock with
+  /// use_sim_time. @throws ParameterError naming the file and key.
   void finishParameters();
 
   /// The resolved, remapped ROS name for a topic or service name.
@@ -126,6 +128,7 @@ class Node {
   std::unique_ptr<Clock> clock_;
   bool finished_ = false;
   std::shared_ptr<Subscription<rosgraph_msgs::msg::Clock>> clock_subscription_;
+  std::shared_ptr<LogSink> rosout_;  ///< the /rosout publisher, unless --disable-rosout-logs
 };
 
 }  // namespace orchard_nav::ros

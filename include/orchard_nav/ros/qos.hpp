@@ -11,6 +11,7 @@ struct Qos {
   Reliability reliability = Reliability::kReliable;
   Durability durability = Durability::kVolatile;
   std::int32_t depth = 10;  ///< KEEP_LAST depth
+  double lifespan_s = 0.0;  ///< LIFESPAN: samples older than this are dropped; 0: infinite
 
   /// rmw_qos_profile_default: reliable, volatile, keep last 10.
   static Qos defaults(std::int32_t depth = 10) {
@@ -24,6 +25,8 @@ struct Qos {
   static Qos latched(std::int32_t depth = 1) {
     return {Reliability::kReliable, Durability::kTransientLocal, depth};
   }
+  /// rcl_qos_profile_rosout_default: reliable, transient local, keep last 1000, lifespan 10 s.
+  static Qos rosout() { return {Reliability::kReliable, Durability::kTransientLocal, 1000, 10.0}; }
   /// rmw_qos_profile_services_default: reliable, volatile, keep last 10.
   static Qos services() { return {Reliability::kReliable, Durability::kVolatile, 10}; }
   /// A best-effort subscription to any publisher of the topic (a reliable writer matches a
