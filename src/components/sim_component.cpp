@@ -129,6 +129,7 @@ struct SimComponent::State {
   std::shared_ptr<ros::Publisher<rosgraph_msgs::msg::Clock>> clock_pub;
   std::shared_ptr<ros::Publisher<nav_msgs::msg::Odometry>> odom_pub;
   std::shared_ptr<ros::Publisher<tf2_msgs::msg::TFMessage>> tf_pub;
+  std::shared_ptr<ros::Publisher<tf2_msgs::msg::TFMessage>> tf_static_pub;
   std::shared_ptr<ros::Publisher<sensor_msgs::msg::PointCloud2>> cloud_pub;
   std::shared_ptr<ros::Publisher<nav_msgs::msg::Odometry>> ground_truth_pub;
   std::shared_ptr<ros::Publisher<geometry_msgs::msg::PoseStamped>> collision_pub;
@@ -171,6 +172,12 @@ SimComponent::State::State(ros::Context& context, ros::NodeOptions options)
   clock_pub = node.createPublisher<rosgraph_msgs::msg::Clock>("/clock", ros::Qos::sensorData(1));
   odom_pub = node.createPublisher<nav_msgs::msg::Odometry>("odom", ros::Qos::defaults(10));
   tf_pub = node.createPublisher<tf2_msgs::msg::TFMessage>("/tf", ros::Qos::defaults(100));
+  // The mounted LiDAR, as robot_state_publisher publishes fixed joints on a robot: latched
+  // (tf2_ros StaticBroadcasterQoS: reliable, transient local, depth 1), once.
+  tf_static_pub = node.createPublisher<tf2_msgs::msg::TFMessage>("/tf_static", ros::Qos::latched());
+  const sim::LidarParameters& lidar = simulator->lidar().parameters();
+  tf_static_pub->publish(conv::toStaticTransformMessage(lidar.mountingPose(), simulator->time(),
+                                                        kBaseFrame, lidar.frame_id));
   cloud_pub =
       node.createPublisher<sensor_msgs::msg::PointCloud2>("ouster/points", ros::Qos::sensorData());
   ground_truth_pub =

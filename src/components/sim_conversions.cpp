@@ -97,6 +97,23 @@ tf2_msgs::msg::TFMessage toTransformMessage(const Pose2D& parent_T_child, double
   return out;
 }
 
+tf2_msgs::msg::TFMessage toStaticTransformMessage(const Eigen::Isometry3d& parent_T_child,
+                                                  double stamp_seconds,
+                                                  const std::string& parent_frame,
+                                                  const std::string& child_frame) {
+  const geometry_msgs::msg::Pose pose = toPoseMessage(parent_T_child);
+  geometry_msgs::msg::TransformStamped t;
+  t.header(header(stamp_seconds, parent_frame));
+  t.child_frame_id(child_frame);
+  t.transform().translation().x(pose.position().x());
+  t.transform().translation().y(pose.position().y());
+  t.transform().translation().z(pose.position().z());
+  t.transform().rotation(pose.orientation());
+  tf2_msgs::msg::TFMessage out;
+  out.transforms().push_back(t);
+  return out;
+}
+
 geometry_msgs::msg::PoseStamped toPoseStamped(const geometry_msgs::msg::Pose& pose,
                                               double stamp_seconds, const std::string& frame_id) {
   geometry_msgs::msg::PoseStamped out;

@@ -27,6 +27,13 @@ geometry_msgs::msg::Quaternion toQuaternionMessage(const Eigen::Quaterniond& q);
 /// msg_conv::toPoseMessage(const Pose2D&).
 geometry_msgs::msg::Pose toPoseMessage(const Eigen::Isometry3d& pose);
 
+/// /tf_static: one TransformStamped parent_frame → child_frame (a mounted sensor) stamped
+/// `stamp_seconds`, as robot_state_publisher publishes a fixed joint.
+tf2_msgs::msg::TFMessage toStaticTransformMessage(const Eigen::Isometry3d& parent_T_child,
+                                                  double stamp_seconds,
+                                                  const std::string& parent_frame,
+                                                  const std::string& child_frame);
+
 /// Body twist in a Twist message: linear (vx, vy, 0), angular (0, 0, wz).
 geometry_msgs::msg::Twist toTwistMessage(const sim::BodyTwist& twist);
 

@@ -56,7 +56,9 @@ orchard_nav_add_cyclone_types(orchard_nav_test_interop_types TYPES
   geometry_msgs/msg/Quaternion geometry_msgs/msg/Pose geometry_msgs/msg/PoseArray
   geometry_msgs/msg/PoseWithCovariance geometry_msgs/msg/TwistWithCovariance
   nav_msgs/msg/Odometry
-  std_msgs/msg/MultiArrayDimension std_msgs/msg/MultiArrayLayout std_msgs/msg/Float32MultiArray)
+  std_msgs/msg/MultiArrayDimension std_msgs/msg/MultiArrayLayout std_msgs/msg/Float32MultiArray
+  geometry_msgs/msg/Transform geometry_msgs/msg/TransformStamped tf2_msgs/msg/TFMessage
+  rcl_interfaces/msg/Log)
 
 add_executable(orchard_nav_test_foreign_controller foreign_controller.c)
 # cyclone_program.h: the helpers it shares with the Cyclone interop peer.
@@ -105,3 +107,26 @@ if(TARGET orchard_nav_track_controller)
   gtest_discover_tests(test_interop_volatile_mission DISCOVERY_TIMEOUT 120
                        PROPERTIES TIMEOUT 90 LABELS dds)
 endif()
+
+# 7. Late joiners from Cyclone DDS: /rosout records logged before the reader started, and the
+# sim's /tf_static.
+add_executable(orchard_nav_test_late_reader late_reader.c)
+target_include_directories(orchard_nav_test_late_reader PRIVATE
+  ${PROJECT_SOURCE_DIR}/test/ros/cyclone)
+set_target_properties(orchard_nav_test_late_reader PROPERTIES C_STANDARD 99
+                                                              C_STANDARD_REQUIRED ON)
+target_link_libraries(orchard_nav_test_late_reader
+  PRIVATE orchard_nav_test_interop_types orchard_nav_warnings)
+
+add_executable(test_interop_late_joiner late_joiner_test.cpp)
+target_include_directories(test_interop_late_joiner PRIVATE
+  ${PROJECT_SOURCE_DIR}/test/ros ${PROJECT_SOURCE_DIR}/test/reliability)
+target_link_libraries(test_interop_late_joiner
+  PRIVATE orchard_nav_ros orchard_nav_warnings GTest::gtest_main)
+target_compile_definitions(test_interop_late_joiner PRIVATE
+  LATE_READER_PATH="$<TARGET_FILE:orchard_nav_test_late_reader>"
+  SIM_PATH="$<TARGET_FILE:orchard_nav_sim_node>"
+  PARAMS_DIR="${PROJECT_SOURCE_DIR}/params")
+add_dependencies(test_interop_late_joiner orchard_nav_test_late_reader orchard_nav_sim_node)
+gtest_discover_tests(test_interop_late_joiner DISCOVERY_TIMEOUT 120
+                     PROPERTIES TIMEOUT 60 LABELS dds)
