@@ -11,6 +11,7 @@ perception:
   ros__parameters:
     # --- Sensor ---
     sensor_frame: "os_sensor"      # clouds in another frame_id are rejected (wrong_frame); "" = any [core default ""]
+    mounting_from_tf_static: false # true: mounting = base_link -> sensor_frame from /tf_static (robot_state_publisher, the sim); clouds wait for it
     mounting:                      # sensor pose in base_link, R = Rz(yaw) Ry(pitch) Rx(roll) as tf2
       x: 0.3                       # forward [m], finite [simulator; core default 0.0]
       y: 0.0                       # left [m], finite

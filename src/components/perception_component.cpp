@@ -18,6 +18,7 @@ using std::chrono::milliseconds;
 using text_format::fixed;
 
 constexpr milliseconds kWarnPeriod{1000};
+constexpr const char* kBaseFrame = "base_link";
 
 /// Median of `values` (reordered); 0 when empty.
 double median(std::vector<double>& values) {
@@ -39,6 +40,7 @@ struct PerceptionComponent::Endpoints {
   std::shared_ptr<ros::Publisher<sensor_msgs::msg::PointCloud2>> obstacles;
   std::shared_ptr<ros::Subscription<sensor_msgs::msg::PointCloud2>> cloud;
   std::shared_ptr<ros::Subscription<nav_msgs::msg::Odometry>> odom;
+  std::shared_ptr<ros::Subscription<tf2_msgs::msg::TFMessage>> tf_static;
   std::unique_ptr<ros::Timer> status_timer;
 };
 
@@ -78,6 +80,16 @@ void PerceptionComponent::createEndpoints() {
   e.cloud = node_.createSubscription<sensor_msgs::msg::PointCloud2>(
       "ouster/points", ros::Qos::sensorData(),
       [this](const std::shared_ptr<const sensor_msgs::msg::PointCloud2>& m) { onCloud(*m); });
+  if (settings_.mounting_from_tf_static) {
+    mounting_known_ = false;
+    // tf2_ros StaticListenerQoS: reliable, transient local, depth 100.
+    e.tf_static = node_.createSubscription<tf2_msgs::msg::TFMessage>(
+        "/tf_static",
+        ros::Qos{ros::Qos::Reliability::kReliable, ros::Qos::Durability::kTransientLocal, 100},
+        [this](const std::shared_ptr<const tf2_msgs::msg::TFMessage>& m) {
+          onStaticTransforms(*m);
+        });
+  }
   const auto period = std::chrono::nanoseconds(
       static_cast<std::int64_t>(std::llround(1e9 * settings_.status_period)));
   e.status_timer = node_.createTimer(period, [this] { logStatus(); });
@@ -95,6 +107,34 @@ void PerceptionComponent::onOdometry(const nav_msgs::msg::Odometry& msg) {
   }
 }
 
+void PerceptionComponent::onStaticTransforms(const tf2_msgs::msg::TFMessage& msg) {
+  std::optional<perception::MountingPose> mounting;
+  try {
+    mounting = conv::mountingFromStaticTransforms(msg, kBaseFrame, params_.sensor_frame);
+  } catch (const std::invalid_argument& e) {
+    node_.logger().logThrottled(ros::LogLevel::kWarn, "bad tf_static", kWarnPeriod,
+                                std::string("ignoring /tf_static: ") + e.what());
+    return;
+  }
+  if (!mounting) return;  // another frame's transform
+  perception::Parameters candidate = params_;
+  candidate.mounting = *mounting;
+  try {
+    candidate.validate();
+  } catch (const std::invalid_argument& e) {
+    node_.logger().logThrottled(ros::LogLevel::kWarn, "bad tf_static", kWarnPeriod,
+                                std::string("ignoring the /tf_static mounting: ") + e.what());
+    return;
+  }
+  params_ = candidate;
+  pipeline_.emplace(params_);
+  mounting_known_ = true;
+  const auto& m = params_.mounting;
+  node_.logger().info("mounting of '" + params_.sensor_frame + "' from /tf_static: (" + fixed(m.x) +
+                      ", " + fixed(m.y) + ", " + fixed(m.z) + ") m rpy (" + fixed(m.roll, 3) +
+                      ", " + fixed(m.pitch, 3) + ", " + fixed(m.yaw, 3) + ") rad in base_link");
+}
+
 void PerceptionComponent::rejectCloud(const std::string& reason, const std::string& message) {
   const auto count = ++counts_.clouds_rejected[reason];
   node_.logger().logThrottled(ros::LogLevel::kWarn, "reject " + reason, kWarnPeriod,
@@ -106,6 +146,11 @@ void PerceptionComponent::rejectCloud(const std::string& reason, const std::stri
 void PerceptionComponent::onCloud(const sensor_msgs::msg::PointCloud2& msg) {
   const auto received = std::chrono::steady_clock::now();
   ++counts_.clouds_received;
+  if (!mounting_known_) {
+    rejectCloud("no_mounting", "waiting for " + std::string(kBaseFrame) + " -> " +
+                                   params_.sensor_frame + " on /tf_static");
+    return;
+  }
   try {
     msg_conv::toNanoseconds(msg.header().stamp());
   } catch (const std::invalid_argument& e) {

@@ -107,7 +107,15 @@ void PerceptionComponent::declareParameters() {
   settings_.status_period = real(
       "status_period", settings_.status_period,
       "period of the status line (counts, p50 time) on the node clock [s], (0, 3600]", 0.0, 3600.0);
+  settings_.mounting_from_tf_static =
+      p.declare<bool>("mounting_from_tf_static", settings_.mounting_from_tf_static,
+                      "take base_link -> sensor_frame from /tf_static instead of mounting.*");
   const std::string node = node_.fullyQualifiedName();
+  if (settings_.mounting_from_tf_static && params_.sensor_frame.empty()) {
+    throw ros::ParameterError(node +
+                              ": parameter 'mounting_from_tf_static' needs a sensor_frame (the "
+                              "child frame to look up on /tf_static)");
+  }
   if (!(settings_.status_period > 0.0)) {
     throw ros::ParameterError(node + ": parameter 'status_period' must be > 0 s (got " +
                               std::to_string(settings_.status_period) + ")");

@@ -6,8 +6,11 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
+#include <string>
 #include <vector>
 
+#include "orchard_nav/perception/parameters.hpp"
 #include "orchard_nav/perception/point3f.hpp"
 #include "orchard_nav/perception/pose_buffer.hpp"
 #include "orchard_nav/ros/messages.hpp"
@@ -26,5 +29,15 @@ perception::StampedPose stampedPoseFromOdometry(const nav_msgs::msg::Odometry& o
 /// msg_conv::toPointCloud2).
 sensor_msgs::msg::PointCloud2 obstacleCloudMessage(const std::vector<perception::Point3f>& points,
                                                    std::int64_t stamp_ns);
+
+/// The mounting of `sensor_frame` in `base_frame` from a /tf_static message: the transform
+/// whose header.frame_id is `base_frame` and child_frame_id `sensor_frame` (the last such one),
+/// as translation and R = Rz(yaw) Ry(pitch) Rx(roll) with pitch in [-pi/2, pi/2]; nullopt when
+/// the message has none.
+/// @throws std::invalid_argument if that transform has a non-finite component or
+///         | |q| - 1 | exceeds msg_conv::kQuaternionNormTolerance.
+std::optional<perception::MountingPose> mountingFromStaticTransforms(
+    const tf2_msgs::msg::TFMessage& message, const std::string& base_frame,
+    const std::string& sensor_frame);
 
 }  // namespace orchard_nav::components::perception_conversions

@@ -121,5 +121,77 @@ TEST(PerceptionConversions, NoObstaclesIsAnEmptyCloud) {
   EXPECT_EQ(m.fields().size(), 3u);
 }
 
+/// /tf_static with one transform parent → child: translation (x, y, z), quaternion q.
+tf2_msgs::msg::TFMessage staticTransform(const std::string& parent, const std::string& child,
+                                         double x, double y, double z, double qx, double qy,
+                                         double qz, double qw) {
+  geometry_msgs::msg::TransformStamped t;
+  t.header().frame_id(parent);
+  t.child_frame_id(child);
+  t.transform().translation().x(x);
+  t.transform().translation().y(y);
+  t.transform().translation().z(z);
+  t.transform().rotation().x(qx);
+  t.transform().rotation().y(qy);
+  t.transform().rotation().z(qz);
+  t.transform().rotation().w(qw);
+  tf2_msgs::msg::TFMessage m;
+  m.transforms().push_back(t);
+  return m;
+}
+
+TEST(MountingFromStaticTransforms, TranslationAndYaw) {
+  // Yaw 90 deg: q = (0, 0, sin 45 deg, cos 45 deg).
+  const auto m =
+      conv::mountingFromStaticTransforms(staticTransform("base_link", "os_sensor", 0.3, -0.1, 0.9,
+                                                         0, 0, std::sqrt(0.5), std::sqrt(0.5)),
+                                         "base_link", "os_sensor");
+  ASSERT_TRUE(m.has_value());
+  EXPECT_DOUBLE_EQ(m->x, 0.3);
+  EXPECT_DOUBLE_EQ(m->y, -0.1);
+  EXPECT_DOUBLE_EQ(m->z, 0.9);
+  EXPECT_NEAR(m->roll, 0.0, 1e-12);
+  EXPECT_NEAR(m->pitch, 0.0, 1e-12);
+  EXPECT_NEAR(m->yaw, M_PI / 2, 1e-12);
+}
+
+TEST(MountingFromStaticTransforms, PitchAndRoll) {
+  // Pitch 0.2 rad (nose down): q = (0, sin 0.1, 0, cos 0.1); roll -0.3: (sin -0.15, 0, 0, cos).
+  const auto pitched = conv::mountingFromStaticTransforms(
+      staticTransform("base_link", "os_sensor", 0, 0, 1, 0, std::sin(0.1), 0, std::cos(0.1)),
+      "base_link", "os_sensor");
+  ASSERT_TRUE(pitched.has_value());
+  EXPECT_NEAR(pitched->pitch, 0.2, 1e-12);
+  EXPECT_NEAR(pitched->roll, 0.0, 1e-12);
+  const auto rolled = conv::mountingFromStaticTransforms(
+      staticTransform("base_link", "os_sensor", 0, 0, 1, std::sin(-0.15), 0, 0, std::cos(-0.15)),
+      "base_link", "os_sensor");
+  ASSERT_TRUE(rolled.has_value());
+  EXPECT_NEAR(rolled->roll, -0.3, 1e-12);
+  EXPECT_NEAR(rolled->yaw, 0.0, 1e-12);
+}
+
+TEST(MountingFromStaticTransforms, OtherFramesAreNotTheMounting) {
+  EXPECT_FALSE(
+      conv::mountingFromStaticTransforms(
+          staticTransform("base_link", "imu_link", 0, 0, 0.2, 0, 0, 0, 1), "base_link", "os_sensor")
+          .has_value());
+  EXPECT_FALSE(
+      conv::mountingFromStaticTransforms(
+          staticTransform("chassis", "os_sensor", 0, 0, 0.2, 0, 0, 0, 1), "base_link", "os_sensor")
+          .has_value());
+}
+
+TEST(MountingFromStaticTransforms, ABadTransformIsRefused) {
+  EXPECT_THROW(conv::mountingFromStaticTransforms(
+                   staticTransform("base_link", "os_sensor", 0, 0, 1, 0, 0, 0, 0.5), "base_link",
+                   "os_sensor"),
+               std::invalid_argument);  // |q| = 0.5
+  EXPECT_THROW(conv::mountingFromStaticTransforms(
+                   staticTransform("base_link", "os_sensor", NAN, 0, 1, 0, 0, 0, 1), "base_link",
+                   "os_sensor"),
+               std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace orchard_nav

@@ -118,6 +118,12 @@ class Tester {
     for (std::int64_t dt : {100'000'000, 50'000'000, 0}) odom_pub_->publish(odometryAt(t - dt));
   }
   void sendCloud(const sensor_msgs::msg::PointCloud2& cloud) { cloud_pub_->publish(cloud); }
+  /// Latched on /tf_static, as robot_state_publisher (reliable, transient local, depth 1).
+  void publishStatic(const tf2_msgs::msg::TFMessage& message) {
+    tf_static_pub_ =
+        node_.createPublisher<tf2_msgs::msg::TFMessage>("/tf_static", ros::Qos::latched());
+    tf_static_pub_->publish(message);
+  }
 
   std::vector<sensor_msgs::msg::PointCloud2> obstacles;
 
@@ -127,6 +133,7 @@ class Tester {
   std::shared_ptr<ros::Publisher<nav_msgs::msg::Odometry>> odom_pub_;
   std::shared_ptr<ros::Publisher<sensor_msgs::msg::PointCloud2>> cloud_pub_;
   std::shared_ptr<ros::Subscription<sensor_msgs::msg::PointCloud2>> obstacles_sub_;
+  std::shared_ptr<ros::Publisher<tf2_msgs::msg::TFMessage>> tf_static_pub_;
 };
 
 ros::RosArgs rosArgs(const std::vector<std::string>& extra) {
@@ -137,12 +144,13 @@ ros::RosArgs rosArgs(const std::vector<std::string>& extra) {
 
 class PerceptionNodeTest : public ::testing::Test {
  protected:
-  void start(int offset) {
+  void start(int offset, const std::vector<std::string>& extra_args = {}) {
     const int domain = test::testDomainId(offset);
     node_context_ = std::make_unique<ros::Context>(ros::ContextOptions{domain, false});
+    std::vector<std::string> args{"--params-file", PERCEPTION_PARAMS_FILE};
+    args.insert(args.end(), extra_args.begin(), extra_args.end());
     component_ = std::make_unique<components::PerceptionComponent>(
-        *node_context_,
-        ros::NodeOptions{"perception", "/", rosArgs({"--params-file", PERCEPTION_PARAMS_FILE})});
+        *node_context_, ros::NodeOptions{"perception", "/", rosArgs(args)});
     spinner_ = std::thread([this] { node_context_->executor().spin(); });
     tester_ = std::make_unique<Tester>(domain);
     ASSERT_TRUE(tester_->waitForNode(std::chrono::seconds(10)))
@@ -220,6 +228,34 @@ TEST_F(PerceptionNodeTest, PublishesTheBoxInOdomAndNothingOfTheGround) {
   EXPECT_EQ(counts.odometry_rejected, 0u);
 }
 
+TEST_F(PerceptionNodeTest, WithMountingFromTfStaticCloudsWaitForItThenUseIt) {
+  start(66, {"-p", "mounting_from_tf_static:=true"});
+  std::int64_t stamp = 100'000'000'000;
+  tester_->sendOdometryUpTo(stamp);
+  tester_->spinFor(milliseconds(50));
+  tester_->sendCloud(boxScan(stamp));
+  tester_->spinFor(milliseconds(500));
+  EXPECT_TRUE(tester_->obstacles.empty()) << "a cloud was used before the mounting was known";
+
+  // robot_state_publisher's view of the LiDAR: 5 cm higher than params/perception.yaml says
+  // (0.9 m), so the mounting in use shows where it came from.
+  geometry_msgs::msg::TransformStamped t;
+  t.header().frame_id("base_link");
+  t.child_frame_id("os_sensor");
+  t.transform().translation().x(0.3);
+  t.transform().translation().z(0.95);
+  t.transform().rotation().w(1.0);
+  tf2_msgs::msg::TFMessage tf;
+  tf.transforms().push_back(t);
+  tester_->publishStatic(tf);
+  std::set<std::int64_t> stamps;
+  ASSERT_TRUE(sendUntilPublished(&stamps, &stamp)) << "no /obstacle_points after /tf_static";
+  stopNode();
+  EXPECT_DOUBLE_EQ(component_->pipelineParameters().mounting.z, 0.95);
+  EXPECT_DOUBLE_EQ(component_->pipelineParameters().mounting.x, 0.3);
+  EXPECT_GE(component_->counts().clouds_rejected.at("no_mounting"), 1u);
+}
+
 TEST_F(PerceptionNodeTest, ACloudWithoutOdometryIsDroppedAndCounted) {
   start(62);
   for (int i = 0; i < 3; ++i) {
@@ -294,7 +330,9 @@ TEST(PerceptionParameterFile, HoldsEveryParameterAndTheSimulatorMount) {
       EXPECT_EQ(ros::toYaml(a[i].second), ros::toYaml(b[i].second)) << name;
     }
   }
-  EXPECT_EQ(in_file, 34u);  // 31 perception::Parameters + 2 PoseBuffer::Parameters + status_period
+  // 31 perception::Parameters + 2 PoseBuffer::Parameters + status_period and
+  // mounting_from_tf_static
+  EXPECT_EQ(in_file, 35u);
   const auto& p = with_file.pipelineParameters();
   EXPECT_EQ(p.sensor_frame, "os_sensor");  // params/sim.yaml / sim::LidarParameters frame_id
   EXPECT_DOUBLE_EQ(p.mounting.x, 0.3);     // sim mount_x

@@ -36,6 +36,9 @@ namespace orchard_nav::components {
 /// perception::PoseBuffer::Parameters, declared 1:1).
 struct PerceptionNodeSettings {
   double status_period = 5.0;  ///< [s] period of the status line on the node clock, (0, 3600]
+  /// Take the mounting (base_link → sensor_frame) from /tf_static (robot_state_publisher, or
+  /// the sim) instead of mounting.*; clouds are rejected (`no_mounting`) until it arrives.
+  bool mounting_from_tf_static = false;
 };
 
 /// What the node did with its inputs since it started (for tests and the status line).
@@ -75,6 +78,7 @@ class PerceptionComponent {
 
   void onOdometry(const nav_msgs::msg::Odometry& msg);
   void onCloud(const sensor_msgs::msg::PointCloud2& msg);
+  void onStaticTransforms(const tf2_msgs::msg::TFMessage& msg);
   /// Counts the cloud under `reason` and warns, at most once a second per reason.
   void rejectCloud(const std::string& reason, const std::string& message);
   void logStatus();
@@ -90,6 +94,7 @@ class PerceptionComponent {
   perception::StageCounts last_stages_;  ///< of the latest published cloud
   /// Reception-to-publication times of the clouds published since the last status line [ms].
   std::vector<double> latencies_ms_;
+  bool mounting_known_ = true;  ///< false while waiting for /tf_static
 };
 
 }  // namespace orchard_nav::components
