@@ -10,18 +10,10 @@ namespace dds = eprosima::fastdds::dds;
 
 namespace {
 
-// A service member's endpoints carry the service's hash, as rmw_fastrtps does.
-std::string hashFor(const std::string& ros_type) {
-  for (const char* suffix : {"_Request", "_Response"}) {
-    const std::string s = suffix;
-    if (ros_type.size() > s.size() &&
-        ros_type.compare(ros_type.size() - s.size(), s.size(), s) == 0 &&
-        ros_type.find("/srv/") != std::string::npos) {
-      return msgs::builtinTypes().typeHash(ros_type.substr(0, ros_type.size() - s.size()));
-    }
-  }
-  return msgs::builtinTypes().typeHash(ros_type);
-}
+// Every endpoint carries its own message's hash; a service's request and reply endpoints carry
+// the `_Request` / `_Response` message's, as rmw_fastrtps Jazzy does (it creates them from the
+// request and response message type supports), not the service type's.
+std::string hashFor(const std::string& ros_type) { return msgs::builtinTypes().typeHash(ros_type); }
 
 }  // namespace
 

@@ -1,7 +1,9 @@
 // ROS 2 services the way rmw_fastrtps carries them: requests on `rq/<name>Request`, replies on
 // `rr/<name>Reply`. The client writes each request with related_sample_identity.writer_guid
 // set to its reply reader's GUID; the server answers with related_sample_identity = {that
-// GUID, the request's sequence number}, once its reply writer has matched that reader. Each
+// GUID, the request's sequence number}, once its reply writer has matched that reader. A
+// request whose related GUID is not a reader (a client that leaves it unset or names its
+// request writer) is answered at once, addressed to that writer, as rmw_fastrtps does. Each
 // client keeps only replies addressed to its reader, so concurrent callers each get their own.
 #pragma once
 
@@ -17,11 +19,16 @@
 #include <set>
 
 #include "orchard_nav/ros/endpoint.hpp"
+#include "orchard_nav/ros/names.hpp"
 
 namespace orchard_nav::ros {
 
 using eprosima::fastrtps::rtps::GUID_t;
 using eprosima::fastrtps::rtps::SampleIdentity;
+
+/// Whether `guid` names a DataReader: RTPS 9.3.1.2 entity kinds of readers have bit 0x04 set,
+/// writers' do not (rmw_fastrtps' test for "the related GUID is the reply reader").
+inline bool isReaderGuid(const GUID_t& guid) { return (guid.entityId.value[3] & 0x04) != 0; }
 
 template <typename Service>
 class ServiceServer {
@@ -71,7 +78,9 @@ class ServiceServer {
       std::lock_guard<std::mutex> lock(mutex);
       const auto now = std::chrono::steady_clock::now();
       for (auto it = pending.begin(); it != pending.end();) {
-        if (writer != nullptr && matched_readers.count(it->reply_to) != 0) {
+        // Only a reply reader can be waited for; a request writer's client gets it at once.
+        const bool ready = !isReaderGuid(it->reply_to) || matched_readers.count(it->reply_to) != 0;
+        if (writer != nullptr && ready) {
           eprosima::fastrtps::rtps::WriteParams params;
           SampleIdentity related;
           related.writer_guid(it->reply_to);
