@@ -40,11 +40,12 @@ TEST(DiscoveryInfo, ListsNodeNamesWithTheirEndpointGids) {
           received = true;
         }
       });
-  // The snapshot with both nodes and all three endpoints (transient local: late joiners get it).
+  // The snapshot with both nodes and all their endpoints, each node's /rosout writer included
+  // (transient local: late joiners get it).
   const auto complete = [&] {
     if (!received) return false;
     const auto& nodes = latest.node_entities_info_seq();
-    return nodes[0].writer_gid_seq().size() + nodes[1].writer_gid_seq().size() == 2;
+    return nodes[0].writer_gid_seq().size() + nodes[1].writer_gid_seq().size() == 2 + 2;
   };
   theirs.executor().spinUntil(complete, std::chrono::seconds(10));
   ASSERT_TRUE(complete());
