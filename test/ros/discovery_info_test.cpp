@@ -41,14 +41,14 @@ TEST(DiscoveryInfo, ListsNodeNamesWithTheirEndpointGids) {
         }
       });
   // The snapshot with both nodes and all their endpoints (transient local: late joiners get
-  // it). Every node also has its parameter interface: six service reply writers and request
-  // readers, and the /parameter_events writer.
+  // it): each node's /rosout writer, and its parameter interface: six service reply writers and
+  // request readers, and the /parameter_events writer.
   constexpr std::size_t kParameterWriters = 7, kParameterReaders = 6;
   const auto complete = [&] {
     if (!received) return false;
     const auto& nodes = latest.node_entities_info_seq();
     return nodes[0].writer_gid_seq().size() + nodes[1].writer_gid_seq().size() ==
-           2 + 2 * kParameterWriters;
+           2 + 2 + 2 * kParameterWriters;
   };
   theirs.executor().spinUntil(complete, std::chrono::seconds(10));
   ASSERT_TRUE(complete());

@@ -14,12 +14,14 @@
 #include <memory>
 #include <string>
 
+#include "orchard_nav/ros/any_durability_subscription.hpp"
 #include "orchard_nav/ros/context.hpp"
 #include "orchard_nav/ros/endpoint.hpp"
 #include "orchard_nav/ros/logger.hpp"
 #include "orchard_nav/ros/names.hpp"
 #include "orchard_nav/ros/parameters.hpp"
 #include "orchard_nav/ros/ros_args.hpp"
+#include "orchard_nav/ros/rosout.hpp"
 #include "orchard_nav/ros/service.hpp"
 
 namespace orchard_nav::ros {
@@ -63,8 +65,9 @@ class Node {
   Executor& executor() { return context_.executor(); }
   ParameterStore& parameters() { return parameters_; }
 
-  /// Checks that every given parameter was declared, then announces the node, serves the six
-  /// parameter services and /parameter_events (and subscribes /clock with use_sim_time).
+  /// Checks that every given parameter was declared, then announces the node, starts its
+  /// /rosout publisher (unless `--disable-rosout-logs`), serves the six parameter services and
+  /// /parameter_events, and subscribes /clock with use_sim_time.
   /// @throws ParameterError naming the file and key.
   void finishParameters();
 
@@ -85,6 +88,18 @@ class Node {
     requireFinished();
     return std::make_shared<Subscription<Message>>(context_, ns_, name_, topicToDds(resolve(topic)),
                                                    qos, std::move(callback), delivery);
+  }
+
+  /// A reliable subscription that hears volatile and transient-local publishers alike, with
+  /// the latched sample of an earlier transient-local publisher (see
+  /// any_durability_subscription.hpp): /plan, /waypoints, /waypoint_speeds.
+  template <typename Message>
+  std::shared_ptr<AnyDurabilitySubscription<Message>> createAnyDurabilitySubscription(
+      const std::string& topic, std::int32_t depth,
+      typename AnyDurabilitySubscription<Message>::Callback callback) {
+    requireFinished();
+    return std::make_shared<AnyDurabilitySubscription<Message>>(
+        context_, ns_, name_, topicToDds(resolve(topic)), depth, std::move(callback));
   }
 
   template <typename Service>
@@ -119,6 +134,7 @@ class Node {
   bool finished_ = false;
   std::shared_ptr<Subscription<rosgraph_msgs::msg::Clock>> clock_subscription_;
   std::unique_ptr<ParameterServices> parameter_services_;
+  std::shared_ptr<LogSink> rosout_;  ///< the /rosout publisher, unless --disable-rosout-logs
 };
 
 }  // namespace orchard_nav::ros
