@@ -41,6 +41,11 @@ gtest_discover_tests(test_interop_dds_profiles DISCOVERY_TIMEOUT 120
   PROPERTIES TIMEOUT 60 LABELS dds
              ENVIRONMENT FASTRTPS_DEFAULT_PROFILES_FILE=${PROJECT_SOURCE_DIR}/docker/fastdds_shm.xml)
 
+# The host side of scripts/docker_check.sh (the stack in docker): gives the containers a
+# mission and checks the run on /sim/ground_truth. Not a CTest: it needs the containers.
+add_executable(orchard_nav_test_docker_stack_check docker_stack_check.cpp)
+target_link_libraries(orchard_nav_test_docker_stack_check PRIVATE orchard_nav_ros orchard_nav_warnings)
+
 # 5. Node swap: our sim driven by a Cyclone DDS C controller instead of ours.
 find_package(CycloneDDS CONFIG QUIET)
 find_program(CYCLONE_IDLC idlc)

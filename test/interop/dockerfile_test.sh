@@ -17,29 +17,50 @@ fail() {
   failures=$((failures + 1))
 }
 has() {  # has REGEX WHAT
-  grep -Eq "$1" "$dockerfile" || fail "Dockerfile: $2"
+  grep -Eq -e "$1" "$dockerfile" || fail "Dockerfile: $2"
 }
 
 [ -f "$dockerfile" ] || { echo "FAIL: no $dockerfile" >&2; exit 1; }
 [ "$(grep -Ec '^FROM debian:bookworm( |$)' "$dockerfile")" -eq 2 ] ||
   fail "Dockerfile: expected two stages FROM debian:bookworm"
-has '^RUN bash scripts/install_deps\.sh$' "the build stage must run scripts/install_deps.sh"
-has '^RUN .*bash scripts/build\.sh$' "the build stage must run scripts/build.sh"
+build_stage=$(sed -n '/^FROM debian:bookworm AS build/,/^FROM debian:bookworm AS runtime/p' "$dockerfile")
 has '^USER orchard$' "the runtime stage must switch to the non-root user orchard"
 has 'useradd ' "the runtime stage must create a user"
 has 'nologin orchard$' "the user must be orchard, without a login shell"
 has '^ENTRYPOINT \["/opt/orchard_nav/bin/entrypoint\.sh"\]$' "ENTRYPOINT must be the entrypoint"
-# .ci/run and README use the same scripts: if they were renamed, the Dockerfile must follow.
+has '^  CMD \["/opt/orchard_nav/bin/healthcheck\.sh"\]$' "HEALTHCHECK must run docker/healthcheck.sh"
+grep -q '^HEALTHCHECK ' "$dockerfile" || fail "Dockerfile: no HEALTHCHECK"
+# The build stage builds the nodes only: no tests, benchmarks or fuzzers.
+has '-DORCHARD_NAV_BUILD_TESTS=OFF' "the build stage must not build the tests"
+has '-DORCHARD_NAV_BUILD_BENCHMARKS=OFF' "the build stage must not build the benchmarks"
+grep -v '^#' <<<"$build_stage" | grep -qi 'fuzz' &&
+  fail "Dockerfile: the build stage must not build fuzzers"
+# Each package the build stage installs is one of scripts/install_deps.sh (the list README and
+# CI install), so the image cannot drift onto packages the project does not declare.
+build_packages=$(sed -n '/apt-get install/,/rm -rf/p' <<<"$build_stage" | sed 's/[\]//g' |
+  tr -s ' ' '\n' | grep -E '^[a-z0-9][a-z0-9.+-]+$' | grep -vxE 'apt-get|install|rm')
+declared=$(sed -n '/^packages=(/,/^)/p' "$root/scripts/install_deps.sh" | grep -v '^ *#' | tr -s ' ()' '\n')
+[ -n "$build_packages" ] || fail "Dockerfile: the build stage installs no packages"
+for package in $build_packages; do
+  grep -qx "$package" <<<"$declared" || fail "Dockerfile installs $package, which scripts/install_deps.sh does not"
+done
+# .ci/run runs the tests, then builds and runs the images (scripts/docker_check.sh).
 grep -q 'scripts/test.sh' "$root/.ci/run" || fail ".ci/run no longer runs scripts/test.sh"
-grep -q 'install_deps.sh' "$root/scripts/test.sh" || fail "scripts/test.sh no longer installs deps"
+grep -q 'scripts/docker_check.sh' "$root/.ci/run" || fail ".ci/run does not run scripts/docker_check.sh"
 
-# Every node executable (src/apps/<name>_main.cpp → orchard_nav_<name>, except the CLI).
+# Every node executable (src/apps/<name>_main.cpp → orchard_nav_<name>, except the CLI) is
+# built by the build stage (target orchard_nav_<name>, or orchard_nav_<name>_node where a core
+# library has that name: src/apps/CMakeLists.txt) and copied.
 for source in "$root"/src/apps/*_main.cpp; do
   name=$(basename "$source" _main.cpp)
   [ "$name" = cli ] && continue
+  grep -Eq "[[:space:]]orchard_nav_${name}(_node)?([[:space:]]|$)" <<<"$build_stage" ||
+    fail "the build stage does not build orchard_nav_${name}"
   grep -q "/build/src/apps/orchard_nav_${name}\b" "$dockerfile" ||
     fail "Dockerfile does not copy orchard_nav_${name}"
 done
+grep -Eq '[[:space:]]orchard_nav_bridge([[:space:]]|$)' <<<"$build_stage" ||
+  fail "the build stage does not build orchard_nav_bridge"
 
 # The HMI bridge (src/bridge) and the mission page it serves from <bin>/../share.
 has '/build/src/bridge/orchard_nav_bridge' "the Dockerfile must copy orchard_nav_bridge"
