@@ -16,6 +16,8 @@ x-node: &node
     context: ..
     dockerfile: docker/Dockerfile
   network_mode: host
+  # A node that dies (crash, SIGKILL, OOM kill) is restarted; `docker stop`/`docker kill` are
+  # manual stops, after which Docker restarts nothing (scripts/docker_check.sh checks both).
   restart: unless-stopped
   # SIGTERM goes to the node (the entrypoint execs it); the track_controller then publishes a
   # zero Twist and waits for its acknowledgement, well within this grace period.

@@ -276,9 +276,12 @@ say "bridge (profile hmi) on port $bridge_port"
 compose up -d --no-build bridge >>"$work/up.log" 2>&1 || die "docker-compose up bridge failed"
 wait_healthy 60 bridge
 http_get() {  # http_get EXTRA_HEADERS: one request to the bridge, the answer on stdout
-  exec {conn}<>"/dev/tcp/127.0.0.1/$bridge_port"
+  local conn
+  { exec {conn}<>"/dev/tcp/127.0.0.1/$bridge_port"; } 2>/dev/null ||
+    die "cannot connect to the bridge on 127.0.0.1:$bridge_port"
   printf 'GET / HTTP/1.1\r\nHost: 127.0.0.1:%s\r\n%s\r\n' "$bridge_port" "$1" >&"$conn"
-  timeout 5 dd bs=65536 count=4 iflag=fullblock status=none <&"$conn" | tr -d '\000' || true
+  # Until the server closes (the page) or 3 s (the WebSocket stays open).
+  timeout 3 cat <&"$conn" | tr -d '\000' || true
   exec {conn}>&-
 }
 page=$(http_get $'Connection: close\r\n')
