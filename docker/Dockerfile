@@ -11,8 +11,10 @@
 FROM debian:bookworm AS build
 # The packages of scripts/install_deps.sh that the node executables need to build (the test
 # interop_dockerfile checks that each is listed there). Before COPY, so that a source change
-# reuses this layer.
-RUN apt-get update \
+# reuses this layer. dpkg without fsync: a half-written image layer is thrown away anyway, and
+# fsync on overlayfs makes the install several times slower.
+RUN echo force-unsafe-io >/etc/dpkg/dpkg.cfg.d/unsafe-io \
+ && apt-get update \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
       build-essential cmake ninja-build pkg-config \
       libfastrtps-dev libfastcdr-dev fastddsgen \
@@ -33,7 +35,8 @@ RUN cmake -S /src -B /build -G Ninja -DCMAKE_BUILD_TYPE=Release \
 FROM debian:bookworm AS runtime
 # The Debian packages of every shared library `ldd` lists for the node executables (mapped with
 # `dpkg -S`); libc6, libgcc-s1 and zlib1g are in the base image. libpcl-*: perception's filters.
-RUN apt-get update \
+RUN echo force-unsafe-io >/etc/dpkg/dpkg.cfg.d/unsafe-io \
+ && apt-get update \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
       libfastrtps2.9 libfastcdr1 libfoonathan-memory0.7.2 libtinyxml2-9 libsqlite3-0 \
       libssl3 libyaml-cpp0.7 liboctomap1.9 libstdc++6 libgomp1 liblz4-1 \

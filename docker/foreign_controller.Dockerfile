@@ -6,7 +6,8 @@
 #
 #   docker build -f docker/foreign_controller.Dockerfile -t orchard_nav_foreign_controller DIR
 FROM debian:bookworm
-RUN apt-get update \
+RUN echo force-unsafe-io >/etc/dpkg/dpkg.cfg.d/unsafe-io \
+ && apt-get update \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends libddsc0debian \
  && rm -rf /var/lib/apt/lists/*
 COPY orchard_nav_test_foreign_controller /usr/local/bin/foreign_controller
