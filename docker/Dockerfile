@@ -21,8 +21,14 @@ RUN echo force-unsafe-io >/etc/dpkg/dpkg.cfg.d/unsafe-io \
       libeigen3-dev libpcl-dev liboctomap-dev libyaml-cpp-dev liblbfgspp-dev libnanoflann-dev \
       nlohmann-json3-dev libcli11-dev libssl-dev zlib1g-dev libwebsocketpp-dev libasio-dev \
  && rm -rf /var/lib/apt/lists/*
+# Only what the build reads, so that a change to the docs, params/, web/ or the tests reuses the
+# compiled layer.
 WORKDIR /src
-COPY . /src
+COPY CMakeLists.txt /src/
+COPY cmake/ /src/cmake/
+COPY idl/ /src/idl/
+COPY include/ /src/include/
+COPY src/ /src/src/
 # Parallel compile jobs: 2 by default (a 2-core robot or CI machine); --build-arg JOBS=n.
 ARG JOBS=2
 RUN cmake -S /src -B /build -G Ninja -DCMAKE_BUILD_TYPE=Release \
