@@ -129,10 +129,13 @@ void PlannerComponent::onCloud(const sensor_msgs::msg::PointCloud2& msg) {
   }
   // Fused once per cloud, from the sensor at the latest odometry pose (the cloud is a few ms
   // old: < 1 cm of travel at 1.5 m/s, below the map's 0.1 m cell); the replans only query it.
-  if (!planner_->updateMap(cloud.points, params_.sensorOrigin(robot_pose_))) {
+  const Eigen::Vector3d origin = params_.sensorOrigin(robot_pose_);
+  if (!planner_->updateMap(cloud.points, origin)) {
     warnings_.reject("obstacle_points", "cloud refused by the planner's map (too many points)");
     return;
   }
+  last_cloud_ = cloud.points;
+  last_sensor_origin_ = origin;
   const double t = now();
   cloud_received_ = t;
   if (!last_cycle_ || t - *last_cycle_ >= kMinCycleFraction / settings_.rate_hz) planCycle();

@@ -55,8 +55,10 @@ std::string PlannerComponent::applyParameterChanges(const ros::ParameterChanges&
     return e.what();
   }
   // A new planner from the next cycle on; the hot start is dropped, so that cycle starts from
-  // the task path.
+  // the task path. Its map starts from the latest cloud (the fused history is lost: the map's
+  // own parameters are read-only, but LocalPlanner owns the map).
   planner_.emplace(next);
+  if (!last_cloud_.empty()) planner_->updateMap(last_cloud_, last_sensor_origin_);
   params_ = next;
   return "";
 }
