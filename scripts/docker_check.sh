@@ -193,7 +193,7 @@ DOCKER_BUILDKIT=1 dk build --progress=plain -f docker/foreign_controller.Dockerf
 say "built $foreign_image in $((SECONDS - build_start)) s: $(mib "$foreign_image")"
 
 # --- 3. The stack ----------------------------------------------------------------------------
-# A ROS domain of our own for the whole check (the lock of test/reliability/domain_lease.hpp),
+# A ROS domain of our own for the whole check (the lock of test/ros/domain_lease.hpp),
 # so that DDS tests running beside it on this host never meet these containers.
 domain=""
 for i in $(seq 0 199); do

@@ -4,7 +4,9 @@
      opens with its shipped parameters and default names (docs/design.md, the topics table). scripts/
      make_keystore.sh turns it into signed permissions; `ros2 security create_permission
      KEYSTORE /orchard_nav/sim params/security/policy.xml` on a Jazzy machine does the same.
-     Every participant also gets ros_discovery_info, as rmw_fastrtps needs it.
+     Every participant also gets ros_discovery_info, as rmw_fastrtps needs it; every node's
+     profile has what each rclcpp node opens as well: /rosout, /parameter_events and the six
+     parameter services (sros2's node template does the same).
      A node remapped to other names needs a profile with those names: under DDS-Security a
      topic missing here makes the node fail at start (default DENY). -->
 <policy version="0.2.0">
@@ -13,6 +15,9 @@
       <profiles>
         <profile ns="/" node="sim">
           <topics publish="ALLOW">
+            <topic>/rosout</topic>
+            <topic>/parameter_events</topic>
+            <topic>/tf_static</topic>
             <topic>/clock</topic>
             <topic>odom</topic>
             <topic>/tf</topic>
@@ -23,6 +28,14 @@
           <topics subscribe="ALLOW">
             <topic>cmd_vel</topic>
           </topics>
+          <services reply="ALLOW">
+            <service>~/get_parameters</service>
+            <service>~/get_parameter_types</service>
+            <service>~/list_parameters</service>
+            <service>~/describe_parameters</service>
+            <service>~/set_parameters</service>
+            <service>~/set_parameters_atomically</service>
+          </services>
         </profile>
       </profiles>
     </enclave>
@@ -30,13 +43,24 @@
       <profiles>
         <profile ns="/" node="perception">
           <topics publish="ALLOW">
+            <topic>/rosout</topic>
+            <topic>/parameter_events</topic>
             <topic>obstacle_points</topic>
           </topics>
           <topics subscribe="ALLOW">
+            <topic>/tf_static</topic>
             <topic>odom</topic>
             <topic>ouster/points</topic>
             <topic>/clock</topic>
           </topics>
+          <services reply="ALLOW">
+            <service>~/get_parameters</service>
+            <service>~/get_parameter_types</service>
+            <service>~/list_parameters</service>
+            <service>~/describe_parameters</service>
+            <service>~/set_parameters</service>
+            <service>~/set_parameters_atomically</service>
+          </services>
         </profile>
       </profiles>
     </enclave>
@@ -44,6 +68,8 @@
       <profiles>
         <profile ns="/" node="planner">
           <topics publish="ALLOW">
+            <topic>/rosout</topic>
+            <topic>/parameter_events</topic>
             <topic>local_plan</topic>
             <topic>guide_path</topic>
           </topics>
@@ -55,6 +81,14 @@
             <topic>waypoint_speeds</topic>
             <topic>/clock</topic>
           </topics>
+          <services reply="ALLOW">
+            <service>~/get_parameters</service>
+            <service>~/get_parameter_types</service>
+            <service>~/list_parameters</service>
+            <service>~/describe_parameters</service>
+            <service>~/set_parameters</service>
+            <service>~/set_parameters_atomically</service>
+          </services>
         </profile>
       </profiles>
     </enclave>
@@ -62,6 +96,8 @@
       <profiles>
         <profile ns="/" node="track_controller">
           <topics publish="ALLOW">
+            <topic>/rosout</topic>
+            <topic>/parameter_events</topic>
             <topic>cmd_vel</topic>
             <topic>~/status</topic>
           </topics>
@@ -73,6 +109,12 @@
             <topic>/clock</topic>
           </topics>
           <services reply="ALLOW">
+            <service>~/get_parameters</service>
+            <service>~/get_parameter_types</service>
+            <service>~/list_parameters</service>
+            <service>~/describe_parameters</service>
+            <service>~/set_parameters</service>
+            <service>~/set_parameters_atomically</service>
             <service>~/start</service>
             <service>~/stop</service>
             <service>~/reset</service>
@@ -101,6 +143,8 @@
             <topic>/clock</topic>
           </topics>
           <topics publish="ALLOW">
+            <topic>/rosout</topic>
+            <topic>/parameter_events</topic>
             <topic>waypoints</topic>
             <topic>waypoint_speeds</topic>
           </topics>
@@ -108,6 +152,14 @@
             <service>track_controller/start</service>
             <service>track_controller/stop</service>
             <service>track_controller/reset</service>
+          </services>
+          <services reply="ALLOW">
+            <service>~/get_parameters</service>
+            <service>~/get_parameter_types</service>
+            <service>~/list_parameters</service>
+            <service>~/describe_parameters</service>
+            <service>~/set_parameters</service>
+            <service>~/set_parameters_atomically</service>
           </services>
         </profile>
       </profiles>

@@ -39,7 +39,9 @@ grep -v '^#' <<<"$build_stage" | grep -qi 'fuzz' &&
 # CI install), so the image cannot drift onto packages the project does not declare.
 build_packages=$(sed -n '/apt-get install/,/rm -rf/p' <<<"$build_stage" | sed 's/[\]//g' |
   tr -s ' ' '\n' | grep -E '^[a-z0-9][a-z0-9.+-]+$' | grep -vxE 'apt-get|install|rm')
-declared=$(sed -n '/^packages=(/,/^)/p' "$root/scripts/install_deps.sh" | grep -v '^ *#' | tr -s ' ()' '\n')
+# (both of its lists: the main job's packages and everything else)
+declared=$(sed -n '/^\(main_job_\)\{0,1\}packages=(/,/^)/p' "$root/scripts/install_deps.sh" |
+  grep -v '^ *#' | tr -s ' ()' '\n')
 [ -n "$build_packages" ] || fail "Dockerfile: the build stage installs no packages"
 for package in $build_packages; do
   grep -qx "$package" <<<"$declared" || fail "Dockerfile installs $package, which scripts/install_deps.sh does not"
