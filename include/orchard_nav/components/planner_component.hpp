@@ -120,11 +120,11 @@ class PlannerComponent {
   bool has_task_ = false;
   std::optional<double> odom_received_;   ///< node-clock time of the latest valid odometry [s]
   std::optional<double> cloud_received_;  ///< node-clock time of the latest valid cloud [s]
+  std::optional<double> last_cycle_;      ///< node-clock time of the latest planning cycle [s]
   /// The latest fused cloud and its sensor origin: a planner rebuilt by a live parameter change
   /// starts its map from them instead of planning blind until the next cloud.
   std::vector<Eigen::Vector3f> last_cloud_;
   Eigen::Vector3d last_sensor_origin_ = Eigen::Vector3d::Zero();
-  std::optional<double> last_cycle_;      ///< node-clock time of the latest planning cycle [s]
   double robot_speed_ = 0.0;
   Pose2D robot_pose_;
   WaypointPairing waypoints_;                   ///< /waypoints + /waypoint_speeds, paired
