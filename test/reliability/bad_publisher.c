@@ -37,7 +37,10 @@ enum { kMaxWriters = 2 };
 
 typedef struct {
   dds_entity_t writer;
-  int32_t readers; /* matched readers expected before writing */
+  /* Matched readers expected before writing: the planner and the track controller hear /plan,
+   * /waypoints and /waypoint_speeds with two readers each, one volatile and one transient local
+   * (any_durability_subscription.hpp). */
+  int32_t readers;
 } writer_t;
 
 static dds_entity_t participant;
@@ -227,7 +230,7 @@ int main(int argc, char** argv) {
     samples[0] = &cloud;
     samples[1] = &obstacles;
   } else if (has_prefix(which, "path_")) {
-    writers[n_writers++] = make_writer(&nav_msgs_msg_dds__Path__desc, "/plan", 1);
+    writers[n_writers++] = make_writer(&nav_msgs_msg_dds__Path__desc, "/plan", 2);
     writers[n_writers++] = make_writer(&nav_msgs_msg_dds__Path__desc, "/controller/local_plan", 1);
     if (strcmp(which, "path_nan") == 0) {
       make_path(&path, 20);
@@ -252,9 +255,9 @@ int main(int argc, char** argv) {
     }
     samples[0] = &odom;
   } else if (has_prefix(which, "waypoints_")) {
-    writers[n_writers++] = make_writer(&geometry_msgs_msg_dds__PoseArray__desc, "/waypoints", 2);
+    writers[n_writers++] = make_writer(&geometry_msgs_msg_dds__PoseArray__desc, "/waypoints", 4);
     writers[n_writers++] =
-        make_writer(&std_msgs_msg_dds__Float32MultiArray__desc, "/waypoint_speeds", 2);
+        make_writer(&std_msgs_msg_dds__Float32MultiArray__desc, "/waypoint_speeds", 4);
     if (strcmp(which, "waypoints_length_mismatch") == 0) {
       const float v[2] = {0.3f, 0.3f};
       make_waypoints(&poses, &speeds, 2, v);
