@@ -22,6 +22,7 @@
 #include "child_process.hpp"
 #include "domain_lease.hpp"
 #include "orchard_nav/ros/node.hpp"
+#include "straight_task.hpp"
 
 namespace orchard_nav::test {
 
@@ -151,18 +152,7 @@ class Stack {
   }
 
   /// The task: a straight 6 m path along +x from the start pose, a pose every 0.5 m.
-  void publishTask() {
-    nav_msgs::msg::Path path;
-    path.header().frame_id("odom");
-    for (int i = 0; i <= 12; ++i) {
-      geometry_msgs::msg::PoseStamped p;
-      p.header().frame_id("odom");
-      p.pose().position().x(0.5 * i);
-      p.pose().orientation().w(1.0);
-      path.poses().push_back(p);
-    }
-    plan_pub_->publish(path);
-  }
+  void publishTask() { plan_pub_->publish(straightTaskPath()); }
 
   bool spinUntil(const std::function<bool()>& done, std::chrono::milliseconds timeout) {
     return context_.executor().spinUntil(done, timeout);

@@ -18,6 +18,7 @@
 #include "keystores.hpp"
 #include "nav_msgs/msg/OdometryPubSubTypes.h"
 #include "nav_msgs/msg/PathPubSubTypes.h"
+#include "straight_task.hpp"
 
 namespace orchard_nav::test {
 namespace {
@@ -72,15 +73,7 @@ TEST(SecuredStack, EveryNodeInItsEnclaveCompletesTheStraightTask) {
             nullptr);
   dds::DataWriter* plan = mission.writer<nav_msgs::msg::PathPubSubType>("rt/plan", true);
   ASSERT_NE(plan, nullptr);
-  nav_msgs::msg::Path path;
-  path.header().frame_id("odom");
-  for (int i = 0; i <= 12; ++i) {
-    geometry_msgs::msg::PoseStamped p;
-    p.header().frame_id("odom");
-    p.pose().position().x(0.5 * i);
-    p.pose().orientation().w(1.0);
-    path.poses().push_back(p);
-  }
+  nav_msgs::msg::Path path = straightTaskPath();
   plan->write(&path);
 
   // Done: at rest within 0.35 m of (6, 0) along the path and 0.1 m across (the fault tests'
