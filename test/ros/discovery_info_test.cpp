@@ -32,8 +32,12 @@ TEST(DiscoveryInfo, ListsNodeNamesWithTheirEndpointGids) {
   ros::Context theirs(ros::ContextOptions{domain, false, 1u << 20});
   rmw_dds_common::msg::ParticipantEntitiesInfo latest;
   bool received = false;
+  // Depth 8, not rmw's 1: the type is keyless, so one KEEP_LAST history holds the snapshots of
+  // every writer, and the observer's own context writes one too. rmw takes each sample in its
+  // listener; our executor takes them on the spinning thread, so a depth-1 reader could lose
+  // ours behind the observer's empty snapshot before it is taken.
   ros::Subscription<rmw_dds_common::msg::ParticipantEntitiesInfo> graph(
-      theirs, "/", "observer", "ros_discovery_info", ros::Qos::latched(),
+      theirs, "/", "observer", "ros_discovery_info", ros::Qos::latched(8),
       [&](const std::shared_ptr<const rmw_dds_common::msg::ParticipantEntitiesInfo>& msg) {
         if (msg->node_entities_info_seq().size() == 2) {
           latest = *msg;
