@@ -9,6 +9,10 @@ cd "$(dirname "$0")/.."
 # --main-job); scripts/test.sh installs and builds the rest in the same build tree.
 if [ "$(id -u)" -eq 0 ]; then
   bash scripts/install_deps.sh --main-job
+  # The sim's 64 x 2048 clouds over UDP need socket buffers above the kernel default
+  # (docker/README.md); without them fragments are dropped and clouds arrive late or never.
+  sysctl -q -w net.core.rmem_max=16777216 net.core.wmem_max=16777216 2>/dev/null ||
+    echo "main_job.sh: could not raise socket buffer limits (not fatal)"
 fi
 bash scripts/build.sh --main-job
 exec "${BUILD_DIR:-build}/src/apps/orchard_nav" run params/scenarios/orchard_avoidance.yaml \

@@ -3,7 +3,7 @@
 # and shellcheck (as root), then runs the compose, Dockerfile, entrypoint and shellcheck checks of
 # test/interop/ (the same scripts CTest runs). An optional APPS_DIR (a build's src/apps) also
 # checks that the runtime image installs every library the built node executables link.
-#   bash scripts/check_docker.sh [APPS_DIR]
+#   bash scripts/check_deployment_files.sh [APPS_DIR]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 if [ "$(id -u)" -eq 0 ]; then
