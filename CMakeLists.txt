@@ -37,7 +37,7 @@ endif()
 # Each part lives in src/<part>/ with its tests in test/<part>/.
 # A subset can be chosen with -DORCHARD_NAV_PARTS="geometry;msgs;ros" (not cached otherwise, so a
 # new part is picked up by existing build trees).
-set(ORCHARD_NAV_ALL_PARTS geometry controller planner perception sim evaluation mcap
+set(ORCHARD_NAV_ALL_PARTS geometry parameters controller planner perception sim evaluation mcap
                           msgs ros components runner closed_loop apps bridge interop reliability
                           project security)
 if(NOT ORCHARD_NAV_PARTS)

@@ -1,90 +1,52 @@
 #include "orchard_nav/closed_loop/scenario_config.hpp"
 
-#include <functional>
-#include <map>
 #include <stdexcept>
 #include <string>
 
+#include "orchard_nav/controller/parameter_schema.hpp"
+#include "orchard_nav/perception/parameter_schema.hpp"
+#include "orchard_nav/planner/parameter_schema.hpp"
 #include "orchard_nav/sim/sim_yaml.hpp"
 
 namespace orchard_nav::closed_loop {
 namespace {
 
-double toNumber(const std::string& key, const std::string& text) {
-  std::size_t used = 0;
-  double value = 0.0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
+/// Sets `key` = `text` in `values` through the row of `schema`; false when there is none.
+/// @throws std::invalid_argument naming `where` when the text is not of the row's type or out
+/// of its range.
+template <class Struct>
+bool setFromText(const parameters::Schema<Struct>& schema, Struct& values, const std::string& key,
+                 const std::string& text, const std::string& where) {
+  const auto* field = schema.find(key);
+  if (field == nullptr) return false;
+  const parameters::Value value = parameters::parse(field->type, where, text);
+  if (const std::string refusal = field->refusal(value); !refusal.empty()) {
+    throw std::invalid_argument(where + ": " + refusal + ", got " + text);
   }
-  if (used != text.size()) {
-    throw std::invalid_argument(key + ": expected a number, got '" + text + "'");
+  field->set(values, value);
+  return true;
+}
+
+/// One `nodes.<node>.<key>: text` override, by the ROS parameter name of the node's schema.
+/// The closed loop steers along the planner's trajectory, so the track controller's
+/// local_plan_mode / local_plan_lookahead (node parameters, not in the core's schema) set the
+/// core's mode / lookahead_distance.
+bool applyOverride(ClosedLoopConfig& c, const std::string& node, const std::string& key,
+                   const std::string& text, const std::string& where) {
+  if (node == "planner")
+    return setFromText(planner::parameterSchema(), c.planner, key, text, where);
+  if (node == "perception") {
+    return setFromText(perception::parameterSchema(), c.perception, key, text, where);
   }
-  return value;
-}
-
-using Setter = std::function<void(ClosedLoopConfig&, const std::string& key, const std::string&)>;
-
-Setter number(double perception::Parameters::*member) {
-  return [member](ClosedLoopConfig& c, const std::string& k, const std::string& v) {
-    c.perception.*member = toNumber(k, v);
-  };
-}
-
-Setter crop(double perception::AxisBox::*member) {
-  return [member](ClosedLoopConfig& c, const std::string& k, const std::string& v) {
-    c.perception.crop.*member = toNumber(k, v);
-  };
-}
-
-Setter planner(double planner::Parameters::*member) {
-  return [member](ClosedLoopConfig& c, const std::string& k, const std::string& v) {
-    c.planner.*member = toNumber(k, v);
-  };
-}
-
-Setter controllerNumber(double controller::Parameters::*member) {
-  return [member](ClosedLoopConfig& c, const std::string& k, const std::string& v) {
-    c.controller.*member = toNumber(k, v);
-  };
-}
-
-/// The overrides the closed loop understands, per node, by ROS parameter name.
-const std::map<std::string, std::map<std::string, Setter>>& knownOverrides() {
-  static const std::map<std::string, std::map<std::string, Setter>> table{
-      {"perception",
-       {{"crop.min_x", crop(&perception::AxisBox::min_x)},
-        {"crop.max_x", crop(&perception::AxisBox::max_x)},
-        {"crop.min_y", crop(&perception::AxisBox::min_y)},
-        {"crop.max_y", crop(&perception::AxisBox::max_y)},
-        {"crop.min_z", crop(&perception::AxisBox::min_z)},
-        {"crop.max_z", crop(&perception::AxisBox::max_z)},
-        {"voxel_size", number(&perception::Parameters::voxel_size)},
-        {"outlier_radius", number(&perception::Parameters::outlier_radius)}}},
-      {"planner",
-       {{"safety_buffer", planner(&planner::Parameters::safety_buffer)},
-        {"horizon", planner(&planner::Parameters::horizon)},
-        {"knot_interval", planner(&planner::Parameters::knot_interval)},
-        {"lambda_smoothness", planner(&planner::Parameters::lambda_smoothness)},
-        {"lambda_collision", planner(&planner::Parameters::lambda_collision)},
-        {"lambda_feasibility", planner(&planner::Parameters::lambda_feasibility)},
-        {"lambda_path", planner(&planner::Parameters::lambda_path)},
-        {"lambda_clearance", planner(&planner::Parameters::lambda_clearance)},
-        {"clearance_margin", planner(&planner::Parameters::clearance_margin)},
-        {"astar_resolution", planner(&planner::Parameters::astar_resolution)}}},
-      {"track_controller",
-       {{"local_plan_mode",
-         [](ClosedLoopConfig& c, const std::string&, const std::string& v) {
-           c.controller.mode = controller::modeFromString(v);
-         }},
-        {"local_plan_lookahead", controllerNumber(&controller::Parameters::lookahead_distance)},
-        {"tangent_blending_radius",
-         controllerNumber(&controller::Parameters::tangent_blending_radius)},
-        {"reach_radius", controllerNumber(&controller::Parameters::reach_radius)}}},
-      {"sim", {}},
-  };
-  return table;
+  if (node == "track_controller") {
+    const auto& schema = controller::parameterSchema();
+    if (key == "local_plan_mode") return setFromText(schema, c.controller, "mode", text, where);
+    if (key == "local_plan_lookahead") {
+      return setFromText(schema, c.controller, "lookahead_distance", text, where);
+    }
+    return setFromText(schema, c.controller, key, text, where);
+  }
+  return false;
 }
 
 }  // namespace
@@ -129,16 +91,14 @@ ClosedLoopConfig configFromScenario(const runner::Scenario& s, int trial) {
   }
   c.timeout = s.timeout;
   c.goal_tolerance = s.goal_tolerance;
-  const auto& known = knownOverrides();
   for (const auto& [node, overrides] : s.node_parameters) {
-    const auto table = known.find(node);
     for (const auto& [key, value] : overrides) {
-      if (table == known.end() || table->second.count(key) == 0) {
-        throw std::invalid_argument(s.file + ": nodes." + node + "." + key +
-                                    ": not supported by the closed loop (it maps only the core "
-                                    "parameters listed in closed_loop/scenario_config.cpp)");
+      const std::string where = s.file + ": nodes." + node + "." + key;
+      if (!applyOverride(c, node, key, value, where)) {
+        throw std::invalid_argument(where +
+                                    ": not supported by the closed loop (it maps the parameters "
+                                    "of the planner, perception and track controller schemas)");
       }
-      table->second.at(key)(c, "nodes." + node + "." + key, value);
     }
   }
   c.validate();

@@ -1,42 +1,16 @@
-// Live tuning of perception: set_parameters on the parameters below changes them between two
-// clouds (every service request runs on the executor, like the cloud callback).
-#include <map>
-
+// Live tuning of perception: set_parameters on the rows of perception::parameterSchema() marked
+// dynamic (the crop box, the range gate, the voxel size and the obstacle height) changes them
+// between two clouds (every service request runs on the executor, like the cloud callback). The
+// rest (frames, mounting pose, the ground grid's cell size and rank, the outlier stage, buffer
+// sizes) are read-only.
 #include "orchard_nav/components/perception_component.hpp"
+#include "orchard_nav/perception/parameter_schema.hpp"
+#include "orchard_nav/ros/schema_parameters.hpp"
 
 namespace orchard_nav::components {
-namespace {
-
-// The parameters that may change while the node runs: the crop box, the range gate, the voxel
-// size and the obstacle height. The rest (frames, mounting pose, the ground grid's cell size and
-// rank, the outlier stage, buffer sizes) are read-only.
-const std::map<std::string, double perception::Parameters::*>& realFields() {
-  using P = perception::Parameters;
-  static const std::map<std::string, double P::*> kFields = {
-      {"min_range", &P::min_range},
-      {"voxel_size", &P::voxel_size},
-  };
-  return kFields;
-}
-
-const std::map<std::string, double perception::AxisBox::*>& cropFields() {
-  using B = perception::AxisBox;
-  static const std::map<std::string, double B::*> kFields = {
-      {"crop.min_x", &B::min_x}, {"crop.max_x", &B::max_x}, {"crop.min_y", &B::min_y},
-      {"crop.max_y", &B::max_y}, {"crop.min_z", &B::min_z}, {"crop.max_z", &B::max_z},
-  };
-  return kFields;
-}
-
-constexpr const char* kObstacleHeight = "ground.obstacle_height";
-
-}  // namespace
 
 void PerceptionComponent::enableLiveTuning() {
-  std::vector<std::string> names = {kObstacleHeight};
-  for (const auto& [name, field] : realFields()) names.push_back(name);
-  for (const auto& [name, field] : cropFields()) names.push_back(name);
-  node_.parameters().setDynamic(names);
+  node_.parameters().setDynamic(ros::dynamicNames(perception::parameterSchema()));
   node_.parameters().setChangeHandler(
       [this](const ros::ParameterChanges& changes) { return applyParameterChanges(changes); });
 }
@@ -44,18 +18,11 @@ void PerceptionComponent::enableLiveTuning() {
 std::string PerceptionComponent::applyParameterChanges(const ros::ParameterChanges& changes) {
   perception::Parameters next = params_;
   for (const auto& [name, value] : changes) {
-    const double x = std::get<double>(value);  // type and range checked by the store
-    if (name == kObstacleHeight) {
-      next.ground.obstacle_height = x;
-    } else if (const auto crop = cropFields().find(name); crop != cropFields().end()) {
-      next.crop.*(crop->second) = x;
-    } else {
-      next.*(realFields().at(name)) = x;
-    }
+    ros::applyChange(perception::parameterSchema(), next, name, value);  // type, range checked
   }
   try {
-    next.validate();  // e.g. crop.min_x < crop.max_x
-  } catch (const std::invalid_argument& e) {
+    next.validate();  // open bounds and cross-field rules, e.g. crop.min_x < crop.max_x
+  } catch (const parameters::ParameterValueError& e) {
     return e.what();
   }
   pipeline_.emplace(next);  // used from the next cloud on

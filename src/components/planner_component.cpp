@@ -3,7 +3,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "orchard_nav/planner/parameter_schema.hpp"
 #include "orchard_nav/planner/trajectory_output.hpp"
+#include "orchard_nav/ros/schema_parameters.hpp"
 #include "orchard_nav/ros/time.hpp"
 #include "planner_conversions.hpp"
 #include "text_format.hpp"
@@ -280,140 +282,36 @@ void PlannerComponent::publish(const std::vector<planner::TrajectorySample>& sam
   }
 }
 
-}  // namespace orchard_nav::components
-
-namespace orchard_nav::components {
+const parameters::Schema<PlannerNodeSettings>& plannerSettingsSchema() {
+  using namespace orchard_nav::parameters;
+  using S = PlannerNodeSettings;
+  constexpr auto kRo = Mutability::kReadOnly;
+  static const Schema<S> kSchema{
+      "planner",
+      {
+          field<&S::rate_hz>("rate_hz", "Hz", openClosed(0, 100), kRo,
+                             "planning and publishing rate"),
+          field<&S::odom_timeout>("odom_timeout", "s", closed(0.001, 60), kRo,
+                                  "odometry older than this: no plan is published"),
+          field<&S::cloud_timeout>("cloud_timeout", "s", closed(0.001, 60), kRo,
+                                   "obstacle cloud older than this: a stopping plan is published"),
+          field<&S::max_cloud_points>(
+              "max_cloud_points", "", closed(1, 1e9), kRo,
+              "larger /obstacle_points clouds (width x height) are rejected"),
+          field<&S::max_path_poses>("max_path_poses", "", closed(1, 1e9), kRo,
+                                    "longer /plan or /waypoints are rejected"),
+      }};
+  return kSchema;
+}
 
 void PlannerComponent::declareParameters() {
   auto& p = node_.parameters();
-  const planner::Parameters d;  // the core's defaults
-  planner::Parameters& c = params_;
-  const auto real = [&p](const char* name, double value, const char* description, double lo,
-                         double hi) { return p.declare<double>(name, value, description, lo, hi); };
-  const auto integer = [&p](const char* name, int value, const char* description, double lo,
-                            double hi) {
-    return static_cast<int>(
-        p.declare<std::int64_t>(name, static_cast<std::int64_t>(value), description, lo, hi));
-  };
-  // Open lower bounds (> 0) are declared as >= 0 here and refused by validate() below.
-  c.robot_length = real("robot_length", d.robot_length, "L, robot length [m], > 0", 0.0, 100.0);
-  c.robot_width = real("robot_width", d.robot_width, "W, robot width [m], > 0", 0.0, 100.0);
-  c.safety_buffer = real("safety_buffer", d.safety_buffer,
-                         "delta, added to the circumscribed radius: d_safe [m], >= 0", 0.0, 100.0);
-  c.spline_degree =
-      integer("spline_degree", d.spline_degree, "P_b, degree of the uniform B-spline", 2, 5);
-  c.knot_interval = real("knot_interval", d.knot_interval,
-                         "Delta t, uniform knot interval [s], (0, 5]", 0.0, 5.0);
-  c.horizon =
-      real("horizon", d.horizon, "length of task path planned over [m], (0, 100]", 0.0, 100.0);
-  c.nominal_speed = real("nominal_speed", d.nominal_speed,
-                         "speed where the task path gives none [m/s], (0, max_speed]", 0.0, 100.0);
-  c.lambda_smoothness = real("lambda_smoothness", d.lambda_smoothness,
-                             "lambda_s, weight of J_s = sum ||A_i||^2, > 0", 0.0, 1e9);
-  c.lambda_collision = real("lambda_collision", d.lambda_collision,
-                            "lambda_c, weight of J_c = sum d_i^3, > 0", 0.0, 1e9);
-  c.lambda_feasibility = real("lambda_feasibility", d.lambda_feasibility,
-                              "lambda_k, weight of the feasibility term J_k, >= 0", 0.0, 1e9);
-  c.lambda_velocity = real("lambda_velocity", d.lambda_velocity,
-                           "lambda_v, weight of the velocity penalties in J_k, >= 0", 0.0, 1e9);
-  c.lambda_acceleration =
-      real("lambda_acceleration", d.lambda_acceleration,
-           "lambda_a, weight of the acceleration penalties in J_k, >= 0", 0.0, 1e9);
-  c.lambda_curvature =
-      real("lambda_curvature", d.lambda_curvature,
-           "extension: weight of the control-polygon curvature penalty, 0 off, >= 0", 0.0, 1e9);
-  c.lambda_path =
-      real("lambda_path", d.lambda_path,
-           "extension: pull of free control points to the task path, 0 = paper, >= 0", 0.0, 1e9);
-  c.lambda_clearance = real(
-      "lambda_clearance", d.lambda_clearance,
-      "extension: one-sided penalty on the curve within d_safe + clearance_margin, 0 = paper, >= 0",
-      0.0, 1e9);
-  c.curvature_max = real("curvature_max", d.curvature_max,
-                         "kappa_max of the curvature extension [1/m], > 0", 0.0, 1e6);
-  c.max_speed = real("max_speed", d.max_speed, "v_max, soft speed limit [m/s], > 0", 0.0, 100.0);
-  c.max_acceleration =
-      real("max_acceleration", d.max_acceleration,
-           "a_max, soft acceleration limit and braking of stops [m/s^2], > 0", 0.0, 100.0);
-  c.astar_resolution = real("astar_resolution", d.astar_resolution,
-                            "cell size of the OctoMap occupancy and the A* grid [m]", 0.02, 1.0);
-  c.clearance_margin =
-      real("clearance_margin", d.clearance_margin,
-           "optimiser's clearance buffer over d_safe for the collision set and A* [m]", 0.0, 1.0);
-  c.window_margin =
-      real("window_margin", d.window_margin,
-           "margin around the initial trajectory for obstacles and A* [m]", 0.5, 50.0);
-  c.max_iterations =
-      integer("max_iterations", d.max_iterations, "iteration cap per L-BFGS solve", 1, 100000);
-  c.max_solve_time =
-      real("max_solve_time", d.max_solve_time,
-           "wall-time cap of one cycle's optimisation, retries included [s], (0, 10]", 0.0, 10.0);
-  c.gradient_tolerance = real("gradient_tolerance", d.gradient_tolerance,
-                              "stop when ||grad J|| <= this * max(1, ||x||), (0, 1)", 0.0, 1.0);
-  c.relative_cost_tolerance = real(
-      "relative_cost_tolerance", d.relative_cost_tolerance,
-      "stop when the cost fell by less than this fraction over 3 iterations, [0, 1)", 0.0, 1.0);
-  c.max_retries = integer("max_retries", d.max_retries,
-                          "extra optimisations when the dense post-check finds a collision", 0, 10);
-  c.retry_collision_gain = real("retry_collision_gain", d.retry_collision_gain,
-                                "factor on lambda_c at each retry", 1.0, 100.0);
-  c.check_min_step =
-      real("check_min_step", d.check_min_step,
-           "smallest step of the dense post-check along the curve [m], (0, 0.5]", 0.0, 0.5);
-  c.hot_start = p.declare<bool>("hot_start", d.hot_start,
-                                "start from the previous cycle's solution shifted to now");
-  c.hot_start_max_deviation = real(
-      "hot_start_max_deviation", d.hot_start_max_deviation,
-      "reuse the previous solution only if it passes this close to the robot [m], > 0", 0.0, 100.0);
-  c.output_spacing = real("output_spacing", d.output_spacing,
-                          "arc-length spacing of the /local_plan poses [m]", 0.01, 2.0);
-  c.map_window_radius =
-      real("map_window_radius", d.map_window_radius,
-           "half side of the fused map's square window [m], >= horizon + window_margin + 1", 1.0,
-           1000.0);
-  c.map_prob_hit =
-      real("map_prob_hit", d.map_prob_hit, "fused map P(occupied | hit), (0.5, 1)", 0.5, 1.0);
-  c.map_prob_miss = real("map_prob_miss", d.map_prob_miss,
-                         "fused map P(occupied | ray through), (0, 0.5)", 0.0, 0.5);
-  c.map_clamp_min = real("map_clamp_min", d.map_clamp_min,
-                         "fused map lower probability clamp, (0, 0.5)", 0.0, 0.5);
-  c.map_clamp_max = real("map_clamp_max", d.map_clamp_max,
-                         "fused map upper probability clamp, (0.5, 1)", 0.5, 1.0);
-  c.map_point_spacing =
-      real("map_point_spacing", d.map_point_spacing,
-           "sub-grid of the points kept per map cell [m], (0, astar_resolution]", 0.0, 1.0);
-  c.map_miss_height_tolerance =
-      real("map_miss_height_tolerance", d.map_miss_height_tolerance,
-           "a ray clears a cell only within its hit heights +- this [m], >= 0", 0.0, 10.0);
-  c.sensor_x = real("sensor_x", d.sensor_x, "sensor origin in base_link, x [m]", -100.0, 100.0);
-  c.sensor_y = real("sensor_y", d.sensor_y, "sensor origin in base_link, y [m]", -100.0, 100.0);
-  c.sensor_z = real("sensor_z", d.sensor_z, "sensor origin in base_link, z [m]", -100.0, 100.0);
-  c.max_obstacle_points = integer("max_obstacle_points", d.max_obstacle_points,
-                                  "most obstacle points the planner accepts per cycle", 1, 1e9);
-  c.max_path_points = integer("max_path_points", d.max_path_points,
-                              "most task-path points the planner accepts per cycle", 2, 1e9);
-
-  auto& s = settings_;
-  s.rate_hz = real("rate_hz", s.rate_hz, "planning and publishing rate [Hz], (0, 100]", 0.0, 100.0);
-  s.odom_timeout = real("odom_timeout", s.odom_timeout,
-                        "odometry older than this: no plan is published [s]", 0.001, 60.0);
-  s.cloud_timeout =
-      real("cloud_timeout", s.cloud_timeout,
-           "obstacle cloud older than this: a stopping plan is published [s]", 0.001, 60.0);
-  s.max_cloud_points = static_cast<std::size_t>(p.declare<std::int64_t>(
-      "max_cloud_points", static_cast<std::int64_t>(s.max_cloud_points),
-      "larger /obstacle_points clouds (width x height) are rejected", 1.0, 1e9));
-  s.max_path_poses = static_cast<std::size_t>(
-      p.declare<std::int64_t>("max_path_poses", static_cast<std::int64_t>(s.max_path_poses),
-                              "longer /plan or /waypoints are rejected", 1.0, 1e9));
-  if (!(s.rate_hz > 0.0)) {
-    throw ros::ParameterError(node_.fullyQualifiedName() +
-                              ": parameter 'rate_hz' must be > 0 (got " +
-                              std::to_string(s.rate_hz) + ")");
-  }
+  ros::declareSchema(p, planner::parameterSchema(), params_);
+  ros::declareSchema(p, plannerSettingsSchema(), settings_);
   try {
-    params_.validate();  // the core's messages name the field, which is the parameter's name
-  } catch (const std::invalid_argument& e) {
+    params_.validate();  // open bounds and cross-field rules of the schema
+    plannerSettingsSchema().validate(settings_);
+  } catch (const parameters::ParameterValueError& e) {
     throw ros::ParameterError(node_.fullyQualifiedName() + ": " + e.what());
   }
 }

@@ -1,45 +1,16 @@
-// Live tuning of the planner: set_parameters on the parameters below changes them between two
-// planning cycles (every service request runs on the executor, like the planning timer).
-#include <map>
-
+// Live tuning of the planner: set_parameters on the rows of planner::parameterSchema() marked
+// dynamic (the cost weights, the speed and acceleration limits, the horizon, the clearance
+// margin and the solver's time cap) changes them between two planning cycles (every service
+// request runs on the executor, like the planning timer). The rest size the optimisation problem
+// or the endpoints and are read-only.
 #include "orchard_nav/components/planner_component.hpp"
+#include "orchard_nav/planner/parameter_schema.hpp"
+#include "orchard_nav/ros/schema_parameters.hpp"
 
 namespace orchard_nav::components {
-namespace {
-
-// The parameters that may change while the node runs, and the field each one sets: the cost
-// weights, the speed and acceleration limits, the horizon, the clearance margin and the solver
-// caps. The rest (robot size, spline degree and knot interval, grid resolution, rate, message
-// limits) size the optimisation problem or the endpoints and are read-only.
-const std::map<std::string, double planner::Parameters::*>& realFields() {
-  using P = planner::Parameters;
-  static const std::map<std::string, double P::*> kFields = {
-      {"lambda_smoothness", &P::lambda_smoothness},
-      {"lambda_collision", &P::lambda_collision},
-      {"lambda_feasibility", &P::lambda_feasibility},
-      {"lambda_velocity", &P::lambda_velocity},
-      {"lambda_acceleration", &P::lambda_acceleration},
-      {"lambda_curvature", &P::lambda_curvature},
-      {"lambda_path", &P::lambda_path},
-      {"lambda_clearance", &P::lambda_clearance},
-      {"curvature_max", &P::curvature_max},
-      {"max_speed", &P::max_speed},
-      {"max_acceleration", &P::max_acceleration},
-      {"nominal_speed", &P::nominal_speed},
-      {"horizon", &P::horizon},
-      {"clearance_margin", &P::clearance_margin},
-      {"max_solve_time", &P::max_solve_time},
-      {"hot_start_max_deviation", &P::hot_start_max_deviation},
-  };
-  return kFields;
-}
-
-}  // namespace
 
 void PlannerComponent::enableLiveTuning() {
-  std::vector<std::string> names;
-  for (const auto& [name, field] : realFields()) names.push_back(name);
-  node_.parameters().setDynamic(names);
+  node_.parameters().setDynamic(ros::dynamicNames(planner::parameterSchema()));
   node_.parameters().setChangeHandler(
       [this](const ros::ParameterChanges& changes) { return applyParameterChanges(changes); });
 }
@@ -47,11 +18,11 @@ void PlannerComponent::enableLiveTuning() {
 std::string PlannerComponent::applyParameterChanges(const ros::ParameterChanges& changes) {
   planner::Parameters next = params_;
   for (const auto& [name, value] : changes) {
-    next.*(realFields().at(name)) = std::get<double>(value);  // type and range checked
+    ros::applyChange(planner::parameterSchema(), next, name, value);  // type and range checked
   }
   try {
-    next.validate();  // cross-field rules, e.g. nominal_speed <= max_speed
-  } catch (const std::invalid_argument& e) {
+    next.validate();  // open bounds and cross-field rules, e.g. nominal_speed <= max_speed
+  } catch (const parameters::ParameterValueError& e) {
     return e.what();
   }
   // A new planner from the next cycle on; the hot start is dropped, so that cycle starts from

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "orchard_nav/controller/parameter_schema.hpp"
+#include "orchard_nav/ros/schema_parameters.hpp"
 #include "orchard_nav/ros/time.hpp"
 #include "text_format.hpp"
 #include "track_controller_conversions.hpp"
@@ -58,83 +60,13 @@ TrackControllerComponent::~TrackControllerComponent() = default;
 
 void TrackControllerComponent::declareParameters() {
   auto& p = node_.parameters();
-  const controller::Parameters d;  // the core's defaults, the paper's Table 1
-  params_.control_rate_hz = p.declare<double>("rate_hz", d.control_rate_hz,
-                                              "control and /cmd_vel rate [Hz]", 0.0, 1000.0);
-  params_.v_nom = p.declare<double>(
-      "v_nom", d.v_nom, "nominal speed, for pauses without a moving predecessor [m/s]", 0.0, 10.0);
-  params_.v_align =
-      p.declare<double>("v_align", d.v_align, "forward speed while aligning [m/s]", 0.0, 10.0);
-  params_.v_min =
-      p.declare<double>("v_min", d.v_min, "speed reached at a stop after slowing [m/s]", 0.0, 10.0);
-  params_.max_speed =
-      p.declare<double>("max_speed", d.max_speed, "cap on every commanded speed [m/s]", 0.0, 10.0);
-  params_.reach_radius = p.declare<double>("reach_radius", d.reach_radius,
-                                           "a waypoint closer than this is reached [m]", 0.0, 10.0);
-  params_.heading_tolerance =
-      p.declare<double>("heading_tolerance", d.heading_tolerance,
-                        "Goto/Align switch on |heading error| [rad]", 0.0, M_PI);
-  params_.distance_regularizer =
-      p.declare<double>("distance_regularizer", d.distance_regularizer,
-                        "eps in kappa = dtheta / max(d, eps) [m]", 0.0, 10.0);
-  params_.min_turning_radius = p.declare<double>("min_turning_radius", d.min_turning_radius,
-                                                 "R_min, kappa_max = 1 / R_min [m]", 0.0, 1000.0);
-  params_.tangent_blending_radius = p.declare<double>(
-      "tangent_blending_radius", d.tangent_blending_radius,
-      "aim point slides along the path tangent inside this radius, 0 off [m]", 0.0, 100.0);
-  params_.goal_slowdown_distance = p.declare<double>(
-      "goal_slowdown_distance", d.goal_slowdown_distance,
-      "slow linearly to v_min over this distance before a stop, 0 off [m]", 0.0, 100.0);
-  params_.pause_duration = p.declare<double>(
-      "pause_duration", d.pause_duration, "time at rest at a zero-speed waypoint [s]", 0.0, 3600.0);
-  params_.lookahead_distance =
-      p.declare<double>("lookahead_distance", d.lookahead_distance,
-                        "Pure Pursuit lookahead L (pure_pursuit mode only) [m]", 0.0, 100.0);
-  params_.mode = controller::modeFromString(
-      p.declareChoice("mode", controller::toString(d.mode),
-                      {"clipped_p2p", "unclipped_p2p", "pure_pursuit"}, "steering law"));
-  params_.resample_spacing =
-      p.declare<double>("resample_spacing", d.resample_spacing,
-                        "densify missions to this waypoint spacing, 0 off [m]", 0.0, 100.0);
-  params_.autostart = p.declare<bool>("autostart", d.autostart,
-                                      "drive a new trajectory at once (else wait for ~/start)");
-  settings_.local_plan_mode = controller::modeFromString(p.declareChoice(
-      "local_plan_mode", controller::toString(settings_.local_plan_mode),
-      {"clipped_p2p", "unclipped_p2p", "pure_pursuit"}, "steering law for /local_plan"));
-  settings_.local_plan_lookahead =
-      p.declare<double>("local_plan_lookahead", settings_.local_plan_lookahead,
-                        "Pure Pursuit lookahead L for /local_plan [m]", 0.0, 100.0);
-  settings_.control_on_plan =
-      p.declare<bool>("control_on_plan", settings_.control_on_plan,
-                      "run a control cycle (and publish /cmd_vel) on each new /local_plan too");
-  settings_.odom_timeout =
-      p.declare<double>("odom_timeout", settings_.odom_timeout,
-                        "odometry older than this stops the robot [s]", 0.001, 60.0);
-  settings_.plan_timeout =
-      p.declare<double>("plan_timeout", settings_.plan_timeout,
-                        "a followed /local_plan older than this stops the robot [s]", 0.001, 60.0);
-  settings_.publish_stamped =
-      p.declare<bool>("publish_stamped", settings_.publish_stamped,
-                      "publish geometry_msgs/TwistStamped instead of Twist on /cmd_vel");
-  settings_.robot_base_frame = p.declare<std::string>(
-      "robot_base_frame", settings_.robot_base_frame, "header.frame_id of a TwistStamped command");
-  settings_.max_waypoints = static_cast<std::size_t>(
-      p.declare<std::int64_t>("max_waypoints", static_cast<std::int64_t>(settings_.max_waypoints),
-                              "longer PoseArray / Path / speed arrays are rejected", 1.0,
-                              static_cast<double>(controller::kMaxWaypoints)));
-  settings_.status_period =
-      p.declare<double>("status_period", settings_.status_period,
-                        "period of the status log line, 0 off [s]", 0.0, 3600.0);
+  ros::declareSchema(p, controller::parameterSchema(), params_);
+  ros::declareSchema(p, trackControllerSettingsSchema(), settings_);
   try {
-    params_.validate();
-  } catch (const std::invalid_argument& e) {
-    // The core names its field; the node calls control_rate_hz rate_hz.
-    std::string message = e.what();
-    const std::string core_name = "control_rate_hz";
-    if (const auto at = message.find(core_name); at != std::string::npos) {
-      message.replace(at, core_name.size(), "rate_hz");
-    }
-    throw ros::ParameterError(node_.fullyQualifiedName() + ": " + message);
+    params_.validate();  // open bounds and cross-field rules of the schema
+    trackControllerSettingsSchema().validate(settings_);
+  } catch (const parameters::ParameterValueError& e) {
+    throw ros::ParameterError(node_.fullyQualifiedName() + ": " + e.what());
   }
 }
 

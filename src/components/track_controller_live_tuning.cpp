@@ -1,50 +1,18 @@
-// Live tuning of the track controller: set_parameters on the parameters below changes them
-// between two control cycles (every service request runs on the executor, like the timer).
-#include <map>
-
+// Live tuning of the track controller: set_parameters on the rows marked dynamic in
+// controller::parameterSchema() (speeds, tolerances, R_min, lookahead, ...) and
+// trackControllerSettingsSchema() (the /local_plan lookahead, the time-outs) changes them between
+// two control cycles (every service request runs on the executor, like the timer). The rest
+// (rate_hz, mode, resample_spacing, autostart, frames, message limits) shape endpoints or
+// missions already set, and are read-only.
 #include "orchard_nav/components/track_controller_component.hpp"
+#include "orchard_nav/controller/parameter_schema.hpp"
+#include "orchard_nav/ros/schema_parameters.hpp"
 
 namespace orchard_nav::components {
-namespace {
-
-// The parameters that may change while the node runs, and the field each one sets. The rest
-// (rate_hz, mode, resample_spacing, autostart, topics and frames, limits on message sizes)
-// shape endpoints or missions already set, and are read-only.
-const std::map<std::string, double controller::Parameters::*>& coreFields() {
-  using P = controller::Parameters;
-  static const std::map<std::string, double P::*> kFields = {
-      {"v_nom", &P::v_nom},
-      {"v_align", &P::v_align},
-      {"v_min", &P::v_min},
-      {"max_speed", &P::max_speed},
-      {"reach_radius", &P::reach_radius},
-      {"heading_tolerance", &P::heading_tolerance},
-      {"distance_regularizer", &P::distance_regularizer},
-      {"min_turning_radius", &P::min_turning_radius},
-      {"tangent_blending_radius", &P::tangent_blending_radius},
-      {"goal_slowdown_distance", &P::goal_slowdown_distance},
-      {"pause_duration", &P::pause_duration},
-      {"lookahead_distance", &P::lookahead_distance},
-  };
-  return kFields;
-}
-
-const std::map<std::string, double TrackControllerSettings::*>& nodeFields() {
-  using S = TrackControllerSettings;
-  static const std::map<std::string, double S::*> kFields = {
-      {"local_plan_lookahead", &S::local_plan_lookahead},
-      {"odom_timeout", &S::odom_timeout},
-      {"plan_timeout", &S::plan_timeout},
-  };
-  return kFields;
-}
-
-}  // namespace
 
 void TrackControllerComponent::enableLiveTuning() {
-  std::vector<std::string> names;
-  for (const auto& [name, field] : coreFields()) names.push_back(name);
-  for (const auto& [name, field] : nodeFields()) names.push_back(name);
+  std::vector<std::string> names = ros::dynamicNames(controller::parameterSchema());
+  for (auto& name : ros::dynamicNames(trackControllerSettingsSchema())) names.push_back(name);
   node_.parameters().setDynamic(names);
   node_.parameters().setChangeHandler(
       [this](const ros::ParameterChanges& changes) { return applyParameterChanges(changes); });
@@ -53,16 +21,14 @@ void TrackControllerComponent::enableLiveTuning() {
 std::string TrackControllerComponent::applyParameterChanges(const ros::ParameterChanges& changes) {
   controller::Parameters next = params_;
   TrackControllerSettings next_settings = settings_;
-  for (const auto& [name, value] : changes) {
-    const double x = std::get<double>(value);  // the store has checked type and range
-    if (const auto core = coreFields().find(name); core != coreFields().end()) {
-      next.*(core->second) = x;
-    } else {
-      next_settings.*(nodeFields().at(name)) = x;
+  for (const auto& [name, value] : changes) {  // the store has checked type and range
+    if (!ros::applyChange(controller::parameterSchema(), next, name, value)) {
+      ros::applyChange(trackControllerSettingsSchema(), next_settings, name, value);
     }
   }
   try {
-    next.validate();  // cross-field rules: v_min <= v_nom <= max_speed, ...
+    next.validate();  // open bounds and cross-field rules: v_min <= v_nom <= max_speed, ...
+    trackControllerSettingsSchema().validate(next_settings);
     controller_->setParameters(next);
   } catch (const std::invalid_argument& e) {
     return e.what();

@@ -1,5 +1,6 @@
 # Curvature-constrained track controller core (no DDS inside).
 add_library(orchard_nav_controller STATIC
+  parameter_schema.cpp
   parameters.cpp
   mission.cpp
   feasibility.cpp
@@ -8,5 +9,5 @@ add_library(orchard_nav_controller STATIC
   patterns.cpp)
 target_include_directories(orchard_nav_controller PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(orchard_nav_controller
-  PUBLIC orchard_nav_geometry
+  PUBLIC orchard_nav_geometry orchard_nav_parameter_schema
   PRIVATE orchard_nav_warnings)

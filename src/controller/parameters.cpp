@@ -1,24 +1,10 @@
 #include "orchard_nav/controller/parameters.hpp"
 
-#include <cmath>
-#include <sstream>
 #include <stdexcept>
 
+#include "orchard_nav/controller/parameter_schema.hpp"
+
 namespace orchard_nav::controller {
-namespace {
-
-// Throws unless lo < value <= hi (or lo <= value <= hi with `closed_low`), naming the field.
-void requireRange(const char* field, double value, double lo, double hi, bool closed_low) {
-  const bool ok = std::isfinite(value) && (closed_low ? value >= lo : value > lo) && value <= hi;
-  if (!ok) {
-    std::ostringstream msg;
-    msg << "controller parameter '" << field << "' = " << value << ": expected a value in "
-        << (closed_low ? "[" : "(") << lo << ", " << hi << "]";
-    throw std::invalid_argument(msg.str());
-  }
-}
-
-}  // namespace
 
 std::string toString(Mode mode) {
   switch (mode) {
@@ -41,29 +27,13 @@ Mode modeFromString(const std::string& name) {
 }
 
 void Parameters::validate() const {
-  requireRange("control_rate_hz", control_rate_hz, 0.0, 1000.0, false);
-  requireRange("max_speed", max_speed, 0.0, 10.0, false);
-  requireRange("v_nom", v_nom, 0.0, max_speed, false);
-  requireRange("v_align", v_align, 0.0, max_speed, false);
-  requireRange("v_min", v_min, 0.0, v_nom, false);
-  requireRange("reach_radius", reach_radius, 0.0, 10.0, false);
-  requireRange("heading_tolerance", heading_tolerance, 0.0, M_PI, false);
-  if (heading_tolerance >= M_PI) {
-    throw std::invalid_argument(
-        "controller parameter 'heading_tolerance' must be below pi, or Align never triggers");
-  }
-  requireRange("distance_regularizer", distance_regularizer, 0.0, 10.0, false);
-  requireRange("min_turning_radius", min_turning_radius, 0.0, 1000.0, false);
-  requireRange("tangent_blending_radius", tangent_blending_radius, 0.0, 100.0, true);
-  requireRange("goal_slowdown_distance", goal_slowdown_distance, 0.0, 100.0, true);
-  requireRange("pause_duration", pause_duration, 0.0, 3600.0, true);
-  requireRange("lookahead_distance", lookahead_distance, 0.0, 100.0, false);
-  if (resample_spacing != 0.0) {
-    requireRange("resample_spacing", resample_spacing, 0.01, 100.0, true);
-  }
-  if (mode != Mode::kClippedP2P && mode != Mode::kUnclippedP2P && mode != Mode::kPurePursuit) {
-    throw std::invalid_argument("controller parameter 'mode' holds an unknown enumerator");
-  }
+  const auto& schema = parameterSchema();
+  schema.validate(*this);  // every row: type, range, the mode's spellings
+  schema.require(v_nom <= max_speed, "v_nom", "<= max_speed = " + parameters::format(max_speed),
+                 v_nom);
+  schema.require(v_align <= max_speed, "v_align", "<= max_speed = " + parameters::format(max_speed),
+                 v_align);
+  schema.require(v_min <= v_nom, "v_min", "<= v_nom = " + parameters::format(v_nom), v_min);
 }
 
 }  // namespace orchard_nav::controller

@@ -6,6 +6,7 @@ add_library(orchard_nav_perception STATIC
   cloud_decoder.cpp
   ground_filter.cpp
   obstacle_pipeline.cpp
+  parameter_schema.cpp
   parameters.cpp
   pcl_filters.cpp
   pose_buffer.cpp
@@ -14,5 +15,5 @@ target_include_directories(orchard_nav_perception PUBLIC ${PROJECT_SOURCE_DIR}/i
 target_include_directories(orchard_nav_perception SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(orchard_nav_perception PRIVATE ${PCL_DEFINITIONS})
 target_link_libraries(orchard_nav_perception
-  PUBLIC orchard_nav_geometry Eigen3::Eigen
+  PUBLIC orchard_nav_geometry orchard_nav_parameter_schema Eigen3::Eigen
   PRIVATE orchard_nav_warnings ${PCL_LIBRARIES})

@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "orchard_nav/perception/parameter_schema.hpp"
+
 namespace orchard_nav::perception {
 
 Eigen::Isometry3d StampedPose::transform() const {
@@ -20,14 +22,7 @@ Eigen::Quaterniond quaternionFromRpy(double roll, double pitch, double yaw) {
                             Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()));
 }
 
-void PoseBuffer::Parameters::validate() const {
-  if (!(history_s > 0.0 && history_s <= 3600.0)) {
-    throw std::invalid_argument("PoseBuffer::Parameters::history_s must be in (0, 3600] s");
-  }
-  if (max_poses < 2 || max_poses > 1'000'000) {
-    throw std::invalid_argument("PoseBuffer::Parameters::max_poses must be in [2, 1e6]");
-  }
-}
+void PoseBuffer::Parameters::validate() const { poseBufferSchema().validate(*this); }
 
 PoseBuffer::PoseBuffer() : PoseBuffer(Parameters{}) {}
 

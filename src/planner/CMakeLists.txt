@@ -14,6 +14,7 @@ add_library(orchard_nav_planner STATIC
   inflated_occupancy.cpp
   local_planner.cpp
   obstacle_index.cpp
+  parameter_schema.cpp
   parameters.cpp
   reference_trajectory.cpp
   replan_steps.cpp
@@ -24,5 +25,5 @@ target_include_directories(orchard_nav_planner PUBLIC ${PROJECT_SOURCE_DIR}/incl
 # OctoMap, nanoflann and LBFGS++ stay private: no public header includes them.
 target_include_directories(orchard_nav_planner SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(orchard_nav_planner
-  PUBLIC orchard_nav_geometry Eigen3::Eigen
+  PUBLIC orchard_nav_geometry orchard_nav_parameter_schema Eigen3::Eigen
   PRIVATE orchard_nav_warnings ${OCTOMAP_LIBRARIES})

@@ -18,3 +18,10 @@ if(TARGET orchard_nav_track_controller AND TARGET orchard_nav_container
   gtest_discover_tests(test_components_parameter_services DISCOVERY_TIMEOUT 120
     PROPERTIES TIMEOUT 120 LABELS dds)
 endif()
+
+# The schemas, docs/parameters.md's generated tables and params/<node>.yaml agree (no DDS).
+if(TARGET orchard_nav_parameter_tables)
+  add_test(NAME ParameterTables.DocsAndParameterFilesMatchTheSchemas
+    COMMAND orchard_nav_parameter_tables --check ${PROJECT_SOURCE_DIR}/docs/parameters.md
+            --check-params ${PROJECT_SOURCE_DIR}/params)
+endif()

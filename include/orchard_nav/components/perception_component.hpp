@@ -27,6 +27,7 @@
 #include <string>
 #include <vector>
 
+#include "orchard_nav/parameters/schema.hpp"
 #include "orchard_nav/perception/obstacle_pipeline.hpp"
 #include "orchard_nav/perception/parameters.hpp"
 #include "orchard_nav/perception/pose_buffer.hpp"
@@ -42,6 +43,9 @@ struct PerceptionNodeSettings {
   /// the sim) instead of mounting.*; clouds are rejected (`no_mounting`) until it arrives.
   bool mounting_from_tf_static = false;
 };
+
+/// The node's own parameters, declared after the pipeline's and the pose buffer's schemas.
+const parameters::Schema<PerceptionNodeSettings>& perceptionSettingsSchema();
 
 /// What the node did with its inputs since it started (for tests and the status line).
 struct PerceptionCounts {

@@ -44,6 +44,7 @@
 
 #include "orchard_nav/components/throttled_warnings.hpp"
 #include "orchard_nav/components/waypoint_pairing.hpp"
+#include "orchard_nav/parameters/schema.hpp"
 #include "orchard_nav/planner/local_planner.hpp"
 #include "orchard_nav/ros/node.hpp"
 
@@ -60,6 +61,9 @@ struct PlannerNodeSettings {
   std::size_t max_cloud_points = 200000;  ///< larger clouds are rejected before decoding
   std::size_t max_path_poses = 10000;     ///< longer /plan or /waypoints are rejected
 };
+
+/// The node's own parameters, declared after planner::parameterSchema()'s.
+const parameters::Schema<PlannerNodeSettings>& plannerSettingsSchema();
 
 class PlannerComponent {
  public:

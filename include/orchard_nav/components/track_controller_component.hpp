@@ -49,6 +49,7 @@
 #include "orchard_nav/components/throttled_warnings.hpp"
 #include "orchard_nav/components/waypoint_pairing.hpp"
 #include "orchard_nav/controller/track_controller.hpp"
+#include "orchard_nav/parameters/schema.hpp"
 #include "orchard_nav/ros/node.hpp"
 
 namespace orchard_nav::components {
@@ -73,6 +74,9 @@ struct TrackControllerSettings {
   /// once, not up to 1 / rate_hz later); /cmd_vel then comes at rate_hz plus the plan rate.
   bool control_on_plan = true;
 };
+
+/// The node's own parameters, declared after controller::parameterSchema()'s.
+const parameters::Schema<TrackControllerSettings>& trackControllerSettingsSchema();
 
 class TrackControllerComponent {
  public:

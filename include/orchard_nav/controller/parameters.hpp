@@ -102,8 +102,10 @@ struct Parameters {
   /// kappa_max = 1 / R_min [rad/m].
   double maxCurvature() const { return 1.0 / min_turning_radius; }
 
-  /// Checks every field against its documented range.
-  /// @throws std::invalid_argument naming the first offending field and what was expected.
+  /// Checks every row of parameterSchema() (controller/parameter_schema.hpp) and the cross-field
+  /// rules v_align <= max_speed, v_min <= v_nom <= max_speed.
+  /// @throws parameters::ParameterValueError (a std::invalid_argument) naming the first
+  /// offending parameter by its ROS name (control_rate_hz is `rate_hz`) and what was expected.
   void validate() const;
 };
 

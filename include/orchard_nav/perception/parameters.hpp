@@ -88,8 +88,12 @@ struct Parameters {
   /// Default 0.1 (one 10 Hz scan). Range [0, 10].
   double pose_tolerance_s = 0.1;
 
-  /// Throws std::invalid_argument naming the first field out of range (e.g.
-  /// "perception.voxel_size must be in [0.02, 2] m, got 0").
+  /// Checks every row of parameterSchema() (perception/parameter_schema.hpp) and the
+  /// cross-field rules: min < max on each axis of crop and of self_filter (unless all 0),
+  /// predecimation_size <= voxel_size, at most 2e9 voxels in the crop box.
+  /// @throws parameters::ParameterValueError (a std::invalid_argument) naming the first
+  /// parameter out of range by its ROS name (e.g. "perception parameter 'voxel_size' must be a
+  /// double in [0.02, 2] (got 0)").
   void validate() const;
 };
 

@@ -63,7 +63,8 @@ class PoseBuffer {
     /// range [2, 1e6]. 5 s of 200 Hz odometry is 1000 poses.
     std::size_t max_poses = 2000;
 
-    /// Throws std::invalid_argument naming the first field out of range.
+    /// Checks the rows of poseBufferSchema() (perception/parameter_schema.hpp).
+    /// @throws parameters::ParameterValueError naming the first parameter out of range.
     void validate() const;
   };
 

@@ -158,7 +158,11 @@ struct Parameters {
   /// The sensor origin in the planning frame for a robot at `pose` (planar robot: z = sensor_z).
   Eigen::Vector3d sensorOrigin(const Pose2D& pose) const;
 
-  /// Throws std::invalid_argument naming the first field out of range and what was expected.
+  /// Checks every row of parameterSchema() (planner/parameter_schema.hpp) and the cross-field
+  /// rules (nominal_speed <= max_speed, map_window_radius >= horizon + window_margin + 1,
+  /// map_point_spacing <= astar_resolution).
+  /// @throws parameters::ParameterValueError (a std::invalid_argument) naming the first
+  /// parameter out of range and what was expected.
   void validate() const;
 };
 
