@@ -53,3 +53,15 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/src/reliability/soak_stats.cpp)
   gtest_discover_tests(test_reliability_soak_stats DISCOVERY_TIMEOUT 120
                        PROPERTIES LABELS reliability)
 endif()
+
+# Live tuning in the closed loop: a lower speed limit set on the running controller and planner.
+if(reliability_have_nodes)
+  add_executable(test_reliability_live_tuning live_tuning_test.cpp)
+  reliability_node_paths(test_reliability_live_tuning)
+  target_include_directories(test_reliability_live_tuning PRIVATE
+    ${PROJECT_SOURCE_DIR}/test/components)
+  target_link_libraries(test_reliability_live_tuning
+    PRIVATE orchard_nav_ros orchard_nav_warnings GTest::gtest_main)
+  gtest_discover_tests(test_reliability_live_tuning DISCOVERY_TIMEOUT 120
+                       PROPERTIES TIMEOUT 150 LABELS "reliability;dds" RUN_SERIAL TRUE)
+endif()
