@@ -49,6 +49,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # a second DDS vendor for interoperability tests
   cyclonedds-dev cyclonedds-tools
+  # discovery tests: Fast DDS Discovery Server (fastdds discovery), network namespaces (ip netns)
+  fastdds-tools iproute2
   # operator HMI bridge (Foxglove WebSocket protocol) and its headless-browser test
   libwebsocketpp-dev libasio-dev chromium
   # fuzz targets (libFuzzer with ASan/UBSan)

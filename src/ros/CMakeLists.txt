@@ -2,7 +2,8 @@
 # publishers, subscriptions, services, ros_discovery_info.
 add_library(orchard_nav_ros STATIC
   ros_args.cpp names.cpp parameters.cpp logger.cpp executor.cpp context.cpp endpoint.cpp
-  node.cpp parameter_services.cpp signal_watcher.cpp raw_endpoint.cpp security.cpp rosout.cpp)
+  node.cpp parameter_services.cpp signal_watcher.cpp raw_endpoint.cpp security.cpp rosout.cpp
+  discovery.cpp)
 # ROS time ⇄ seconds ⇄ nanoseconds (orchard_nav/ros/time.hpp), for the nodes, runner and soak.
 target_sources(orchard_nav_ros PRIVATE time.cpp)
 target_include_directories(orchard_nav_ros PUBLIC ${PROJECT_SOURCE_DIR}/include)

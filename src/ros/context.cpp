@@ -1,7 +1,5 @@
 #include "orchard_nav/ros/context.hpp"
 
-#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
-#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
@@ -13,6 +11,7 @@
 #include <stdexcept>
 
 #include "orchard_nav/msgs/type_registry.hpp"
+#include "orchard_nav/ros/discovery.hpp"
 #include "orchard_nav/ros/logger.hpp"
 #include "orchard_nav/ros/security.hpp"
 #include "rmw_dds_common/msg/ParticipantEntitiesInfoPubSubTypes.h"
@@ -122,24 +121,21 @@ Context::~Context() {
 
 void Context::createParticipant() {
   dds::DomainParticipantQos qos = dds::PARTICIPANT_QOS_DEFAULT;
-  qos.name("orchard_nav");
-  // As rcl: USER_DATA carries the --enclave argument; the override only picks credentials.
+  // As rmw_fastrtps Jazzy: the participant is named after the enclave, and USER_DATA carries
+  // the --enclave argument (the override only picks credentials).
   const std::string enclave = options_.enclave.empty() ? "/" : options_.enclave;
+  qos.name(enclave);
   qos.user_data().setValue(bytes("enclave=" + enclave + ";"));
   const SecurityPlan security = planSecurity(readSecuritySettings(options_.enclave));
   if (!security.warning.empty()) Logger("orchard_nav.security").warn(security.warning);
   if (security.secured) qos.properties(security.properties);
-  qos.transport().use_builtin_transports = false;
-  auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
-  udp->sendBufferSize = options_.socket_buffer_bytes;
-  udp->receiveBufferSize = options_.socket_buffer_bytes;
-  qos.transport().user_transports.push_back(udp);
-  if (options_.shared_memory) {
-    qos.transport().user_transports.push_back(
-        std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
-  }
+  const DiscoverySettings discovery =
+      options_.discovery ? *options_.discovery : readDiscoverySettings();
+  const Logger discovery_logger("rcl");
+  for (const std::string& warning : discovery.warnings) discovery_logger.warn(warning);
+  applyDiscovery(discovery, {options_.shared_memory, options_.socket_buffer_bytes}, qos);
   participant_ = dds::DomainParticipantFactory::get_instance()->create_participant(
-      static_cast<dds::DomainId_t>(domain_id_), qos);
+      static_cast<dds::DomainId_t>(domain_id_), qos, &tracker_, dds::StatusMask::none());
   if (participant_ == nullptr && security.secured) {
     throw std::runtime_error(
         "Fast DDS could not create a secured participant on domain " + std::to_string(domain_id_) +
@@ -256,6 +252,28 @@ std::vector<Context::NodeEntities> Context::graph() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return nodes_;
 }
+
+void Context::ParticipantTracker::on_participant_discovery(
+    dds::DomainParticipant*, eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) {
+  using Status = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
+  const Gid gid = toGid(info.info.m_guid);
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto known = std::find(participants_.begin(), participants_.end(), gid);
+  if (info.status == Status::DISCOVERED_PARTICIPANT && known == participants_.end()) {
+    participants_.push_back(gid);
+  } else if ((info.status == Status::REMOVED_PARTICIPANT ||
+              info.status == Status::DROPPED_PARTICIPANT) &&
+             known != participants_.end()) {
+    participants_.erase(known);
+  }
+}
+
+std::vector<Gid> Context::ParticipantTracker::participants() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return participants_;
+}
+
+std::vector<Gid> Context::discoveredParticipants() const { return tracker_.participants(); }
 
 void Context::createDiscoveryWriter() {
   // Same name, type and QoS as rmw_dds_common's graph publisher (no `rt/` prefix).

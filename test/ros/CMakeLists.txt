@@ -37,3 +37,15 @@ target_link_libraries(test_ros_rosout PRIVATE orchard_nav_ros orchard_nav_warnin
 gtest_discover_tests(test_ros_rosout DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 60 LABELS dds)
 
 add_subdirectory(cyclone)
+
+# Discovery settings (ROS_AUTOMATIC_DISCOVERY_RANGE, ROS_STATIC_PEERS, ROS_LOCALHOST_ONLY,
+# ROS_DISCOVERY_SERVER) between probe processes in network namespaces the test makes (root).
+add_executable(orchard_nav_test_discovery_probe discovery_probe.cpp)
+target_link_libraries(orchard_nav_test_discovery_probe PRIVATE orchard_nav_ros orchard_nav_warnings)
+add_executable(test_ros_discovery discovery_test.cpp)
+target_link_libraries(test_ros_discovery PRIVATE orchard_nav_warnings GTest::gtest_main)
+target_include_directories(test_ros_discovery PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_compile_definitions(test_ros_discovery PRIVATE
+  DISCOVERY_PROBE_PATH="$<TARGET_FILE:orchard_nav_test_discovery_probe>")
+add_dependencies(test_ros_discovery orchard_nav_test_discovery_probe)
+gtest_discover_tests(test_ros_discovery DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 120 LABELS dds)

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
@@ -15,9 +16,11 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "orchard_nav/ros/discovery.hpp"
 #include "orchard_nav/ros/executor.hpp"
 #include "orchard_nav/ros/qos.hpp"
 
@@ -40,6 +43,10 @@ struct ContextOptions {
   /// and, with `ROS_SECURITY_ENABLE=true`, the keystore enclave whose credentials the
   /// participant uses (security.hpp; `ROS_SECURITY_ENCLAVE_OVERRIDE` takes precedence there).
   std::string enclave = {};
+  /// Discovery range, static peers and discovery server (discovery.hpp); nullopt: read from
+  /// the environment as rcl reads it (ROS_AUTOMATIC_DISCOVERY_RANGE, ROS_STATIC_PEERS,
+  /// ROS_LOCALHOST_ONLY, ROS_DISCOVERY_SERVER, ROS_SUPER_CLIENT).
+  std::optional<DiscoverySettings> discovery = std::nullopt;
 };
 
 /// Resolves the domain from ContextOptions and `ROS_DOMAIN_ID`.
@@ -83,13 +90,33 @@ class Context {
   };
   std::vector<NodeEntities> graph() const;
 
+  /// The remote participants (any vendor) discovery has found and not yet lost, by GUID
+  /// prefix, as rmw_fastrtps' participant listener records them for its graph cache. Fast DDS
+  /// 2.9.1 does not implement DomainParticipant::get_discovered_participants.
+  std::vector<Gid> discoveredParticipants() const;
+
  private:
+  // Installed at creation (as rmw_fastrtps does, with an empty status mask) so that no
+  // discovery event is missed.
+  class ParticipantTracker : public eprosima::fastdds::dds::DomainParticipantListener {
+   public:
+    void on_participant_discovery(
+        eprosima::fastdds::dds::DomainParticipant* participant,
+        eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
+    std::vector<Gid> participants() const;
+
+   private:
+    mutable std::mutex mutex_;
+    std::vector<Gid> participants_;
+  };
+
   void publishGraph();
   void createParticipant();
   void createDiscoveryWriter();
 
   ContextOptions options_;
   int domain_id_;
+  ParticipantTracker tracker_;  // outlives the participant
   Executor executor_;
   mutable std::mutex mutex_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
