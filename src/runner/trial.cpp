@@ -7,6 +7,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "orchard_nav/ros/discovery.hpp"
 #include "orchard_nav/ros/node.hpp"
 #include "orchard_nav/ros/time.hpp"
 #include "orchard_nav/runner/child_process.hpp"
@@ -82,6 +83,21 @@ void recordEveryTopic(TopicRecorder& recorder, int lidar_every) {
   recorder.record<std_msgs::msg::Float32MultiArray>("/waypoint_speeds", Qos::latched());
 }
 
+// A trial is a closed world of processes on this host (the runner and the nodes it starts), so
+// ROS_AUTOMATIC_DISCOVERY_RANGE=OFF, under which no two processes meet, becomes LOCALHOST for
+// all of them; every other setting of the shell (LOCALHOST, SUBNET, static peers, a discovery
+// server) is kept, so that rviz2 or ros2 bag on the same terms can watch the trial.
+ros::DiscoverySettings trialDiscovery() {
+  ros::DiscoverySettings settings = ros::readDiscoverySettings();
+  if (settings.range == ros::DiscoveryRange::kOff) {
+    settings.range = ros::DiscoveryRange::kLocalhost;
+    settings.warnings.push_back(
+        "ROS_AUTOMATIC_DISCOVERY_RANGE=OFF would keep the trial's nodes (one process each) "
+        "apart: the trial runs with LOCALHOST");
+  }
+  return settings;
+}
+
 }  // namespace
 
 TrialResult runTrial(const TrialConfig& config, const ProgressCallback& progress) {
@@ -92,11 +108,13 @@ TrialResult runTrial(const TrialConfig& config, const ProgressCallback& progress
     throw std::invalid_argument("runTrial: waypoint mission needs one speed per pose");
   }
   TrialResult result;
-  const std::vector<std::string> env = {"ROS_DOMAIN_ID=" + std::to_string(config.domain_id)};
+  const ros::DiscoverySettings discovery = trialDiscovery();
+  std::vector<std::string> env = ros::discoveryEnvironment(discovery);
+  env.push_back("ROS_DOMAIN_ID=" + std::to_string(config.domain_id));
 
   // Our own participant first, so that latched samples and the recorder are in place before
   // the nodes join (nothing is lost to discovery).
-  ros::Context context(ros::ContextOptions{config.domain_id, false, 8u << 20});
+  ros::Context context(ros::ContextOptions{config.domain_id, false, 8u << 20, "", discovery});
   ros::RosArgs args;
   args.params.push_back({"", "use_sim_time", "true"});
   ros::Node node(context, ros::NodeOptions{"orchard_nav_runner", "/", args});

@@ -2,7 +2,7 @@
 add_executable(test_ros_parameters parameters_test.cpp names_test.cpp node_test.cpp
                                    context_test.cpp service_client_test.cpp test_environment_test.cpp
                                    sample_deduplicator_test.cpp ros_args_test.cpp
-                                   service_reply_rule_test.cpp)
+                                   service_reply_rule_test.cpp discovery_settings_test.cpp)
 target_link_libraries(test_ros_parameters PRIVATE orchard_nav_ros orchard_nav_warnings GTest::gtest_main)
 target_compile_definitions(test_ros_parameters PRIVATE
   TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

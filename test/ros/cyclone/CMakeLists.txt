@@ -61,3 +61,23 @@ target_compile_definitions(test_ros_cyclone_interop PRIVATE
 add_dependencies(test_ros_cyclone_interop orchard_nav_test_cyclone_peer)
 gtest_discover_tests(test_ros_cyclone_interop DISCOVERY_TIMEOUT 120
                      PROPERTIES TIMEOUT 120 LABELS dds)
+
+# 5. Discovery with multicast off: our probe (test/ros/discovery_probe.cpp) and a Cyclone
+# participant find each other through ROS_STATIC_PEERS / Cyclone's Peers across two network
+# namespaces (root).
+add_executable(orchard_nav_test_cyclone_discovery_peer cyclone_discovery_peer.c peer_print.c)
+set_target_properties(orchard_nav_test_cyclone_discovery_peer PROPERTIES C_STANDARD 99
+                                                                         C_STANDARD_REQUIRED ON)
+target_link_libraries(orchard_nav_test_cyclone_discovery_peer
+  PRIVATE orchard_nav_test_cyclone_types orchard_nav_warnings)
+add_executable(test_ros_cyclone_discovery cyclone_discovery_test.cpp)
+target_include_directories(test_ros_cyclone_discovery PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..
+                                                              ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(test_ros_cyclone_discovery PRIVATE orchard_nav_warnings GTest::gtest_main)
+target_compile_definitions(test_ros_cyclone_discovery PRIVATE
+  CYCLONE_DISCOVERY_PEER_PATH="$<TARGET_FILE:orchard_nav_test_cyclone_discovery_peer>"
+  DISCOVERY_PROBE_PATH="$<TARGET_FILE:orchard_nav_test_discovery_probe>")
+add_dependencies(test_ros_cyclone_discovery orchard_nav_test_cyclone_discovery_peer
+                                            orchard_nav_test_discovery_probe)
+gtest_discover_tests(test_ros_cyclone_discovery DISCOVERY_TIMEOUT 120
+                     PROPERTIES TIMEOUT 120 LABELS dds)
