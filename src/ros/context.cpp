@@ -3,6 +3,7 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 
 #include <algorithm>
@@ -104,6 +105,9 @@ Context::~Context() {
                  std::to_string(rc()) + ")");
     clean = false;
   };
+  if (discovery_reader_ != nullptr) {
+    check(subscriber_->delete_datareader(discovery_reader_), "the ros_discovery_info reader");
+  }
   if (discovery_writer_ != nullptr) {
     check(publisher_->delete_datawriter(discovery_writer_), "the ros_discovery_info writer");
   }
@@ -289,6 +293,17 @@ void Context::createDiscoveryWriter() {
   discovery_writer_ = publisher_->create_datawriter(&t, qos);
   if (discovery_writer_ == nullptr) {
     throw std::runtime_error("Fast DDS could not create the ros_discovery_info writer");
+  }
+  // rmw_dds_common's graph cache reads every participant's snapshot; ours keeps no cache, but
+  // the reader is on the wire as rmw's is: a Discovery Server (v2) introduces two clients only
+  // through a topic they share, and every ROS 2 participant shares this one.
+  dds::DataReaderQos reader_qos = subscriber_->get_default_datareader_qos();
+  applyQos(Qos::latched(),
+           msgs::builtinTypes().typeHash("rmw_dds_common/msg/ParticipantEntitiesInfo"),
+           options_.shared_memory, reader_qos);
+  discovery_reader_ = subscriber_->create_datareader(&t, reader_qos);
+  if (discovery_reader_ == nullptr) {
+    throw std::runtime_error("Fast DDS could not create the ros_discovery_info reader");
   }
 }
 

@@ -2,10 +2,11 @@
 // process's environment (ROS_AUTOMATIC_DISCOVERY_RANGE, ROS_STATIC_PEERS, ROS_LOCALHOST_ONLY,
 // ROS_DISCOVERY_SERVER, ...) with one node, printing "READY" once it exists and
 // "DISCOVERED <n>" each time the number of remote participants it has discovered changes
-// (lines flushed at once, so a test waits on them). It publishes and subscribes
-// /discovery_probe, so that a discovery server, which only relays participants that share a
-// topic (Fast DDS Discovery Server v2), connects two probes. Ends on SIGTERM/SIGINT or after 60 s;
-// exits 1 when the participant cannot be created (e.g. a static peer that does not resolve).
+// (lines flushed at once, so a test waits on them). It has no topic of its own: a discovery
+// server, which only introduces clients that share a topic (Fast DDS Discovery Server v2),
+// connects two probes through ros_discovery_info, as it connects two Jazzy nodes. Ends on
+// SIGTERM/SIGINT or after 60 s; exits 1 when the participant cannot be created (e.g. a static peer
+// that does not resolve).
 #include <chrono>
 #include <cstdio>
 #include <exception>
@@ -25,10 +26,6 @@ int main(int argc, char** argv) {
     ros::Node node(context,
                    ros::NodeOptions{"discovery_probe", "/", ros::parseRosArgs(argc, argv)});
     node.finishParameters();
-    auto publisher =
-        node.createPublisher<std_msgs::msg::String>("/discovery_probe", ros::Qos::defaults());
-    auto subscription = node.createSubscription<std_msgs::msg::String>(
-        "/discovery_probe", ros::Qos::defaults(), [](const auto&) {});
     std::printf("READY\n");
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
     std::size_t reported = 0;

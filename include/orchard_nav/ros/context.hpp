@@ -124,6 +124,7 @@ class Context {
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   std::vector<eprosima::fastdds::dds::Topic*> topics_;  // in creation order
   eprosima::fastdds::dds::DataWriter* discovery_writer_ = nullptr;
+  eprosima::fastdds::dds::DataReader* discovery_reader_ = nullptr;  // never read (see .cpp)
   bool secured_ = false;
   std::vector<NodeEntities> nodes_;
 };
