@@ -71,14 +71,16 @@ void PlannerComponent::createEndpoints() {
       "obstacle_points", ros::Qos::bestEffortLatest(),
       [this](const std::shared_ptr<const sensor_msgs::msg::PointCloud2>& m) { onCloud(*m); });
   e.plan = node_.createAnyDurabilitySubscription<nav_msgs::msg::Path>(
-      "plan", 1, [this](const std::shared_ptr<const nav_msgs::msg::Path>& m) { onPlan(*m); });
+      "plan", ros::kMissionTopicDepth,
+      [this](const std::shared_ptr<const nav_msgs::msg::Path>& m) { onPlan(*m); });
   e.waypoints = node_.createAnyDurabilitySubscription<geometry_msgs::msg::PoseArray>(
-      "waypoints", 1, [this](const std::shared_ptr<const geometry_msgs::msg::PoseArray>& m) {
+      "waypoints", ros::kMissionTopicDepth,
+      [this](const std::shared_ptr<const geometry_msgs::msg::PoseArray>& m) {
         waypoints_.setPoses(m);
         tryFormWaypointPath();
       });
   e.waypoint_speeds = node_.createAnyDurabilitySubscription<std_msgs::msg::Float32MultiArray>(
-      "waypoint_speeds", 1,
+      "waypoint_speeds", ros::kMissionTopicDepth,
       [this](const std::shared_ptr<const std_msgs::msg::Float32MultiArray>& m) {
         waypoints_.setSpeeds(m);
         tryFormWaypointPath();

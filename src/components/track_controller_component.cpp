@@ -155,10 +155,10 @@ void TrackControllerComponent::createEndpoints() {
       "local_plan", ros::Qos::defaults(1),
       [this](const std::shared_ptr<const nav_msgs::msg::Path>& m) { onLocalPlan(*m); });
   e.waypoints = node_.createAnyDurabilitySubscription<geometry_msgs::msg::PoseArray>(
-      "waypoints", 1,
+      "waypoints", ros::kMissionTopicDepth,
       [this](const std::shared_ptr<const geometry_msgs::msg::PoseArray>& m) { onWaypoints(m); });
   e.waypoint_speeds = node_.createAnyDurabilitySubscription<std_msgs::msg::Float32MultiArray>(
-      "waypoint_speeds", 1,
+      "waypoint_speeds", ros::kMissionTopicDepth,
       [this](const std::shared_ptr<const std_msgs::msg::Float32MultiArray>& m) {
         onWaypointSpeeds(m);
       });

@@ -1,6 +1,7 @@
 // AnyDurabilitySubscription on two participants of this process (UDP loopback): a volatile
 // publisher and a transient-local publisher that latched its sample before the subscription
-// existed both reach it, each sample once.
+// existed both reach it, each sample once; samples wait in the readers' KEEP_LAST history, not in
+// an unbounded queue, while the subscriber's executor is not spinning.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -31,7 +32,8 @@ class AnyDurability : public ::testing::Test {
 
   void subscribe() {
     subscription_ = subscriber_node_->createAnyDurabilitySubscription<std_msgs::msg::String>(
-        "/any_durability", 1, [this](const std::shared_ptr<const std_msgs::msg::String>& m) {
+        "/any_durability", kMissionTopicDepth,
+        [this](const std::shared_ptr<const std_msgs::msg::String>& m) {
           std::lock_guard<std::mutex> lock(mutex_);
           received_.push_back(m->data());
         });
@@ -88,6 +90,35 @@ TEST_F(AnyDurability, AVolatilePublisherIsHeard) {
   ASSERT_TRUE(spinUntil([&] { return received().size() >= 3; }, seconds(10)));
   spinUntil([] { return false; }, milliseconds(300));
   EXPECT_EQ(received(), (std::vector<std::string>{"one", "two", "three"}));
+}
+
+// Samples are taken on the spinning thread: while the subscriber does not spin (a stalled
+// callback), a burst deeper than the readers waits in their KEEP_LAST histories, which keep the
+// newest kMissionTopicDepth; when it spins again, those arrive, oldest first. (A listener that
+// took every sample into a queue would deliver all of them.)
+TEST_F(AnyDurability, AStalledSubscriberGetsTheNewestDepthSamples) {
+  subscribe();
+  auto latched =
+      publisher_node_->createPublisher<std_msgs::msg::String>("/any_durability", Qos::latched(30));
+  ASSERT_TRUE(spinUntil(
+      [&] {
+        return subscription_->matchedPublishers() == 1 &&
+               subscription_->matchedLatchedPublishers() == 1;
+      },
+      seconds(10)));
+  constexpr int kBurst = kMissionTopicDepth + 5;
+  for (int i = 1; i <= kBurst; ++i) ASSERT_TRUE(latched->publish(text(std::to_string(i))));
+  // Reliable: acknowledged once both readers hold (or have overwritten) every sample. Nothing
+  // is taken meanwhile: the subscriber's executor is not spinning.
+  ASSERT_TRUE(latched->waitForAcknowledgments(milliseconds(10000)));
+  ASSERT_TRUE(received().empty());
+  ASSERT_TRUE(spinUntil([&] { return received().size() >= kMissionTopicDepth; }, seconds(10)));
+  spinUntil([] { return false; }, milliseconds(500));  // a duplicate or an older one by now
+  std::vector<std::string> newest;
+  for (int i = kBurst - kMissionTopicDepth + 1; i <= kBurst; ++i) {
+    newest.push_back(std::to_string(i));
+  }
+  EXPECT_EQ(received(), newest);
 }
 
 TEST_F(AnyDurability, BothKindsOfPublisherAtOnce) {

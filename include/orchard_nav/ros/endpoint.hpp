@@ -49,6 +49,24 @@ class MatchCounter : public eprosima::fastdds::dds::DataWriterListener,
   std::atomic<int> matched_{0};
 };
 
+/// A reader's listener: counts matches and, when data arrives, only marks the reader ready in
+/// the executor (the sample is taken on the spinning thread, executor.hpp). Until attach() it
+/// ignores data; the owner calls Executor::notifyData() once after attaching, for samples that
+/// arrived before.
+class ReadyNotifier : public MatchCounter {
+ public:
+  explicit ReadyNotifier(Executor& executor) : MatchCounter(executor) {}
+  void attach(Executor::ReaderId id) { reader_id_ = id; }
+  Executor::ReaderId readerId() const { return reader_id_.load(); }
+  void on_data_available(eprosima::fastdds::dds::DataReader*) override {
+    const Executor::ReaderId id = reader_id_.load();
+    if (id != 0) executor_.notifyData(id);
+  }
+
+ private:
+  std::atomic<Executor::ReaderId> reader_id_{0};
+};
+
 /// The untyped part of a writer: creation with our QoS, graph registration, deletion.
 class WriterHandle {
  public:
@@ -163,20 +181,6 @@ class Subscription {
   std::uint64_t superseded() const { return superseded_.load(); }
 
  private:
-  class Listener : public MatchCounter {
-   public:
-    explicit Listener(Executor& executor) : MatchCounter(executor) {}
-    void attach(Executor::ReaderId id) { reader_id_ = id; }
-    Executor::ReaderId readerId() const { return reader_id_.load(); }
-    void on_data_available(eprosima::fastdds::dds::DataReader*) override {
-      const Executor::ReaderId id = reader_id_.load();
-      if (id != 0) executor_.notifyData(id);
-    }
-
-   private:
-    std::atomic<Executor::ReaderId> reader_id_{0};
-  };
-
   // On the spinning thread: one valid sample (kEverySample) or the newest (kNewestOnly).
   std::function<void()> takeNext() {
     eprosima::fastdds::dds::DataReader& reader = handle_.reader();
@@ -200,7 +204,7 @@ class Subscription {
   const Delivery delivery_;
   std::shared_ptr<Callback> callback_;
   std::atomic<std::uint64_t> superseded_{0};
-  Listener listener_;
+  ReadyNotifier listener_;
   ReaderHandle handle_;
 };
 

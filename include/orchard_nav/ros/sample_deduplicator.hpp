@@ -12,7 +12,8 @@ namespace orchard_nav::ros {
 
 /// Admits each (writer, sequence number) once, and never a sample older than one already
 /// admitted from the same writer: a DDS writer numbers its samples 1, 2, … in the order it
-/// wrote them, so "newer" is "larger". Thread-safe (each reader's listener calls it).
+/// wrote them, so "newer" is "larger". Thread-safe (a mutex; AnyDurabilitySubscription calls it
+/// from the spinning thread only).
 ///
 /// Memory: one entry per writer ever seen (a handful on a robot: writers of one topic).
 class SampleDeduplicator {
