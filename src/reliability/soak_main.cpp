@@ -50,10 +50,6 @@ struct Options {
   std::string csv, events, log_dir = "/tmp/orchard_nav_soak";
 };
 
-struct RssSample {
-  double t;
-  std::vector<long> kb;  // per process, in kProcesses order
-};
 const std::vector<std::string> kProcesses = {"perception", "planner", "track_controller", "soak"};
 
 void printStage(const char* name, const std::vector<double>& v) {
@@ -205,9 +201,9 @@ int main(int argc, char** argv) {
     }
   });
 
-  std::vector<RssSample> samples;
+  std::vector<reliability::RssSample> samples;
   const auto sample = [&] {
-    RssSample s{std::chrono::duration<double>(Clock::now() - start).count(), {}};
+    reliability::RssSample s{std::chrono::duration<double>(Clock::now() - start).count(), {}};
     for (const std::string& name : kProcesses) {
       s.kb.push_back(
           reliability::residentKilobytes(name == "soak" ? getpid() : nodes.at(name)->pid()));
@@ -275,33 +271,8 @@ int main(int argc, char** argv) {
     }
     std::printf("unplanned stops: %zu (%zu zero Twists) after the warm-up\n", episodes, zeros);
   }
-  const RssSample* base = nullptr;
-  for (const auto& s : samples) {
-    if (s.t >= o.warmup) {
-      base = &s;
-      break;
-    }
-  }
-  if (base != nullptr && samples.size() > 1) {
-    const RssSample& last = samples.back();
-    std::printf("resident memory growth from t = %.0f s to t = %.0f s:\n", base->t, last.t);
-    for (std::size_t i = 0; i < kProcesses.size(); ++i) {
-      long peak = 0;
-      for (const auto& s : samples) {
-        if (s.t >= base->t) peak = std::max(peak, s.kb[i]);
-      }
-      std::printf("  %-17s %7.1f -> %7.1f MB (%+5.1f %%), peak %7.1f MB\n", kProcesses[i].c_str(),
-                  base->kb[i] / 1024.0, last.kb[i] / 1024.0,
-                  100.0 * (last.kb[i] - base->kb[i]) / base->kb[i], peak / 1024.0);
-    }
-  }
-  if (!o.csv.empty()) {
-    std::ofstream csv(o.csv);
-    csv << "t_s,perception_kb,planner_kb,track_controller_kb,soak_kb\n";
-    for (const auto& s : samples) {
-      csv << s.t << ',' << s.kb[0] << ',' << s.kb[1] << ',' << s.kb[2] << ',' << s.kb[3] << '\n';
-    }
-  }
+  reliability::printRssGrowth(samples, kProcesses, o.warmup);
+  if (!o.csv.empty()) reliability::writeRssCsv(o.csv, samples, kProcesses);
   if (!o.events.empty()) {
     std::lock_guard<std::mutex> lock(mutex);
     std::ofstream out(o.events);

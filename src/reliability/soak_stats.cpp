@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <set>
@@ -21,6 +22,42 @@ long residentKilobytes(pid_t pid) {
     }
   }
   return -1;
+}
+
+void printRssGrowth(const std::vector<RssSample>& samples, const std::vector<std::string>& names,
+                    double warmup_s) {
+  const RssSample* base = nullptr;
+  for (const auto& s : samples) {
+    if (s.t >= warmup_s) {
+      base = &s;
+      break;
+    }
+  }
+  if (base == nullptr || samples.size() < 2) return;
+  const RssSample& last = samples.back();
+  std::printf("resident memory growth from t = %.0f s to t = %.0f s:\n", base->t, last.t);
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    long peak = 0;
+    for (const auto& s : samples) {
+      if (s.t >= base->t) peak = std::max(peak, s.kb[i]);
+    }
+    std::printf("  %-17s %7.1f -> %7.1f MB (%+5.1f %%), peak %7.1f MB\n", names[i].c_str(),
+                base->kb[i] / 1024.0, last.kb[i] / 1024.0,
+                100.0 * (last.kb[i] - base->kb[i]) / base->kb[i], peak / 1024.0);
+  }
+}
+
+void writeRssCsv(const std::string& path, const std::vector<RssSample>& samples,
+                 const std::vector<std::string>& names) {
+  std::ofstream csv(path);
+  csv << "t_s";
+  for (const auto& name : names) csv << ',' << name << "_kb";
+  csv << '\n';
+  for (const auto& s : samples) {
+    csv << s.t;
+    for (const long kb : s.kb) csv << ',' << kb;
+    csv << '\n';
+  }
 }
 
 double percentile(std::vector<double> values, double p) {

@@ -34,6 +34,21 @@ inline constexpr std::int64_t kPlanStartTolerance_ns = 3'000'000;
 /// VmRSS of a process [kB] from /proc/<pid>/status; -1 if it cannot be read.
 long residentKilobytes(pid_t pid);
 
+/// Resident memory of the processes of a soak at one instant.
+struct RssSample {
+  double t;              ///< seconds since the start of the run
+  std::vector<long> kb;  ///< VmRSS per process, in the order of the names given with it
+};
+
+/// Prints, per process, VmRSS at the first sample at or after `warmup_s`, at the last sample,
+/// the growth between them [%] and the peak after warm-up.
+void printRssGrowth(const std::vector<RssSample>& samples, const std::vector<std::string>& names,
+                    double warmup_s);
+
+/// Writes t_s,<name>_kb,… one line per sample.
+void writeRssCsv(const std::string& path, const std::vector<RssSample>& samples,
+                 const std::vector<std::string>& names);
+
 /// Percentile p in [0, 100] of `values` (nearest rank on a sorted copy); NaN when empty.
 double percentile(std::vector<double> values, double p);
 

@@ -43,10 +43,12 @@ foreach(part IN LISTS reliability_parts)
   include(${part})
 endforeach()
 
-# The soak program's statistics (src/reliability/soak_stats.cpp), without DDS.
+# The soak programs' statistics and loop geometry (src/reliability/soak_stats.cpp,
+# closed_loop.cpp), without DDS.
 if(EXISTS ${PROJECT_SOURCE_DIR}/src/reliability/soak_stats.cpp)
-  add_executable(test_reliability_soak_stats soak_stats_test.cpp
-                 ${PROJECT_SOURCE_DIR}/src/reliability/soak_stats.cpp)
+  add_executable(test_reliability_soak_stats soak_stats_test.cpp closed_loop_test.cpp
+                 ${PROJECT_SOURCE_DIR}/src/reliability/soak_stats.cpp
+                 ${PROJECT_SOURCE_DIR}/src/reliability/closed_loop.cpp)
   target_include_directories(test_reliability_soak_stats PRIVATE
     ${PROJECT_SOURCE_DIR}/src/reliability)
   target_link_libraries(test_reliability_soak_stats PRIVATE orchard_nav_warnings GTest::gtest_main)
