@@ -17,8 +17,12 @@ using std::chrono::milliseconds;
 using text_format::fixed;
 
 constexpr milliseconds kStatusPeriod{10000};
-/// A cloud triggers a cycle unless the previous one is more recent than this many periods
-/// (so cloud-triggered and timer cycles together stay below 2 x rate_hz).
+/// A cloud triggers a cycle unless the previous cloud-triggered one is more recent than this
+/// many periods, and the timer's cycle is skipped when any cycle is (so the two together stay
+/// below 2 x rate_hz). A new cloud is planned on at once even right after a timer cycle: with
+/// the LiDAR and the timer at the same rate (phase-locked on sim time) it would otherwise wait a
+/// whole period for the next timer cycle (measured: /obstacle_points -> /local_plan p50 92 ms,
+/// docs/reliability.md).
 constexpr double kMinCycleFraction = 0.5;
 
 }  // namespace
@@ -86,7 +90,9 @@ void PlannerComponent::createEndpoints() {
         tryFormWaypointPath();
       });
   const auto period = ros::durationFromSeconds(1.0 / settings_.rate_hz);
-  e.timer = node_.createTimer(period, [this] { planCycle(); });
+  e.timer = node_.createTimer(period, [this] {
+    if (!last_cycle_ || now() - *last_cycle_ >= kMinCycleFraction / settings_.rate_hz) planCycle();
+  });
   e.watchdog = node_.createTimer(PlannerNodeSettings::kWatchdogPeriod, [this] { onWatchdog(); });
 }
 
@@ -140,7 +146,10 @@ void PlannerComponent::onCloud(const sensor_msgs::msg::PointCloud2& msg) {
   last_sensor_origin_ = origin;
   const double t = now();
   cloud_received_ = t;
-  if (!last_cycle_ || t - *last_cycle_ >= kMinCycleFraction / settings_.rate_hz) planCycle();
+  if (!last_cloud_cycle_ || t - *last_cloud_cycle_ >= kMinCycleFraction / settings_.rate_hz) {
+    last_cloud_cycle_ = t;
+    planCycle();
+  }
 }
 
 void PlannerComponent::onPlan(const nav_msgs::msg::Path& msg) {

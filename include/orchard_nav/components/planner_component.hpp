@@ -118,9 +118,10 @@ class PlannerComponent {
   std::vector<Eigen::Vector2d> task_points_;  ///< the task path as received
   std::vector<double> task_speeds_;
   bool has_task_ = false;
-  std::optional<double> odom_received_;   ///< node-clock time of the latest valid odometry [s]
-  std::optional<double> cloud_received_;  ///< node-clock time of the latest valid cloud [s]
-  std::optional<double> last_cycle_;      ///< node-clock time of the latest planning cycle [s]
+  std::optional<double> odom_received_;     ///< node-clock time of the latest valid odometry [s]
+  std::optional<double> cloud_received_;    ///< node-clock time of the latest valid cloud [s]
+  std::optional<double> last_cycle_;        ///< node-clock time of the latest planning cycle [s]
+  std::optional<double> last_cloud_cycle_;  ///< ... of the latest cycle a cloud triggered [s]
   /// The latest fused cloud and its sensor origin: a planner rebuilt by a live parameter change
   /// starts its map from them instead of planning blind until the next cloud.
   std::vector<Eigen::Vector3f> last_cloud_;
