@@ -13,12 +13,17 @@
 // Usage: orchard_nav_soak [--duration 60] [--warmup 15] [--sample-period 5] [--columns 2048]
 //                         [--csv FILE] [--log-dir DIR]
 // The domain is ROS_DOMAIN_ID (default 0 as every node). Node logs go to --log-dir.
+// DDS-Security: with ROS_SECURITY_ENABLE=true, ROS_SECURITY_KEYSTORE (scripts/make_keystore.sh
+// with params/security/policy.xml and src/reliability/soak_policy.xml) and
+// ROS_SECURITY_ENCLAVE_OVERRIDE=/orchard_nav/soak, each node runs in its own enclave, every
+// topic encrypted: the figures then include the encryption (docs/security.md).
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
@@ -92,10 +97,17 @@ int main(int argc, char** argv) {
       {"perception", PERCEPTION_PATH},
       {"planner", PLANNER_PATH},
       {"track_controller", TRACK_CONTROLLER_PATH}};
+  // With ROS_SECURITY_ENABLE=true every node runs in its own enclave of the keystore, as on a
+  // secured robot (params/security/policy.xml); the soak itself in /orchard_nav/soak
+  // (soak_policy.xml), given by the caller's ROS_SECURITY_ENCLAVE_OVERRIDE.
+  const char* security = std::getenv("ROS_SECURITY_ENABLE");
+  const bool secured = security != nullptr && std::string(security) == "true";
   for (const auto& [name, exe] : executables) {
+    std::vector<std::string> env;
+    if (secured) env.push_back("ROS_SECURITY_ENCLAVE_OVERRIDE=/orchard_nav/" + name);
     nodes[name] = std::make_unique<runner::ChildProcess>(
         std::vector<std::string>{exe, "--ros-args", "--params-file", params + "/" + name + ".yaml"},
-        std::vector<std::string>{}, o.log_dir + "/" + name + ".log");
+        env, o.log_dir + "/" + name + ".log");
   }
 
   ros::Context context(ros::ContextOptions{-1, false, 16u << 20});
@@ -224,8 +236,9 @@ int main(int argc, char** argv) {
         seen, plans, commands);
     std::fflush(stdout);
   };
-  std::printf("soak: %.0f s (warm-up %.0f s), 64 x %u clouds at %.0f Hz\n", o.duration, o.warmup,
-              o.columns, o.rate);
+  std::printf("soak: %.0f s (warm-up %.0f s), 64 x %u clouds at %.0f Hz, DDS-Security %s\n",
+              o.duration, o.warmup, o.columns, o.rate,
+              context.secured() ? "on (every node in its enclave)" : "off");
   sample();
   auto next_sample = start;
   while (!stop && Clock::now() < end) {
