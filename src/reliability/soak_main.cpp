@@ -13,12 +13,17 @@
 // Usage: orchard_nav_soak [--duration 60] [--warmup 15] [--sample-period 5] [--columns 2048]
 //                         [--csv FILE] [--log-dir DIR]
 // The domain is ROS_DOMAIN_ID (default 0 as every node). Node logs go to --log-dir.
+// DDS-Security: with ROS_SECURITY_ENABLE=true, ROS_SECURITY_KEYSTORE (scripts/make_keystore.sh
+// with params/security/policy.xml and src/reliability/soak_policy.xml) and
+// ROS_SECURITY_ENCLAVE_OVERRIDE=/orchard_nav/soak, each node runs in its own enclave, every
+// topic encrypted: the figures then include the encryption (docs/security.md).
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
@@ -50,10 +55,6 @@ struct Options {
   std::string csv, events, log_dir = "/tmp/orchard_nav_soak";
 };
 
-struct RssSample {
-  double t;
-  std::vector<long> kb;  // per process, in kProcesses order
-};
 const std::vector<std::string> kProcesses = {"perception", "planner", "track_controller", "soak"};
 
 void printStage(const char* name, const std::vector<double>& v) {
@@ -96,10 +97,17 @@ int main(int argc, char** argv) {
       {"perception", PERCEPTION_PATH},
       {"planner", PLANNER_PATH},
       {"track_controller", TRACK_CONTROLLER_PATH}};
+  // With ROS_SECURITY_ENABLE=true every node runs in its own enclave of the keystore, as on a
+  // secured robot (params/security/policy.xml); the soak itself in /orchard_nav/soak
+  // (soak_policy.xml), given by the caller's ROS_SECURITY_ENCLAVE_OVERRIDE.
+  const char* security = std::getenv("ROS_SECURITY_ENABLE");
+  const bool secured = security != nullptr && std::string(security) == "true";
   for (const auto& [name, exe] : executables) {
+    std::vector<std::string> env;
+    if (secured) env.push_back("ROS_SECURITY_ENCLAVE_OVERRIDE=/orchard_nav/" + name);
     nodes[name] = std::make_unique<runner::ChildProcess>(
         std::vector<std::string>{exe, "--ros-args", "--params-file", params + "/" + name + ".yaml"},
-        std::vector<std::string>{}, o.log_dir + "/" + name + ".log");
+        env, o.log_dir + "/" + name + ".log");
   }
 
   ros::Context context(ros::ContextOptions{-1, false, 16u << 20});
@@ -205,9 +213,9 @@ int main(int argc, char** argv) {
     }
   });
 
-  std::vector<RssSample> samples;
+  std::vector<reliability::RssSample> samples;
   const auto sample = [&] {
-    RssSample s{std::chrono::duration<double>(Clock::now() - start).count(), {}};
+    reliability::RssSample s{std::chrono::duration<double>(Clock::now() - start).count(), {}};
     for (const std::string& name : kProcesses) {
       s.kb.push_back(
           reliability::residentKilobytes(name == "soak" ? getpid() : nodes.at(name)->pid()));
@@ -228,8 +236,9 @@ int main(int argc, char** argv) {
         seen, plans, commands);
     std::fflush(stdout);
   };
-  std::printf("soak: %.0f s (warm-up %.0f s), 64 x %u clouds at %.0f Hz\n", o.duration, o.warmup,
-              o.columns, o.rate);
+  std::printf("soak: %.0f s (warm-up %.0f s), 64 x %u clouds at %.0f Hz, DDS-Security %s\n",
+              o.duration, o.warmup, o.columns, o.rate,
+              context.secured() ? "on (every node in its enclave)" : "off");
   sample();
   auto next_sample = start;
   while (!stop && Clock::now() < end) {
@@ -275,33 +284,8 @@ int main(int argc, char** argv) {
     }
     std::printf("unplanned stops: %zu (%zu zero Twists) after the warm-up\n", episodes, zeros);
   }
-  const RssSample* base = nullptr;
-  for (const auto& s : samples) {
-    if (s.t >= o.warmup) {
-      base = &s;
-      break;
-    }
-  }
-  if (base != nullptr && samples.size() > 1) {
-    const RssSample& last = samples.back();
-    std::printf("resident memory growth from t = %.0f s to t = %.0f s:\n", base->t, last.t);
-    for (std::size_t i = 0; i < kProcesses.size(); ++i) {
-      long peak = 0;
-      for (const auto& s : samples) {
-        if (s.t >= base->t) peak = std::max(peak, s.kb[i]);
-      }
-      std::printf("  %-17s %7.1f -> %7.1f MB (%+5.1f %%), peak %7.1f MB\n", kProcesses[i].c_str(),
-                  base->kb[i] / 1024.0, last.kb[i] / 1024.0,
-                  100.0 * (last.kb[i] - base->kb[i]) / base->kb[i], peak / 1024.0);
-    }
-  }
-  if (!o.csv.empty()) {
-    std::ofstream csv(o.csv);
-    csv << "t_s,perception_kb,planner_kb,track_controller_kb,soak_kb\n";
-    for (const auto& s : samples) {
-      csv << s.t << ',' << s.kb[0] << ',' << s.kb[1] << ',' << s.kb[2] << ',' << s.kb[3] << '\n';
-    }
-  }
+  reliability::printRssGrowth(samples, kProcesses, o.warmup);
+  if (!o.csv.empty()) reliability::writeRssCsv(o.csv, samples, kProcesses);
   if (!o.events.empty()) {
     std::lock_guard<std::mutex> lock(mutex);
     std::ofstream out(o.events);
