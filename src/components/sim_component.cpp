@@ -181,8 +181,11 @@ SimComponent::State::State(ros::Context& context, ros::NodeOptions options)
                                                         kBaseFrame, lidar.frame_id));
   cloud_pub =
       node.createPublisher<sensor_msgs::msg::PointCloud2>("ouster/points", ros::Qos::sensorData());
+  // 10 s of 50 Hz samples: a reader stalled on a loaded host (the scenario runner records the
+  // trajectory from this topic) catches up instead of losing the samples a depth of 10 dropped
+  // (measured: 4.5 s missing from a waypoint run at real_time_factor 2).
   ground_truth_pub =
-      node.createPublisher<nav_msgs::msg::Odometry>("sim/ground_truth", ros::Qos::defaults(10));
+      node.createPublisher<nav_msgs::msg::Odometry>("sim/ground_truth", ros::Qos::defaults(500));
   collision_pub =
       node.createPublisher<geometry_msgs::msg::PoseStamped>("sim/collision", ros::Qos::latched());
   cmd_sub = node.createSubscription<geometry_msgs::msg::Twist>(

@@ -9,7 +9,8 @@ add_library(orchard_nav_evaluation STATIC
   report_tables.cpp
   statistics.cpp
   trajectory.cpp
-  waypoint_metrics.cpp)
+  waypoint_metrics.cpp
+  waypoint_tables.cpp)
 target_include_directories(orchard_nav_evaluation PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(orchard_nav_evaluation
   PUBLIC orchard_nav_geometry

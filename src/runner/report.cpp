@@ -13,6 +13,21 @@
 #include "orchard_nav/runner/scene.hpp"
 
 namespace orchard_nav::runner {
+
+void plotted(const evaluation::PlotOutcome& plot, const std::string& file, std::ostringstream& md,
+             const std::string& caption) {
+  if (plot.ok) {
+    md << "![" << caption << "](" << file << ")\n\n";
+  } else {
+    md << "*" << caption << ": not drawn (" << plot.message << ")*\n\n";
+  }
+}
+
+void check(RunOutcome& outcome, bool ok, const std::string& text) {
+  outcome.check_lines.push_back(std::string(ok ? "PASS " : "FAIL ") + text);
+  if (!ok) outcome.all_checks_passed = false;
+}
+
 namespace {
 
 std::string fixed(double v, int decimals = 3) {
@@ -39,26 +54,6 @@ void deviationSeries(const evaluation::Trajectory& trajectory, const evaluation:
   }
 }
 
-evaluation::TimeSeries curvatureSeries(const evaluation::Trajectory& trajectory,
-                                       const std::string& label) {
-  evaluation::TimeSeries series;
-  series.label = label;
-  for (const auto& s : trajectory) {
-    series.t.push_back(s.t - trajectory.front().t);
-    series.y.push_back(std::abs(s.v) < 0.05 ? std::nan("") : s.omega / s.v);
-  }
-  return series;
-}
-
-void plotted(const evaluation::PlotOutcome& plot, const std::string& file, std::ostringstream& md,
-             const std::string& caption) {
-  if (plot.ok) {
-    md << "![" << caption << "](" << file << ")\n\n";
-  } else {
-    md << "*" << caption << ": not drawn (" << plot.message << ")*\n\n";
-  }
-}
-
 std::string outcomesTable(const std::vector<TrialRecord>& trials) {
   std::ostringstream t;
   t << "| trial | seed | end | sim time [s] | samples | messages in trial.mcap | folder |\n"
@@ -69,11 +64,6 @@ std::string outcomesTable(const std::vector<TrialRecord>& trials) {
       << r.result.recorded_messages << " | [" << r.folder << "](" << r.folder << ") |\n";
   }
   return t.str();
-}
-
-void check(RunOutcome& outcome, bool ok, const std::string& text) {
-  outcome.check_lines.push_back(std::string(ok ? "PASS " : "FAIL ") + text);
-  if (!ok) outcome.all_checks_passed = false;
 }
 
 void avoidanceReport(const Scenario& s, const SceneGeometry& scene, const RunOptions& o,
@@ -141,70 +131,6 @@ void avoidanceReport(const Scenario& s, const SceneGeometry& scene, const RunOpt
           "Lateral deviation over time (dashed: path and row boundary)");
 }
 
-void patternsReport(const Scenario& s, const RunOptions& o, RunOutcome& outcome,
-                    std::ostringstream& md) {
-  std::vector<evaluation::WaypointRun> logged, full;
-  for (const auto& r : outcome.trials) {
-    if (!r.evaluated) continue;
-    logged.push_back({r.pattern, r.spacing, r.controller, r.waypoints.logged});
-    full.push_back({r.pattern, r.spacing, r.controller, r.waypoints.full_rate});
-  }
-  outcome.summary_markdown =
-      "Waypoint errors and kappa max (0.2 s samples, as the controller paper's rosbags), ours "
-      "beside its Table 2:\n\n" +
-      evaluation::waypointTable(logged);
-  md << "## Table 2 of \"Curvature-Constrained Motion Planning Method for Differential-Drive "
-        "Mobile Robot Platforms\"\n\n"
-     << outcome.summary_markdown << "\nThe same at the full ground-truth rate:\n\n"
-     << evaluation::waypointTable(full) << "\n";
-  md << "kappa max of the twist (omega/v over samples with |v| >= 0.05 m/s), full rate:\n\n"
-        "| run | kappa max twist [rad/m] | kappa max geometric, 0.2 s [rad/m] |\n|---|---|---|\n";
-  for (const auto& r : outcome.trials) {
-    if (!r.evaluated) continue;
-    md << "| " << r.label << " | " << fixed(r.waypoints.full_rate.kappa_max_twist, 2) << " | "
-       << fixed(r.waypoints.logged.kappa_max_geometric, 2) << " |\n";
-  }
-  md << "\n";
-  for (const auto& r : outcome.trials) {
-    check(outcome, r.result.reached_goal,
-          r.label + ": reached the last waypoint (" + r.result.end_reason + ")");
-    if (r.controller != "clipped_p2p" || !r.evaluated) continue;
-    const double k = r.waypoints.logged.kappa_max_geometric;
-    check(outcome, !(k > s.checks.kappa_max),
-          r.label + ": kappa max " + fixed(k, 2) + " rad/m <= " + fixed(s.checks.kappa_max, 1) +
-              " rad/m (geometric, 0.2 s samples)");
-  }
-
-  md << "## Plots\n\n";
-  std::map<std::string, std::vector<const TrialRecord*>> groups;
-  std::vector<std::string> order;
-  for (const auto& r : outcome.trials) {
-    char key[64];
-    std::snprintf(key, sizeof(key), "%s_%.1fm", r.pattern.c_str(), r.spacing);
-    if (groups.count(key) == 0) order.push_back(key);
-    groups[key].push_back(&r);
-  }
-  for (const auto& key : order) {
-    std::vector<evaluation::LabelledTrajectory> paths;
-    std::vector<evaluation::TimeSeries> curvature;
-    for (const TrialRecord* r : groups[key]) {
-      if (!r->evaluated) continue;
-      paths.push_back({r->controller, evaluation::resampleUniform(r->result.trajectory)});
-      curvature.push_back(curvatureSeries(r->result.trajectory, r->controller));
-    }
-    if (paths.empty()) continue;
-    const auto& waypoints = groups[key].front()->waypoint_positions;
-    plotted(evaluation::plotTopDown(o.out_dir + "/trajectories_" + key + ".png",
-                                    key + ": trajectories per controller", paths, waypoints, {},
-                                    waypoints),
-            "trajectories_" + key + ".png", md, key + " trajectories");
-    plotted(evaluation::plotTimeSeries(o.out_dir + "/curvature_" + key + ".png",
-                                       key + ": curvature omega/v", "kappa [rad/m]", curvature,
-                                       {s.checks.kappa_max, -s.checks.kappa_max}),
-            "curvature_" + key + ".png", md, key + " curvature over time (dashed: ±kappa max)");
-  }
-}
-
 }  // namespace
 
 void evaluateTrial(const Scenario& s, const SceneGeometry& scene, const std::string& out_dir,
@@ -247,7 +173,7 @@ void writeReport(const Scenario& s, const SceneGeometry& scene, const RunOptions
   if (s.kind == ScenarioKind::kOrchardAvoidance) {
     avoidanceReport(s, scene, o, outcome, body);
   } else {
-    patternsReport(s, o, outcome, body);
+    waypointPatternsReport(s, o, outcome, body);
   }
   md << "## Checks (done criteria)\n\n";
   for (const auto& line : outcome.check_lines) md << "- " << line << "\n";

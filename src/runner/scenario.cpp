@@ -1,6 +1,7 @@
 #include "orchard_nav/runner/scenario.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -221,6 +222,34 @@ void readPatterns(MapReader& top, Scenario& s) {
   s.matrix.controllers = m.texts("controllers", s.matrix.controllers,
                                  {"clipped_p2p", "unclipped_p2p", "pure_pursuit"});
   s.matrix.speed = m.number("speed", s.matrix.speed, 0.0, 2.0, true);
+  if (m.has("conditions")) {
+    const YAML::Node list = m.raw("conditions");
+    if (!list.IsSequence() || list.size() == 0) {
+      m.fail("patterns.conditions", "expected a non-empty list of maps");
+    }
+    s.matrix.conditions.clear();
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string where = "patterns.conditions[" + std::to_string(i) + "]";
+      MapReader c(list[i], s.file, where);
+      if (!list[i].IsMap()) c.fail(where, "expected a map");
+      PatternCondition condition;
+      if (!c.has("name")) c.fail(where + ".name", "missing");
+      condition.name = c.text("name", "");
+      const bool label =
+          !condition.name.empty() &&
+          std::all_of(condition.name.begin(), condition.name.end(), [](char ch) {
+            return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-';
+          });
+      if (!label) c.fail(where + ".name", "expected letters, digits, '_' or '-'");
+      for (const auto& other : s.matrix.conditions) {
+        if (other.name == condition.name) c.fail(where + ".name", "used twice");
+      }
+      condition.localisation_profile = c.text("localisation_profile", "", {"gnss", "rtk"});
+      condition.min_turning_radius = c.number("min_turning_radius", 0.0, 0.0, 1000.0, true);
+      c.finish();
+      s.matrix.conditions.push_back(condition);
+    }
+  }
   m.finish();
 }
 

@@ -110,7 +110,7 @@ TrialResult runTrial(const TrialConfig& config, const ProgressCallback& progress
 
   std::shared_ptr<const nav_msgs::msg::Odometry> latest;
   auto truth = node.createSubscription<nav_msgs::msg::Odometry>(
-      "/sim/ground_truth", ros::Qos::defaults(),
+      "/sim/ground_truth", ros::Qos::defaults(500),
       [&](const std::shared_ptr<const nav_msgs::msg::Odometry>& msg) {
         // A stamp that is not a normalised ROS time is not a sample of the trajectory.
         if (!ros::isNormalised(msg->header().stamp())) return;
@@ -126,12 +126,19 @@ TrialResult runTrial(const TrialConfig& config, const ProgressCallback& progress
   auto collision = node.createSubscription<geometry_msgs::msg::PoseStamped>(
       "/sim/collision", ros::Qos::latched(), [&](const auto&) { result.collided = true; });
 
+  // The mission goes out only once the first ground-truth sample is in: the controller drives
+  // as soon as it has a mission, and the sim's writer may match the controller's reader before
+  // ours, so a mission published at once let the robot leave before the trajectory's first
+  // sample (measured: the first recorded sample at x = 0.93 m, t = 2.0 s, which the closest
+  // approach to the first waypoints then counted as error).
   std::shared_ptr<ros::Publisher<nav_msgs::msg::Path>> plan_pub;
   std::shared_ptr<ros::Publisher<geometry_msgs::msg::PoseArray>> waypoints_pub;
   std::shared_ptr<ros::Publisher<std_msgs::msg::Float32MultiArray>> speeds_pub;
+  nav_msgs::msg::Path path;
+  geometry_msgs::msg::PoseArray poses;
+  std_msgs::msg::Float32MultiArray speeds;
   if (config.mission.kind == TrialMission::Kind::kPlan) {
     plan_pub = node.createPublisher<nav_msgs::msg::Path>("/plan", ros::Qos::latched());
-    nav_msgs::msg::Path path;
     path.header().frame_id("odom");
     for (const auto& p : config.mission.poses) {
       geometry_msgs::msg::PoseStamped stamped;
@@ -139,22 +146,24 @@ TrialResult runTrial(const TrialConfig& config, const ProgressCallback& progress
       stamped.pose(toPose(p));
       path.poses().push_back(stamped);
     }
-    plan_pub->publish(path);
   } else {
     waypoints_pub =
         node.createPublisher<geometry_msgs::msg::PoseArray>("/waypoints", ros::Qos::latched());
     speeds_pub = node.createPublisher<std_msgs::msg::Float32MultiArray>("/waypoint_speeds",
                                                                         ros::Qos::latched());
-    geometry_msgs::msg::PoseArray poses;
     poses.header().frame_id("odom");
-    std_msgs::msg::Float32MultiArray speeds;
     for (std::size_t i = 0; i < config.mission.poses.size(); ++i) {
       poses.poses().push_back(toPose(config.mission.poses[i]));
       speeds.data().push_back(static_cast<float>(config.mission.speeds[i]));
     }
-    waypoints_pub->publish(poses);
-    speeds_pub->publish(speeds);
   }
+  bool mission_sent = false;
+  const auto sendMission = [&] {
+    if (plan_pub) plan_pub->publish(path);
+    if (waypoints_pub) waypoints_pub->publish(poses);
+    if (speeds_pub) speeds_pub->publish(speeds);
+    mission_sent = true;
+  };
 
   std::shared_ptr<ros::Publisher<sensor_msgs::msg::PointCloud2>> cloud_pub;
   std::unique_ptr<ros::Timer> cloud_timer;
@@ -207,6 +216,7 @@ TrialResult runTrial(const TrialConfig& config, const ProgressCallback& progress
       }
       return false;
     }
+    if (!mission_sent) sendMission();
     const double t = ros::toSeconds(latest->header().stamp());
     if (start_time < 0) start_time = t;
     result.duration = t - start_time;

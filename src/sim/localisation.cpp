@@ -23,6 +23,29 @@ void LocalisationParameters::validate() const {
                "a value in [0, 10] rad/s");
 }
 
+LocalisationParameters localisationProfile(LocalisationProfile profile) {
+  LocalisationParameters p;
+  if (profile == LocalisationProfile::kRtk) {
+    p.position_stddev = 0.002;
+    p.position_bias_stddev = 0.005;
+    p.position_bias_correlation_time = 60.0;
+    p.yaw_stddev = 0.002;
+    p.linear_velocity_stddev = 0.005;
+    p.angular_velocity_stddev = 0.002;
+  }
+  return p;
+}
+
+std::string toString(LocalisationProfile profile) {
+  return profile == LocalisationProfile::kRtk ? "rtk" : "gnss";
+}
+
+LocalisationProfile localisationProfileFromString(const std::string& name) {
+  if (name == "gnss") return LocalisationProfile::kGnss;
+  if (name == "rtk") return LocalisationProfile::kRtk;
+  throw std::invalid_argument("localisation profile '" + name + "': expected gnss or rtk");
+}
+
 Localisation::Localisation(const LocalisationParameters& parameters, std::uint64_t seed)
     : parameters_(parameters), rng_(seed) {
   parameters_.validate();

@@ -135,13 +135,30 @@ void visit(Io& io, SimulatorParameters& v) {
   io.field("initial_x", v.initial_x);
   io.field("initial_y", v.initial_y);
   io.field("initial_yaw", v.initial_yaw);
+  io.field("localisation_profile", v.localisation_profile);
   io.section("vehicle", v.vehicle);
   io.section("lidar", v.lidar);
   io.section("localisation", v.localisation);
 }
 
+LocalisationProfile profileFromYaml(const std::string& name, const std::string& context) {
+  try {
+    return localisationProfileFromString(name);
+  } catch (const std::invalid_argument&) {
+    throw std::invalid_argument(context + ".localisation_profile: expected gnss or rtk, got '" +
+                                name + "'");
+  }
+}
+
 struct Reader {
   YamlSection s;
+  std::string context;
+
+  void field(const char* key, LocalisationProfile& value) {
+    std::string name = toString(value);
+    s.read(key, &name);
+    value = profileFromYaml(name, context);
+  }
 
   template <class T>
   void field(const char* key, T& value) {
@@ -149,7 +166,7 @@ struct Reader {
   }
   template <class S>
   void section(const char* key, S& value) {
-    Reader sub{s.section(key)};
+    Reader sub{s.section(key), context};
     visit(sub, value);
     sub.s.finish();
   }
@@ -162,7 +179,7 @@ struct Reader {
     }
     values.clear();
     for (YamlSection& item : *items) {
-      Reader element{std::move(item)};
+      Reader element{std::move(item), context};
       E value;
       visit(element, value);
       element.s.finish();
@@ -173,6 +190,8 @@ struct Reader {
 
 struct Writer {
   YAML::Node node{YAML::NodeType::Map};
+
+  void field(const char* key, const LocalisationProfile& value) { node[key] = toString(value); }
 
   template <class T>
   void field(const char* key, const T& value) {
@@ -199,7 +218,7 @@ struct Writer {
 template <class P>
 P fromYaml(const YAML::Node& node, const std::string& context, const P& defaults) {
   P value = defaults;
-  Reader reader{YamlSection(node, context)};
+  Reader reader{YamlSection(node, context), context};
   visit(reader, value);
   reader.s.finish();
   try {
@@ -226,7 +245,14 @@ WorldDescription worldDescriptionFromYaml(const YAML::Node& node, const std::str
 
 SimulatorParameters simulatorParametersFromYaml(const YAML::Node& node, const std::string& context,
                                                 const SimulatorParameters& defaults) {
-  return fromYaml(node, context, defaults);
+  // The profile gives the localisation section its base values, before its own fields.
+  const bool has_profile = node && node.IsMap() && node["localisation_profile"] &&
+                           node["localisation_profile"].IsScalar();
+  if (!has_profile) return fromYaml(node, context, defaults);
+  SimulatorParameters base = defaults;
+  base.localisation_profile = profileFromYaml(node["localisation_profile"].Scalar(), context);
+  base.localisation = localisationProfile(base.localisation_profile);
+  return fromYaml(node, context, base);
 }
 
 YAML::Node toYaml(const WorldDescription& description) { return toYamlNode(description); }

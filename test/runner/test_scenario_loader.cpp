@@ -44,6 +44,14 @@ TEST(ScenarioLoader, ShippedPatternsAndSmokeFilesLoad) {
   const auto p = loadScenario(std::string(ORCHARD_NAV_SCENARIO_DIR) + "/waypoint_patterns.yaml");
   EXPECT_EQ(p.kind, ScenarioKind::kWaypointPatterns);
   EXPECT_EQ(p.matrix.patterns.size() * p.matrix.spacings.size() * p.matrix.controllers.size(), 27u);
+  // Table 2 under the paper's RTK conditions first, then the noisier profile, then the clip
+  // at the vehicle's own turning limit.
+  ASSERT_EQ(p.matrix.conditions.size(), 3u);
+  EXPECT_EQ(p.matrix.conditions[0].name, "paper");
+  EXPECT_EQ(p.matrix.conditions[0].localisation_profile, "rtk");
+  EXPECT_DOUBLE_EQ(p.matrix.conditions[0].min_turning_radius, 0.10);
+  EXPECT_EQ(p.matrix.conditions[1].localisation_profile, "gnss");
+  EXPECT_DOUBLE_EQ(p.matrix.conditions[2].min_turning_radius, 0.40);
   const auto c = loadScenario(std::string(ORCHARD_NAV_SCENARIO_DIR) + "/ci_smoke.yaml");
   EXPECT_EQ(c.trials, 1);
 }
@@ -110,4 +118,38 @@ TEST(ScenarioLoader, WrongTypesAndRangesAreNamed) {
             std::string::npos);
   EXPECT_NE(errorOf("kind: orchard_avoidance\nnodes: {sim: {seed: 3}}\n").find("nodes.sim.seed"),
             std::string::npos);
+}
+
+TEST(ScenarioLoader, PatternConditionsAreValidated) {
+  const auto one = parseScenario("kind: waypoint_patterns\n", "s.yaml");
+  ASSERT_EQ(one.matrix.conditions.size(), 1u);  // none given: the nodes' own parameters
+  EXPECT_TRUE(one.matrix.conditions[0].localisation_profile.empty());
+  EXPECT_EQ(one.matrix.conditions[0].min_turning_radius, 0.0);
+  const auto two = parseScenario(
+      "kind: waypoint_patterns\npatterns:\n  conditions:\n    - {name: a, localisation_profile: "
+      "gnss}\n    - {name: b-2, min_turning_radius: 0.5}\n",
+      "s.yaml");
+  ASSERT_EQ(two.matrix.conditions.size(), 2u);
+  EXPECT_EQ(two.matrix.conditions[0].localisation_profile, "gnss");
+  EXPECT_EQ(two.matrix.conditions[0].min_turning_radius, 0.0);
+  EXPECT_EQ(two.matrix.conditions[1].name, "b-2");
+  EXPECT_DOUBLE_EQ(two.matrix.conditions[1].min_turning_radius, 0.5);
+  const std::string head = "kind: waypoint_patterns\npatterns:\n  conditions: ";
+  EXPECT_NE(errorOf(head + "[]\n").find("patterns.conditions: expected a non-empty list"),
+            std::string::npos);
+  EXPECT_NE(errorOf(head + "[{localisation_profile: rtk}]\n").find("conditions[0].name: missing"),
+            std::string::npos);
+  EXPECT_NE(errorOf(head + "[{name: a/b}]\n").find("conditions[0].name: expected letters"),
+            std::string::npos);
+  EXPECT_NE(errorOf(head + "[{name: a}, {name: a}]\n").find("conditions[1].name: used twice"),
+            std::string::npos);
+  EXPECT_NE(errorOf(head + "[{name: a, localisation_profile: ppp}]\n")
+                .find("conditions[0].localisation_profile: expected one of gnss, rtk"),
+            std::string::npos);
+  EXPECT_NE(errorOf(head + "[{name: a, min_turning_radius: 0}]\n")
+                .find("conditions[0].min_turning_radius: expected a number in (0"),
+            std::string::npos);
+  EXPECT_NE(errorOf(head + "[{name: a, kappa: 3}]\n").find("conditions[0].kappa: unknown key"),
+            std::string::npos);
+  EXPECT_NE(errorOf(head + "[3]\n").find("conditions[0]: expected a map"), std::string::npos);
 }

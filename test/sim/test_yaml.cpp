@@ -185,6 +185,37 @@ TEST(SimYaml, WrittenParametersReadBackUnchanged) {
   EXPECT_EQ(emitted(toYaml(wb)), emitted(toYaml(w)));
 }
 
+TEST(SimYaml, LocalisationProfileGivesTheBaseValuesAndFieldsOverrideIt) {
+  // The figures are the ones docs/metrics.md states for the paper's RTK conditions.
+  const SimulatorParameters rtk =
+      simulatorParametersFromYaml(YAML::Load("{localisation_profile: rtk}"));
+  EXPECT_EQ(rtk.localisation_profile, LocalisationProfile::kRtk);
+  EXPECT_DOUBLE_EQ(rtk.localisation.position_stddev, 0.002);
+  EXPECT_DOUBLE_EQ(rtk.localisation.position_bias_stddev, 0.005);
+  EXPECT_DOUBLE_EQ(rtk.localisation.position_bias_correlation_time, 60.0);
+  EXPECT_DOUBLE_EQ(rtk.localisation.yaw_stddev, 0.002);
+  // A field given beside the profile wins, whatever its place in the file.
+  const SimulatorParameters mixed = simulatorParametersFromYaml(
+      YAML::Load("{localisation: {yaw_stddev: 0.01}, localisation_profile: rtk}"));
+  EXPECT_DOUBLE_EQ(mixed.localisation.yaw_stddev, 0.01);
+  EXPECT_DOUBLE_EQ(mixed.localisation.position_stddev, 0.002);
+  // Without a profile the GNSS-like defaults stay.
+  const SimulatorParameters gnss = simulatorParametersFromYaml(YAML::Load("{}"));
+  EXPECT_EQ(gnss.localisation_profile, LocalisationProfile::kGnss);
+  EXPECT_DOUBLE_EQ(gnss.localisation.position_stddev, 0.01);
+  // Written out and read back, the profile and its values survive.
+  const SimulatorParameters back = simulatorParametersFromYaml(toYaml(mixed));
+  EXPECT_EQ(back.localisation_profile, LocalisationProfile::kRtk);
+  EXPECT_DOUBLE_EQ(back.localisation.yaw_stddev, 0.01);
+  EXPECT_DOUBLE_EQ(back.localisation.position_bias_stddev, 0.005);
+
+  const std::string e =
+      errorOf([] { simulatorParametersFromYaml(YAML::Load("{localisation_profile: ppp}")); });
+  EXPECT_TRUE(contains(e, "sim.localisation_profile")) << e;
+  EXPECT_TRUE(contains(e, "'ppp'")) << e;
+  EXPECT_THROW(localisationProfileFromString("ppp"), std::invalid_argument);
+}
+
 TEST(SimYaml, UnreadableFileNamesTheFile) {
   const std::string e = errorOf([] { loadYamlFile("/nonexistent/sim.yaml"); });
   EXPECT_TRUE(contains(e, "/nonexistent/sim.yaml")) << e;

@@ -36,7 +36,19 @@ struct TaskPath {
 };
 
 /// The controller experiment: every pattern × spacing × controller, `trials` runs each.
+/// The conditions under which the whole pattern matrix runs once (waypoint_patterns'
+/// `patterns.conditions`); the report headlines the first.
+struct PatternCondition {
+  std::string name = "default";  ///< a label for tables and folders: [A-Za-z0-9_-]+
+  /// The sim's localisation_profile (gnss, rtk); "" keeps the scenario's sim section.
+  std::string localisation_profile;
+  /// The track_controller's min_turning_radius R_min [m] (κmax = 1/R_min); 0 keeps its own.
+  double min_turning_radius = 0.0;
+};
+
 struct PatternMatrix {
+  /// One unnamed condition by default: the nodes' own parameters.
+  std::vector<PatternCondition> conditions{PatternCondition{}};
   std::vector<std::string> patterns{"straight", "curved", "zigzag"};
   std::vector<double> spacings{2.0, 1.0, 0.5};
   std::vector<std::string> controllers{"clipped_p2p", "unclipped_p2p", "pure_pursuit"};

@@ -39,6 +39,7 @@ struct TrialRecord {
   evaluation::AvoidanceTrialEvaluation avoidance;  ///< orchard_avoidance
   evaluation::WaypointTrialEvaluation waypoints;   ///< waypoint_patterns
   std::string pattern, controller;
+  std::string condition;  ///< PatternCondition::name
   double spacing = 0.0;
   std::vector<evaluation::Point2> waypoint_positions;
 };

@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <random>
+#include <string>
 
 #include "orchard_nav/geometry/pose2d.hpp"
 #include "orchard_nav/sim/tracked_vehicle.hpp"
@@ -26,6 +27,24 @@ struct LocalisationParameters {
   /// Throws std::invalid_argument naming the first invalid field.
   void validate() const;
 };
+
+/// Named noise profiles, the base values of LocalisationParameters (YAML: gnss, rtk):
+/// - "gnss": the struct defaults, a GNSS-like fix (σ_p = 1 cm white per axis, σ_ψ = 5 mrad,
+///   σ_v = 1 cm/s, σ_ω = 5 mrad/s, no bias).
+/// - "rtk": the field conditions of "Curvature-Constrained Motion Planning Method for
+///   Differential-Drive Mobile Robot Platforms" (RTK fix, "< 3 cm total", waypoint errors of
+///   2–6 mm on its straight runs, IMU yaw): σ_p = 2 mm white (the fix's short-term scatter, which
+///   bounds those mm errors), a Gauss–Markov bias of σ_b = 5 mm per axis with τ_b = 60 s (the
+///   slow multipath drift; per axis √(2² + 5²) = 5.4 mm, so 3σ = 1.6 cm < 3 cm), σ_ψ = 2 mrad
+///   (0.1°), σ_v = 5 mm/s, σ_ω = 2 mrad/s.
+enum class LocalisationProfile { kGnss, kRtk };
+
+LocalisationParameters localisationProfile(LocalisationProfile profile);
+
+/// "gnss" / "rtk".
+std::string toString(LocalisationProfile profile);
+/// @throws std::invalid_argument for a name other than gnss or rtk.
+LocalisationProfile localisationProfileFromString(const std::string& name);
 
 /// One localisation output, what /odom carries.
 struct LocalisationMeasurement {

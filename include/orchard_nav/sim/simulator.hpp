@@ -38,6 +38,10 @@ struct SimulatorParameters {
   double initial_yaw = 0.0;         ///< initial heading [rad], finite
   TrackedVehicleParameters vehicle;
   LidarParameters lidar;
+  /// The localisation noise profile (localisationProfile(); YAML gnss or rtk). The YAML loader
+  /// starts `localisation` from it and the fields given there override it; in C++ assign
+  /// localisation = localisationProfile(profile) as well.
+  LocalisationProfile localisation_profile = LocalisationProfile::kGnss;
   LocalisationParameters localisation;
 
   /// Throws std::invalid_argument naming the first invalid field (nested ones as

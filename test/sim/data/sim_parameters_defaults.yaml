@@ -7,6 +7,7 @@ follow_terrain: true        # base_link z, roll, pitch from the ground
 initial_x: 0.0              # m
 initial_y: 0.0              # m
 initial_yaw: 0.0            # rad
+localisation_profile: gnss  # base values of localisation: gnss (these) or rtk
 vehicle:
   linear_time_constant: 0.15      # s, first-order lag of v
   angular_time_constant: 0.10     # s, first-order lag of ω
