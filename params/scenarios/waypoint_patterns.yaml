@@ -36,4 +36,9 @@ evaluation:
   kappa_max: 10.0              # check: clipped_p2p never exceeds kappa max = 1 / R_min [rad/m]
 nodes:
   sim: {}
-  track_controller: {}
+  # Tangent blending off: the paper names its 0.8 m radius but not its equation, and ours (the
+  # aim point slid BACK along the tangent, controller/parameters.hpp) turns the robot away from
+  # the next segment before the 0.15 m switch: Curved-Sparse clipped P2P then arrived 0.49 rad off,
+  # aligned at 0.25 m/s and looped for 54 s (19 s without); Curved-Medium kappa max 0.8-1.1
+  # rad/m with it, 0.29 without (docs/metrics.md).
+  track_controller: {tangent_blending_radius: 0.0}

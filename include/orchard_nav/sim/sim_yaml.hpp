@@ -17,8 +17,10 @@
 //   boxes:     [{name, x, y, yaw, length, width, height}, …]
 //   cylinders: [{name, x, y, radius, height}, …]
 // Simulator layout: physics_dt, localisation_rate, lidar_enabled, follow_terrain, initial_x,
-//   initial_y, initial_yaw, and sections vehicle, lidar, localisation with the fields of
-//   TrackedVehicleParameters, LidarParameters and LocalisationParameters.
+//   initial_y, initial_yaw, localisation_profile (gnss | rtk: the base values of the
+//   localisation section, localisationProfile(); fields given there override them), and
+//   sections vehicle, lidar, localisation with the fields of TrackedVehicleParameters,
+//   LidarParameters and LocalisationParameters.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
