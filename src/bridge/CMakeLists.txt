@@ -13,7 +13,11 @@ target_link_libraries(orchard_nav_bridge_core
   PUBLIC orchard_nav_msgdefs
   PRIVATE nlohmann_json::nlohmann_json orchard_nav_warnings)
 
-add_library(orchard_nav_bridge_server STATIC websocket_server.cpp bridge_node.cpp)
+# Each transport's instantiation of the websocketpp server in its own file (they compile in
+# parallel, and only engine_tls.cpp needs OpenSSL's headers).
+find_package(OpenSSL REQUIRED)
+add_library(orchard_nav_bridge_server STATIC websocket_server.cpp engine_plain.cpp engine_tls.cpp
+                                             http_replies.cpp bridge_node.cpp)
 target_include_directories(orchard_nav_bridge_server
   PUBLIC ${PROJECT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -25,7 +29,7 @@ target_compile_definitions(orchard_nav_bridge_server PRIVATE
   ORCHARD_NAV_WEB_ROOT="${PROJECT_SOURCE_DIR}/web/mission")
 target_link_libraries(orchard_nav_bridge_server
   PUBLIC orchard_nav_bridge_core orchard_nav_ros
-  PRIVATE orchard_nav_warnings Threads::Threads)
+  PRIVATE orchard_nav_warnings Threads::Threads OpenSSL::SSL OpenSSL::Crypto)
 
 add_executable(orchard_nav_bridge bridge_main.cpp)
 target_link_libraries(orchard_nav_bridge PRIVATE orchard_nav_bridge_server orchard_nav_components

@@ -189,6 +189,17 @@ void BridgeNode::Impl::declareParameters() {
   }
   server_options.max_clients = static_cast<std::size_t>(p.declare<std::int64_t>(
       "max_clients", 8, "WebSocket clients at once; one more is refused (503)", 1.0, 256.0));
+  server_options.tls_certificate_file = p.declare<std::string>(
+      "tls_certificate_file", "",
+      "PEM certificate (chain) of the server; with tls_private_key_file: wss:// and https:// "
+      "only; empty: ws:// and http://");
+  server_options.tls_private_key_file = p.declare<std::string>(
+      "tls_private_key_file", "", "PEM private key of tls_certificate_file; empty: no TLS");
+  if (server_options.tls_certificate_file.empty() != server_options.tls_private_key_file.empty()) {
+    throw ros::ParameterError(node.fullyQualifiedName() +
+                              ": tls_certificate_file and tls_private_key_file go together: set "
+                              "both for TLS, or neither");
+  }
   parameters.topics = p.declare<Strings>(
       "topics",
       {"/odom", "/sim/ground_truth", "/tf", "/obstacle_points", "/ouster/points", "/local_plan",
@@ -277,12 +288,20 @@ BridgeNode::BridgeNode(ros::Context& context, ros::NodeOptions options)
   impl_->node.finishParameters();
   impl_->createEndpoints();
   const auto& c = *impl_->catalog;
-  impl_->node.logger().info(
-      "Foxglove WebSocket server on ws://" + impl_->server_options.address + ":" +
-      std::to_string(port()) + " (mission page http://<host>:" + std::to_string(port()) +
-      "/ from " + impl_->server_options.web_root + "): " + std::to_string(c.topics().size()) +
-      " topics, " + std::to_string(c.publishable().size()) + " client-publish topics, " +
-      std::to_string(c.services().size()) + " services");
+  const ServerOptions& o = impl_->server_options;
+  const bool tls = !o.tls_certificate_file.empty();
+  if (!tls && !o.auth_token.empty() && o.address != "127.0.0.1" && o.address != "::1") {
+    impl_->node.logger().warn(
+        "the token and all data cross the network in clear: set tls_certificate_file and "
+        "tls_private_key_file, or listen on loopback behind a TLS proxy or VPN");
+  }
+  impl_->node.logger().info(std::string("Foxglove WebSocket server on ") +
+                            (tls ? "wss://" : "ws://") + o.address + ":" + std::to_string(port()) +
+                            " (mission page " + (tls ? "https" : "http") +
+                            "://<host>:" + std::to_string(port()) + "/ from " + o.web_root +
+                            "): " + std::to_string(c.topics().size()) + " topics, " +
+                            std::to_string(c.publishable().size()) + " client-publish topics, " +
+                            std::to_string(c.services().size()) + " services");
 }
 
 BridgeNode::~BridgeNode() {

@@ -1,16 +1,16 @@
 // The network side of the bridge: a websocketpp server (standalone asio, one network thread)
 // that speaks the Foxglove protocol through one ClientSession per connection and serves the
-// mission page's files over plain HTTP on the same port. It knows nothing of DDS: relayed
-// messages come in through deliver(), and what sessions ask for goes out through Backend.
+// mission page's files on the same port, over ws:// and http://, or wss:// and https:// when
+// given a certificate and key (server_engine.hpp, engine_tls.cpp). It knows nothing of DDS:
+// relayed messages come in through deliver(), and what sessions ask for goes out through
+// Backend.
 #pragma once
 
-#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <optional>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "orchard_nav/bridge/catalog.hpp"
@@ -31,6 +31,10 @@ struct ServerOptions {
   std::string auth_token;
   /// WebSocket clients at once; one more gets HTTP 503 on its upgrade.
   std::size_t max_clients = 8;
+  /// PEM certificate chain and private key: both set, the server speaks TLS only (wss://,
+  /// https://); both empty, plain ws:// and http://.
+  std::string tls_certificate_file;
+  std::string tls_private_key_file;
 };
 
 /// What the server needs from the DDS side. Called on the network thread.
@@ -51,10 +55,13 @@ class Backend {
   virtual void log(bool warning, const std::string& line, const std::string& throttle_key = "") = 0;
 };
 
+class Engine;
+
 class WebSocketServer {
  public:
   /// Binds and starts the network thread.
-  /// @throws std::runtime_error if the address cannot be bound (e.g. port in use).
+  /// @throws std::invalid_argument for a bad address or unusable TLS files,
+  /// std::runtime_error if the address cannot be bound (e.g. port in use).
   WebSocketServer(const Catalog& catalog, Backend& backend, ServerOptions options);
   /// stop(), then frees everything.
   ~WebSocketServer();
@@ -62,7 +69,7 @@ class WebSocketServer {
   WebSocketServer& operator=(const WebSocketServer&) = delete;
 
   /// The port actually bound.
-  std::uint16_t port() const { return port_; }
+  std::uint16_t port() const;
   /// Forwards one message of a relayed channel to every client subscribed to it. Thread-safe
   /// (called from DDS listener threads); the bytes are shared, not copied per client.
   void deliver(std::uint32_t channel_id, std::shared_ptr<const std::vector<std::uint8_t>> cdr,
@@ -70,14 +77,10 @@ class WebSocketServer {
   /// Closes every connection, stops listening and joins the network thread. Idempotent.
   void stop();
 
-  std::size_t connectionCount() const { return connections_.load(); }
+  std::size_t connectionCount() const;
 
  private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
-  std::uint16_t port_ = 0;
-  std::atomic<std::size_t> connections_{0};
-  std::thread thread_;
+  std::unique_ptr<Engine> engine_;
 };
 
 }  // namespace orchard_nav::bridge

@@ -70,6 +70,20 @@ add_dependencies(test_bridge_foxglove_client orchard_nav_bridge)
 gtest_discover_tests(test_bridge_foxglove_client DISCOVERY_TIMEOUT 120 TEST_PREFIX bridge.
                      PROPERTIES LABELS bridge FIXTURES_REQUIRED bridge_js TIMEOUT 90)
 
+# wss:// and https://: credentials and certificate trust (openssl makes the certificate).
+add_executable(test_bridge_tls test_bridge_tls.cpp)
+target_link_libraries(test_bridge_tls PRIVATE orchard_nav_warnings nlohmann_json::nlohmann_json
+                                              GTest::gtest_main)
+target_include_directories(test_bridge_tls PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_compile_definitions(test_bridge_tls PRIVATE
+  BRIDGE_PATH="$<TARGET_FILE:orchard_nav_bridge>"
+  PARAMS_FILE="${PROJECT_SOURCE_DIR}/params/bridge.yaml"
+  NODE_PATH="${ORCHARD_NAV_NODE_EXECUTABLE}"
+  BRIDGE_JS_DIR="${bridge_js_dir}")
+add_dependencies(test_bridge_tls orchard_nav_bridge)
+gtest_discover_tests(test_bridge_tls DISCOVERY_TIMEOUT 120 TEST_PREFIX bridge.
+                     PROPERTIES LABELS "bridge;security" FIXTURES_REQUIRED bridge_js TIMEOUT 90)
+
 add_executable(test_bridge_page_codec test_bridge_page_codec.cpp)
 target_link_libraries(test_bridge_page_codec PRIVATE orchard_nav_bridge_core orchard_nav_warnings
                                                      nlohmann_json::nlohmann_json GTest::gtest_main)

@@ -1,5 +1,6 @@
 // Helpers for the bridge's process tests: a free TCP port, waiting until a server listens,
-// a scratch folder, and reading the JSON a node client script wrote.
+// a scratch folder, reading the JSON a node client script wrote, and a self-signed TLS
+// certificate for 127.0.0.1.
 #pragma once
 
 #include <arpa/inet.h>
@@ -9,6 +10,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -66,6 +68,21 @@ inline nlohmann::json readJson(const std::string& path) {
   const auto parsed = nlohmann::json::parse(text, nullptr, false);
   if (parsed.is_discarded()) return {{"error", "no JSON result in " + path + ": '" + text + "'"}};
   return parsed;
+}
+
+/// A server certificate (EC P-256, valid one day, subjectAltName IP 127.0.0.1 and localhost) as
+/// `dir`/cert.pem with its key `dir`/key.pem, made with the openssl program (Debian's openssl,
+/// scripts/install_deps.sh); a client trusts it by taking cert.pem as its CA.
+/// @throws std::runtime_error if openssl fails.
+inline void makeServerCertificate(const std::string& dir) {
+  const std::string command =
+      "openssl req -x509 -newkey ec -pkeyopt ec_paramgen_curve:prime256v1 -nodes -days 1 "
+      "-subj /CN=localhost -addext subjectAltName=IP:127.0.0.1,DNS:localhost -keyout '" +
+      dir + "/key.pem' -out '" + dir + "/cert.pem' > '" + dir + "/openssl.log' 2>&1";
+  if (std::system(command.c_str()) != 0) {
+    throw std::runtime_error("openssl could not make a certificate: " +
+                             readText(dir + "/openssl.log"));
+  }
 }
 
 }  // namespace orchard_nav::test

@@ -1,7 +1,7 @@
 // The built orchard_nav_bridge with a token (auth_token_file): HTTP requests and WebSocket
 // upgrades over a real socket, with no, a wrong and the right token; the mission page's
-// login; the lockout after repeated wrong tokens; the client limit; and the default address
-// (loopback without a token).
+// login; the lockout after repeated wrong tokens; the client limit; the default address
+// (loopback without a token); and unusable TLS files refused at start.
 #include <arpa/inet.h>
 #include <gtest/gtest.h>
 #include <netinet/in.h>
@@ -151,6 +151,46 @@ TEST_F(SecuredBridge, ClientsBeyondMaxClientsAreRefused) {
   ASSERT_GT(read(fd, buf, sizeof(buf)), 0);
   EXPECT_EQ(status(upgrade(port_, "/")), "HTTP/1.1 503 Service Unavailable");
   close(fd);
+}
+
+// Unusable TLS files stop the bridge at start with a message naming the parameter, instead of
+// serving plain ws:// or failing every handshake later.
+TEST(BridgeTlsParameters, BadCertificateOrKeyStopsTheBridgeWithAClearMessage) {
+  const std::string dir = test::scratchDir("bridge_tls_parameters");
+  test::makeServerCertificate(dir);
+  const std::string other = test::scratchDir("bridge_tls_parameters_other");
+  test::makeServerCertificate(other);
+  std::ofstream(dir + "/garbage.pem") << "not a certificate\n";
+  const auto run = [&](const std::vector<std::string>& parameters, const std::string& name) {
+    std::vector<std::string> argv = {BRIDGE_PATH, "--ros-args", "--params-file",
+                                     PARAMS_FILE, "-p",         "port:=0"};
+    for (const std::string& p : parameters) argv.insert(argv.end(), {"-p", p});
+    test::ChildProcess bridge(argv, {"ROS_DOMAIN_ID=" + std::to_string(test::testDomainId(91))},
+                              dir + "/" + name);
+    const int status = bridge.wait(seconds(30));
+    return std::make_pair(status, test::readText(dir + "/" + name));
+  };
+  const std::string cert = "tls_certificate_file:=" + dir + "/cert.pem";
+  const std::string key = "tls_private_key_file:=" + dir + "/key.pem";
+  const auto [alone, alone_log] = run({cert}, "alone.log");
+  EXPECT_GT(alone, 0) << alone_log;
+  EXPECT_NE(alone_log.find("go together"), std::string::npos) << alone_log;
+  const auto [garbage, garbage_log] =
+      run({"tls_certificate_file:=" + dir + "/garbage.pem", key}, "garbage.log");
+  EXPECT_GT(garbage, 0) << garbage_log;
+  EXPECT_NE(garbage_log.find("tls_certificate_file: cannot load"), std::string::npos)
+      << garbage_log;
+  const auto [missing, missing_log] =
+      run({cert, "tls_private_key_file:=" + dir + "/none.pem"}, "missing.log");
+  EXPECT_GT(missing, 0) << missing_log;
+  EXPECT_NE(missing_log.find("tls_private_key_file: cannot load"), std::string::npos)
+      << missing_log;
+  const auto [mismatch, mismatch_log] =
+      run({cert, "tls_private_key_file:=" + other + "/key.pem"}, "mismatch.log");
+  EXPECT_GT(mismatch, 0) << mismatch_log;
+  EXPECT_NE(mismatch_log.find("tls_private_key_file: cannot load"), std::string::npos)
+      << mismatch_log;
+  EXPECT_NE(mismatch_log.find("key values mismatch"), std::string::npos) << mismatch_log;
 }
 
 }  // namespace

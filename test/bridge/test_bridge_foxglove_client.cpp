@@ -1,7 +1,8 @@
 // The built orchard_nav_bridge against the official Foxglove client (@foxglove/ws-protocol
-// over ws, in node): this process plays the robot on DDS (an /odom publisher, a
-// /track_controller/start Trigger server, /waypoints and /waypoint_speeds subscribers), the
-// script subscribes, publishes and calls through the bridge and reports what it saw.
+// over ws, in node), over ws:// and over wss:// (a certificate the client trusts): this process
+// plays the robot on DDS (an /odom publisher, a /track_controller/start Trigger server,
+// /waypoints and /waypoint_speeds subscribers), the script subscribes, publishes and calls
+// through the bridge and reports what it saw.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -84,7 +85,11 @@ class Robot {
   std::unique_ptr<ros::Timer> timer_;
 };
 
-TEST(BridgeFoxgloveClient, SubscribesPublishesCallsAndSurvivesBadInput) {
+/// Whether the bridge runs with a certificate (wss://, https://) or without (ws://, http://).
+class BridgeFoxgloveClient : public ::testing::TestWithParam<bool> {};
+
+TEST_P(BridgeFoxgloveClient, SubscribesPublishesCallsAndSurvivesBadInput) {
+  const bool tls = GetParam();
   const int domain = test::testDomainId(61);
   const int port = test::freeTcpPort();
   const std::string dir = test::scratchDir("bridge_client");
@@ -93,19 +98,29 @@ TEST(BridgeFoxgloveClient, SubscribesPublishesCallsAndSurvivesBadInput) {
   // it is refused: test_bridge_auth_process.cpp).
   const std::string token = "foxglove-client-test-token-42";
   std::ofstream(dir + "/token") << token << "\n";
-  test::ChildProcess bridge({BRIDGE_PATH, "--ros-args", "-p", "port:=" + std::to_string(port), "-p",
-                             "max_message_bytes:=" + std::to_string(kMaxMessageBytes), "-p",
-                             "auth_token_file:=" + dir + "/token"},
-                            env, dir + "/bridge.log");
+  std::vector<std::string> argv = {
+      BRIDGE_PATH, "--ros-args",
+      "-p",        "port:=" + std::to_string(port),
+      "-p",        "max_message_bytes:=" + std::to_string(kMaxMessageBytes),
+      "-p",        "auth_token_file:=" + dir + "/token"};
+  std::vector<std::string> client_env;
+  if (tls) {
+    test::makeServerCertificate(dir);
+    argv.insert(argv.end(), {"-p", "tls_certificate_file:=" + dir + "/cert.pem", "-p",
+                             "tls_private_key_file:=" + dir + "/key.pem"});
+    client_env.push_back("NODE_EXTRA_CA_CERTS=" + dir + "/cert.pem");
+  }
+  test::ChildProcess bridge(argv, env, dir + "/bridge.log");
   Robot robot(domain);
   ASSERT_TRUE(robot.spinUntil([&] { return test::tcpListening(port); }, seconds(15)))
       << test::readText(dir + "/bridge.log");
 
   const std::string result_path = dir + "/result.json";
+  const std::string scheme = tls ? "wss://" : "ws://";
   test::ChildProcess client({NODE_PATH, BRIDGE_JS_DIR "/foxglove_client.mjs",
-                             "ws://127.0.0.1:" + std::to_string(port) + "/?token=" + token,
+                             scheme + "127.0.0.1:" + std::to_string(port) + "/?token=" + token,
                              result_path, std::to_string(kMaxMessageBytes)},
-                            {}, dir + "/client.log");
+                            client_env, dir + "/client.log");
   const int status = robot.spinUntilExit(client, seconds(50));
   const json r = test::readJson(result_path);
   ASSERT_EQ(status, 0) << r.dump(1) << "\n" << test::readText(dir + "/client.log");
@@ -170,6 +185,8 @@ TEST(BridgeFoxgloveClient, SubscribesPublishesCallsAndSurvivesBadInput) {
 
   EXPECT_EQ(r["sdkProtocol"], "foxglove.sdk.v1");
   EXPECT_EQ(r["sdkServerInfo"], "serverInfo");
+  EXPECT_EQ(r["pageOrigin"],
+            (tls ? "https://127.0.0.1:" : "http://127.0.0.1:") + std::to_string(port));
   EXPECT_EQ(r["httpIndex"]["status"], 200);
   EXPECT_EQ(r["httpIndex"]["type"], "text/html; charset=utf-8");
   EXPECT_EQ(r["httpIndex"]["hasTitle"], true);
@@ -185,6 +202,11 @@ TEST(BridgeFoxgloveClient, SubscribesPublishesCallsAndSurvivesBadInput) {
   EXPECT_EQ(bridge.wait(milliseconds(0)), -1);
   EXPECT_EQ(bridge.stop(seconds(5)), 0) << test::readText(dir + "/bridge.log");
 }
+
+INSTANTIATE_TEST_SUITE_P(Transports, BridgeFoxgloveClient, ::testing::Bool(),
+                         [](const ::testing::TestParamInfo<bool>& info) {
+                           return info.param ? "Wss" : "Ws";
+                         });
 
 }  // namespace
 }  // namespace orchard_nav

@@ -1,10 +1,10 @@
 // The mission page end to end: orchard_nav_sim (open field), orchard_nav_track_controller
 // (autostart off, so only Start moves the robot) and orchard_nav_bridge (with a token) as
-// processes, and the page in headless chromium (playwright-core) logging in (a wrong token
-// first), then clicking four waypoints, dragging the third,
-// removing the fourth, setting the second speed to 0, publishing and pressing Start. This process
-// checks on DDS that the mission arrived as clicked and that the simulated robot drives, pauses at
-// the zero-speed waypoint and goes on.
+// processes, the bridge over https:// and wss:// (a certificate made for the test), and the page
+// in headless chromium (playwright-core) logging in (a wrong token first), then clicking four
+// waypoints, dragging the third, removing the fourth, setting the second speed to 0, publishing and
+// pressing Start. This process checks on DDS that the mission arrived as clicked and that the
+// simulated robot drives, pauses at the zero-speed waypoint and goes on.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -105,12 +105,15 @@ TEST(BridgeMissionPage, ClickedMissionDrivesTheSimulatedRobotAndPausesAtTheZeroS
   test::ChildProcess controller({TRACK_CONTROLLER_PATH, "--ros-args", "--params-file",
                                  PARAMS_DIR "/track_controller.yaml", "-p", "autostart:=false"},
                                 env, dir + "/track_controller.log");
-  // With a token: the page must log in first (docs/bridge.md).
+  // With a token: the page must log in first (docs/bridge.md); with TLS, as on a shared network.
   const std::string token = "mission-page-test-token-0123456789";
   std::ofstream(dir + "/token") << token << "\n";
+  test::makeServerCertificate(dir);
   test::ChildProcess bridge(
       {BRIDGE_PATH, "--ros-args", "--params-file", PARAMS_DIR "/bridge.yaml", "-p",
-       "port:=" + std::to_string(port), "-p", "auth_token_file:=" + dir + "/token"},
+       "port:=" + std::to_string(port), "-p", "auth_token_file:=" + dir + "/token", "-p",
+       "tls_certificate_file:=" + dir + "/cert.pem", "-p",
+       "tls_private_key_file:=" + dir + "/key.pem"},
       env, dir + "/bridge.log");
   Observer observer(domain);
   const auto logs = [&] {
@@ -124,7 +127,7 @@ TEST(BridgeMissionPage, ClickedMissionDrivesTheSimulatedRobotAndPausesAtTheZeroS
 
   const std::string result_path = dir + "/page.json";
   test::ChildProcess page({NODE_PATH, BRIDGE_JS_DIR "/mission_page.mjs",
-                           "http://127.0.0.1:" + std::to_string(port) + "/", result_path,
+                           "https://127.0.0.1:" + std::to_string(port) + "/", result_path,
                            CHROMIUM_PATH, dir + "/mission_page.png", token},
                           {}, dir + "/page.log");
   int status = -1;
@@ -141,6 +144,9 @@ TEST(BridgeMissionPage, ClickedMissionDrivesTheSimulatedRobotAndPausesAtTheZeroS
   EXPECT_EQ(r["loginPage"], "/login.html") << "without the cookie the page should ask to log in";
   EXPECT_EQ(r["wrongTokenRefused"], true);
   EXPECT_EQ(r["afterLogin"], "/");
+  EXPECT_EQ(r["pageProtocol"], "https:");
+  EXPECT_EQ(r["bridgeUrl"], "wss://127.0.0.1:" + std::to_string(port));
+  EXPECT_EQ(r["loginCookie"], json({{"httpOnly", true}, {"secure", true}, {"sameSite", "Strict"}}));
   EXPECT_NE(test::readText(dir + "/bridge.log").find("mission page login refused"),
             std::string::npos);
   EXPECT_EQ(r["rowClasses"], json({"", "stop", ""}));

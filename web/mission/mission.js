@@ -299,7 +299,9 @@ document.getElementById("follow").addEventListener("change", (e) => (state.follo
 
 // ---- bridge ----
 
-const url = new URLSearchParams(location.search).get("ws") ?? `ws://${location.host}`;
+// Same origin: wss:// when the page came over https:// (the bridge with TLS), else ws://.
+const url = new URLSearchParams(location.search).get("ws") ??
+  `${location.protocol === "https:" ? "wss" : "ws"}://${location.host}`;
 const bridge = new FoxgloveConnection(url);
 
 function log(text, level = "info") {

@@ -2,7 +2,8 @@
 // with CDR decoded and encoded by @foxglove/rosmsg2-serialization from the schemas the bridge
 // advertises (what the Foxglove app does). Writes what it observed as JSON to argv[3]; the
 // C++ test that started it checks the values against what it published on DDS.
-// Usage: node foxglove_client.mjs ws://127.0.0.1:PORT RESULT.json MAX_MESSAGE_BYTES
+// Usage: node foxglove_client.mjs ws[s]://127.0.0.1:PORT RESULT.json MAX_MESSAGE_BYTES
+// (for wss://, NODE_EXTRA_CA_CERTS names the certificate the client trusts)
 import fs from "node:fs";
 import WebSocket from "ws";
 import wsProtocol from "@foxglove/ws-protocol";
@@ -187,10 +188,11 @@ async function main() {
   result.sdkProtocol = sdk.protocol;
   sdk.close();
 
-  // 9. The mission page over HTTP on the same port; nothing outside the web root.
-  // The pages need the token too (the bridge may run with one): as a Bearer header.
+  // 9. The mission page over HTTP (HTTPS for wss://) on the same port; nothing outside the web
+  // root. The pages need the token too (the bridge may run with one): as a Bearer header.
   const wsUrl = new URL(url);
-  const http = `http://${wsUrl.host}`;
+  const http = `${wsUrl.protocol === "wss:" ? "https" : "http"}://${wsUrl.host}`;
+  result.pageOrigin = http;
   const token = wsUrl.searchParams.get("token");
   const headers = token ? { Authorization: `Bearer ${token}` } : {};
   const fetch = (u) => globalThis.fetch(u, { headers });

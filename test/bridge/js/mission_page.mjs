@@ -3,7 +3,7 @@
 // third, removes the fourth (right click), sets the second one's speed to 0, publishes and
 // presses Start, and reports what the page showed. The
 // C++ test that started it checks the mission on DDS and the simulated robot's motion.
-// Usage: node mission_page.mjs http://127.0.0.1:PORT/ RESULT.json CHROMIUM [SCREENSHOT.png]
+// Usage: node mission_page.mjs http[s]://127.0.0.1:PORT/ RESULT.json CHROMIUM [SCREENSHOT.png] [TOKEN]
 import fs from "node:fs";
 import { chromium } from "playwright-core";
 
@@ -21,7 +21,9 @@ async function main() {
     args: ["--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage"],
   });
   try {
-    const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+    // Over https:// the bridge's certificate is the test's own (self-signed): accepted here as
+    // an operator accepts it once; the page must then talk wss:// to the same origin.
+    const page = await browser.newPage({ viewport: { width: 1280, height: 800 }, ignoreHTTPSErrors: true });
     page.on("console", (m) => { if (m.type() === "error") result.consoleErrors.push(m.text()); });
     page.on("pageerror", (e) => result.consoleErrors.push(String(e)));
     await page.goto(pageUrl);
@@ -36,12 +38,16 @@ async function main() {
       await page.fill("#token", token);
       await Promise.all([page.waitForNavigation(), page.click("#login-button")]);
       result.afterLogin = new URL(page.url()).pathname;
+      const cookie = (await page.context().cookies()).find((c) => c.name === "orchard_nav_token");
+      result.loginCookie = cookie && { httpOnly: cookie.httpOnly, secure: cookie.secure, sameSite: cookie.sameSite };
     }
+    result.pageProtocol = new URL(page.url()).protocol;
 
     // Connected, odometry arriving and the controller's services offered.
     await page.waitForFunction(() => window.mission?.state.robot !== null &&
       window.mission.bridge.services.has("/track_controller/start"), null, { timeout: 20000 });
     result.connection = await page.textContent("#connection");
+    result.bridgeUrl = await page.evaluate(() => window.mission.bridge.url);
 
     // Keep the view still while clicking (the robot is at rest anyway).
     await page.uncheck("#follow");
