@@ -1,7 +1,7 @@
 # Parameters of the bridge node (orchard_nav_bridge), with their defaults: a Foxglove WebSocket
 # server (subprotocols foxglove.websocket.v1 and foxglove.sdk.v1) that relays ROS topics as
 # CDR, lets clients publish the mission and call the track controller's services, and serves
-# the mission page (web/mission/) over HTTP on the same port. Usage: docs/bridge.md.
+# the mission page (web/mission/) over HTTP (HTTPS with a certificate) on the same port. Usage: docs/bridge.md.
 # Topic and service names are ROS names; --ros-args remaps (-r /odom:=/robot/odom) apply to them.
 bridge:
   ros__parameters:
@@ -9,6 +9,8 @@ bridge:
     address: ""                # interface address to listen on: 0.0.0.0 all IPv4, 127.0.0.1 this host only, :: all IPv6; "" = 0.0.0.0 with auth_token_file, 127.0.0.1 without
     auth_token_file: ""        # file with the token clients must present (Authorization: Bearer, ws://host:8765/?token=, or the mission page's login); >= 16 of A-Z a-z 0-9 . _ ~ -; "" = no authentication (docs/security.md)
     max_clients: 8             # WebSocket clients at once; one more gets HTTP 503 [-], [1, 256]
+    tls_certificate_file: ""   # PEM certificate (chain) of the server; with tls_private_key_file: wss:// and https:// only (TLS 1.2+); "" = ws:// and http:// (docs/bridge.md)
+    tls_private_key_file: ""   # PEM private key of tls_certificate_file; both or neither
     # Relayed topics: a DDS reader per topic exists only while at least one client subscribes.
     # topic_types[i] (pkg/msg/Name) and topic_qos[i] belong to topics[i]; the three lists have
     # the same length. QoS: best_effort (keep last 5; reads reliable and best-effort writers),
