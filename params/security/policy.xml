@@ -186,5 +186,45 @@
         </profile>
       </profiles>
     </enclave>
+    <!-- `orchard_nav run` with a keystore (node orchard_nav_runner): publishes the mission (and the
+         oracle obstacle cloud when no perception node runs), reads the ground truth and the
+         collisions, and records every topic of the trial (src/runner/trial.cpp). -->
+    <enclave path="/orchard_nav/runner">
+      <profiles>
+        <profile ns="/" node="orchard_nav_runner">
+          <topics publish="ALLOW">
+            <topic>/rosout</topic>
+            <topic>/parameter_events</topic>
+            <topic>plan</topic>
+            <topic>waypoints</topic>
+            <topic>waypoint_speeds</topic>
+            <topic>obstacle_points</topic>
+          </topics>
+          <topics subscribe="ALLOW">
+            <topic>/clock</topic>
+            <topic>odom</topic>
+            <topic>/tf</topic>
+            <topic>ouster/points</topic>
+            <topic>sim/ground_truth</topic>
+            <topic>sim/collision</topic>
+            <topic>cmd_vel</topic>
+            <topic>obstacle_points</topic>
+            <topic>plan</topic>
+            <topic>local_plan</topic>
+            <topic>guide_path</topic>
+            <topic>waypoints</topic>
+            <topic>waypoint_speeds</topic>
+          </topics>
+          <services reply="ALLOW">
+            <service>~/get_parameters</service>
+            <service>~/get_parameter_types</service>
+            <service>~/list_parameters</service>
+            <service>~/describe_parameters</service>
+            <service>~/set_parameters</service>
+            <service>~/set_parameters_atomically</service>
+          </services>
+        </profile>
+      </profiles>
+    </enclave>
   </enclaves>
 </policy>

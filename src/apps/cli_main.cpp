@@ -4,15 +4,18 @@
 // runs one waypoint-following trial of the controller paper over Fast DDS: orchard_nav_sim and
 // orchard_nav_track_controller as separate processes, the mission published by this process,
 // progress while it runs, and the waypoint-error table at the end.
-//   orchard_nav run SCENARIO.yaml [--trials N] [--out DIR]
+//   orchard_nav run SCENARIO.yaml [--trials N] [--out DIR] [--keystore KEYSTORE]
 // runs a scenario (params/scenarios/, docs/scenarios.md): every trial with fresh node
 // processes, then DIR/report.md with the tables beside the papers' values and the plots; the
 // summary table is printed at the end. Exit status 0 only when every check of the report passed.
+// With --keystore (an SROS2 keystore, scripts/make_keystore.sh) every node runs secured in
+// Enforce mode in its enclave /orchard_nav/<node>, and this process in /orchard_nav/runner.
 #include <unistd.h>
 #include <CLI/CLI.hpp>
 
 #include <atomic>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <stdexcept>
@@ -64,10 +67,31 @@ int runDemo(const runner::WaypointTrialConfig& config) {
   return result.reached_goal && !result.collided ? 0 : 1;
 }
 
+// This process's participant reads SROS2's variables as every node does; they are set here,
+// before any participant exists. An inherited enclave override would put the runner in the
+// wrong enclave: cleared (the runner names its own).
+void secureThisProcess(const std::string& keystore) {
+  for (const char* enclave : {"enclaves/orchard_nav/runner", "enclaves/orchard_nav/sim"}) {
+    if (!fs::is_directory(fs::path(keystore) / enclave)) {
+      throw std::runtime_error("--keystore " + keystore + ": no " + enclave +
+                               " (make it with scripts/make_keystore.sh " + keystore + ")");
+    }
+  }
+  setenv("ROS_SECURITY_ENABLE", "true", 1);
+  setenv("ROS_SECURITY_STRATEGY", "Enforce", 1);
+  setenv("ROS_SECURITY_KEYSTORE", keystore.c_str(), 1);
+  unsetenv("ROS_SECURITY_ENCLAVE_OVERRIDE");
+}
+
 int runScenarioCommand(const std::string& file, int trials, const std::string& out,
-                       const std::string& command_line, const std::atomic<bool>& stop) {
+                       const std::string& keystore, const std::string& command_line,
+                       const std::atomic<bool>& stop) {
   const runner::Scenario scenario = runner::loadScenario(file);
   runner::RunOptions options;
+  if (!keystore.empty()) {
+    options.keystore = fs::canonical(keystore).string();
+    secureThisProcess(options.keystore);
+  }
   fs::create_directories(out);
   options.out_dir = fs::canonical(out).string();
   options.bin_dir = binDir();
@@ -101,8 +125,9 @@ int runScenarioCommand(const std::string& file, int trials, const std::string& o
     std::printf("%s%s\n", tty ? "\r\033[K" : "", line.c_str());
     std::fflush(stdout);
   };
-  std::printf("orchard_nav run: %s (%s), ROS_DOMAIN_ID=%d, output in %s\n", scenario.name.c_str(),
-              runner::toString(scenario.kind).c_str(), options.domain_id, options.out_dir.c_str());
+  std::printf("orchard_nav run: %s (%s), ROS_DOMAIN_ID=%d, output in %s%s\n", scenario.name.c_str(),
+              runner::toString(scenario.kind).c_str(), options.domain_id, options.out_dir.c_str(),
+              keystore.empty() ? "" : (", secured with " + options.keystore).c_str());
   const runner::RunOutcome outcome = runner::runScenario(scenario, options);
   std::printf("\n%s\n", outcome.summary_markdown.c_str());
   for (const auto& line : outcome.check_lines) std::printf("%s\n", line.c_str());
@@ -142,13 +167,17 @@ int main(int argc, char** argv) {
   run->add_option("--trials", trials, "number of trials (replaces the scenario's)")
       ->check(CLI::Range(1, 1000));
   run->add_option("--out", run_out, "report folder");
+  std::string keystore;
+  run->add_option("--keystore", keystore,
+                  "SROS2 keystore: every node secured (Enforce) in its enclave /orchard_nav/<node>")
+      ->check(CLI::ExistingDirectory);
   CLI11_PARSE(app, argc, argv);
 
   if (run->parsed()) {
     std::string command_line;
     for (int i = 0; i < argc; ++i) command_line += (i ? " " : "") + std::string(argv[i]);
     try {
-      return runScenarioCommand(scenario_file, trials, run_out, command_line, stop);
+      return runScenarioCommand(scenario_file, trials, run_out, keystore, command_line, stop);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "orchard_nav: %s\n", e.what());
       return 1;

@@ -57,6 +57,7 @@ TrialConfig baseConfig(const Scenario& s, const RunOptions& o, const std::string
   c.timeout = s.timeout;
   c.startup_timeout = s.startup_timeout;
   c.stop_requested = o.stop_requested;
+  c.keystore = o.keystore;
   const std::string world_file = folder + "/world.yaml";
   writeWorldFile(s, world_file);
   NodeLaunch sim{"sim",

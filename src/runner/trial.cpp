@@ -13,6 +13,9 @@
 #include "orchard_nav/runner/topic_recorder.hpp"
 
 namespace orchard_nav::runner {
+
+std::string enclaveOf(const NodeLaunch& launch) { return "/orchard_nav/" + launch.name; }
+
 namespace {
 
 geometry_msgs::msg::Pose toPose(const Pose2D& p) {
@@ -51,15 +54,30 @@ sensor_msgs::msg::PointCloud2 makeCloud(const std::vector<CloudPoint>& points) {
   return cloud;
 }
 
-std::vector<std::string> commandLine(const std::string& bin_dir, const NodeLaunch& launch) {
-  std::vector<std::string> argv{bin_dir + "/" + launch.executable, "--ros-args"};
+std::vector<std::string> commandLine(const TrialConfig& config, const NodeLaunch& launch) {
+  std::vector<std::string> argv{config.bin_dir + "/" + launch.executable, "--ros-args"};
   if (!launch.params_file.empty()) {
     argv.insert(argv.end(), {"--params-file", launch.params_file});
   }
   for (const auto& [key, value] : launch.parameters) {
     argv.insert(argv.end(), {"-p", key + ":=" + value});
   }
+  if (!config.keystore.empty()) argv.insert(argv.end(), {"--enclave", enclaveOf(launch)});
   return argv;
+}
+
+// The nodes' environment: the domain and, with a keystore, SROS2's variables in Enforce mode
+// (a node without valid credentials exits instead of joining unsecured). An enclave override
+// inherited from the shell is cleared (empty is unset for rcl): it would put every node in
+// one enclave.
+std::vector<std::string> nodeEnvironment(const TrialConfig& config) {
+  std::vector<std::string> env = {"ROS_DOMAIN_ID=" + std::to_string(config.domain_id)};
+  if (!config.keystore.empty()) {
+    env.insert(env.end(),
+               {"ROS_SECURITY_ENABLE=true", "ROS_SECURITY_STRATEGY=Enforce",
+                "ROS_SECURITY_KEYSTORE=" + config.keystore, "ROS_SECURITY_ENCLAVE_OVERRIDE="});
+  }
+  return env;
 }
 
 void recordEveryTopic(TopicRecorder& recorder, int lidar_every) {
@@ -92,11 +110,18 @@ TrialResult runTrial(const TrialConfig& config, const ProgressCallback& progress
     throw std::invalid_argument("runTrial: waypoint mission needs one speed per pose");
   }
   TrialResult result;
-  const std::vector<std::string> env = {"ROS_DOMAIN_ID=" + std::to_string(config.domain_id)};
+  const std::vector<std::string> env = nodeEnvironment(config);
 
   // Our own participant first, so that latched samples and the recorder are in place before
   // the nodes join (nothing is lost to discovery).
-  ros::Context context(ros::ContextOptions{config.domain_id, false, 8u << 20});
+  ros::Context context(ros::ContextOptions{config.domain_id, false, 8u << 20,
+                                           config.keystore.empty() ? "" : kRunnerEnclave});
+  if (!config.keystore.empty() && !context.secured()) {
+    throw std::runtime_error(
+        "a keystore is given but this process's participant is not secured: set "
+        "ROS_SECURITY_ENABLE=true, ROS_SECURITY_STRATEGY=Enforce and ROS_SECURITY_KEYSTORE in its "
+        "environment (orchard_nav run --keystore does)");
+  }
   ros::RosArgs args;
   args.params.push_back({"", "use_sim_time", "true"});
   ros::Node node(context, ros::NodeOptions{"orchard_nav_runner", "/", args});
@@ -175,7 +200,7 @@ TrialResult runTrial(const TrialConfig& config, const ProgressCallback& progress
   std::vector<std::unique_ptr<ChildProcess>> children;
   for (const auto& launch : config.nodes) {
     children.push_back(
-        std::make_unique<ChildProcess>(commandLine(config.bin_dir, launch), env, log(launch.name)));
+        std::make_unique<ChildProcess>(commandLine(config, launch), env, log(launch.name)));
   }
 
   const Pose2D& goal = config.mission.poses.back();

@@ -32,3 +32,18 @@ if(security_have_nodes)
   gtest_discover_tests(test_security_graph DISCOVERY_TIMEOUT 120
                        PROPERTIES TIMEOUT 120 LABELS "security;dds" RUN_SERIAL TRUE)
 endif()
+
+# The avoidance smoke scenario through `orchard_nav run --keystore` (its own keystore on a
+# leased domain); RUN_SERIAL as the unsecured smoke run.
+if(security_have_nodes AND TARGET orchard_nav)
+  add_executable(test_security_runner secured_runner_test.cpp)
+  target_include_directories(test_security_runner PRIVATE ${PROJECT_SOURCE_DIR}/test/ros
+                                                          ${PROJECT_SOURCE_DIR}/include)
+  target_compile_definitions(test_security_runner PRIVATE
+    CLI_PATH="$<TARGET_FILE:orchard_nav>"
+    SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(test_security_runner PRIVATE orchard_nav_warnings GTest::gtest_main)
+  add_dependencies(test_security_runner orchard_nav ${security_nodes})
+  gtest_discover_tests(test_security_runner DISCOVERY_TIMEOUT 120
+                       PROPERTIES TIMEOUT 300 LABELS "security;dds" RUN_SERIAL TRUE)
+endif()

@@ -22,6 +22,7 @@ struct RunOptions {
   std::string command_line;  ///< how the run was started, quoted in the report
   int domain_id = 0;
   int trials_override = 0;  ///< > 0 replaces the scenario's trial count (--trials)
+  std::string keystore;     ///< TrialConfig::keystore of every trial (--keystore); empty: none
   const std::atomic<bool>* stop_requested = nullptr;
   /// A trial's progress: trial k (1-based) of n, its label, and the trial's status line.
   std::function<void(int k, int n, const std::string& label, const std::string& status)> progress;

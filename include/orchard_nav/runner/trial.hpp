@@ -66,7 +66,18 @@ struct TrialConfig {
   std::vector<CloudPoint> oracle_obstacles;
   /// Set from another thread (Ctrl-C) to end the trial early; may be null.
   const std::atomic<bool>* stop_requested = nullptr;
+  /// An SROS2 keystore (docs/security.md); empty: no DDS-Security. With one, every node starts
+  /// in Enforce mode in its enclave enclaveOf(launch), and this process's participant uses
+  /// kRunnerEnclave.
+  /// @pre this process's environment has ROS_SECURITY_ENABLE=true, ROS_SECURITY_STRATEGY=Enforce
+  /// and ROS_SECURITY_KEYSTORE=keystore (runTrial throws otherwise).
+  std::string keystore;
 };
+
+/// The enclave of the runner's own participant (params/security/policy.xml).
+inline constexpr const char* kRunnerEnclave = "/orchard_nav/runner";
+/// A node's enclave with a keystore: /orchard_nav/<name> (sim, perception, planner, ...).
+std::string enclaveOf(const NodeLaunch& launch);
 
 struct TrialResult {
   bool reached_goal = false;
