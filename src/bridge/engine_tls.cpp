@@ -7,6 +7,18 @@ namespace {
 
 using TlsContext = asio::ssl::context;
 
+/// websocketpp's TLS server config with a shorter TLS shutdown: a client that closes without
+/// answering the bridge's close_notify (browsers and node's ws do) is otherwise kept for the
+/// default 5 s, still counted against max_clients and holding its relays.
+struct TlsConfig : websocketpp::config::asio_tls {
+  using type = TlsConfig;
+  using base = websocketpp::config::asio_tls;
+  struct transport_config : base::transport_config {
+    static const long timeout_socket_shutdown = 500;  ///< [ms]
+  };
+  using transport_type = websocketpp::transport::asio::endpoint<transport_config>;
+};
+
 /// One context for every connection, loaded once so that a bad file stops the bridge at start
 /// instead of failing each handshake. OpenSSL checks that the key is the certificate's when it
 /// loads the key after the certificate.
@@ -36,8 +48,8 @@ std::shared_ptr<TlsContext> loadContext(const ServerOptions& options) {
 std::unique_ptr<Engine> makeTlsEngine(const Catalog& catalog, Backend& backend,
                                       ServerOptions options) {
   const auto context = loadContext(options);
-  auto engine = std::make_unique<ServerEngine<websocketpp::config::asio_tls>>(
-      catalog, backend, std::move(options), true);
+  auto engine =
+      std::make_unique<ServerEngine<TlsConfig>>(catalog, backend, std::move(options), true);
   engine->transport().set_tls_init_handler(
       [context](websocketpp::connection_hdl) { return context; });
   engine->start();

@@ -36,7 +36,7 @@ target_compile_definitions(test_bridge_auth_process PRIVATE
   PARAMS_FILE="${PROJECT_SOURCE_DIR}/params/bridge.yaml")
 add_dependencies(test_bridge_auth_process orchard_nav_bridge)
 gtest_discover_tests(test_bridge_auth_process DISCOVERY_TIMEOUT 120 TEST_PREFIX bridge.
-                     PROPERTIES LABELS "bridge;security" TIMEOUT 90)
+                     PROPERTIES LABELS bridge-security TIMEOUT 90)
 
 # ---- against real clients (node); needs the npm packages of js/package-lock.json ----
 find_program(ORCHARD_NAV_NODE_EXECUTABLE NAMES node nodejs)
@@ -82,7 +82,7 @@ target_compile_definitions(test_bridge_tls PRIVATE
   BRIDGE_JS_DIR="${bridge_js_dir}")
 add_dependencies(test_bridge_tls orchard_nav_bridge)
 gtest_discover_tests(test_bridge_tls DISCOVERY_TIMEOUT 120 TEST_PREFIX bridge.
-                     PROPERTIES LABELS "bridge;security" FIXTURES_REQUIRED bridge_js TIMEOUT 90)
+                     PROPERTIES LABELS bridge-security FIXTURES_REQUIRED bridge_js TIMEOUT 90)
 
 add_executable(test_bridge_page_codec test_bridge_page_codec.cpp)
 target_link_libraries(test_bridge_page_codec PRIVATE orchard_nav_bridge_core orchard_nav_warnings

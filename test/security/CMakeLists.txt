@@ -1,7 +1,9 @@
 # DDS-Security (SROS2 keystores, src/ros/security.cpp, scripts/make_keystore.sh). The settings
 # test needs no DDS; the graph tests start orchard_nav_sim secured on a leased domain and are
 # RUN_SERIAL (their handshakes and "the robot did not move" checks must not compete with
-# another stack under ctest -j).
+# another stack under ctest -j). One label, dds-security (ctest -L takes a regular expression, so
+# -L security and -L dds both select it): gtest_discover_tests flattens a list value, so
+# LABELS "security;dds" RUN_SERIAL TRUE would set LABELS to security and drop RUN_SERIAL.
 add_executable(test_security_settings security_settings_test.cpp)
 target_link_libraries(test_security_settings PRIVATE orchard_nav_ros orchard_nav_warnings
                                                      GTest::gtest_main)
@@ -56,7 +58,7 @@ if(security_have_nodes)
     message(STATUS "Cyclone DDS not found: the unauthenticated Cyclone participant test is left out")
   endif()
   gtest_discover_tests(test_security_graph DISCOVERY_TIMEOUT 120
-                       PROPERTIES TIMEOUT 120 LABELS "security;dds" RUN_SERIAL TRUE)
+                       PROPERTIES TIMEOUT 120 LABELS dds-security RUN_SERIAL TRUE)
 endif()
 
 # The avoidance smoke scenario through `orchard_nav run --keystore` (its own keystore on a
@@ -71,5 +73,5 @@ if(security_have_nodes AND TARGET orchard_nav)
   target_link_libraries(test_security_runner PRIVATE orchard_nav_warnings GTest::gtest_main)
   add_dependencies(test_security_runner orchard_nav ${security_nodes})
   gtest_discover_tests(test_security_runner DISCOVERY_TIMEOUT 120
-                       PROPERTIES TIMEOUT 300 LABELS "security;dds" RUN_SERIAL TRUE)
+                       PROPERTIES TIMEOUT 300 LABELS dds-security RUN_SERIAL TRUE)
 endif()
