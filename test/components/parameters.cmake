@@ -19,6 +19,24 @@ if(TARGET orchard_nav_track_controller AND TARGET orchard_nav_container
     PROPERTIES TIMEOUT 120 LABELS dds)
 endif()
 
+# `ros2 param dump` loaded back with --params-file, for perception and the planner.
+if(TARGET orchard_nav_perception_node AND TARGET orchard_nav_planner_node)
+  add_executable(test_components_parameter_dump parameter_dump_test.cpp)
+  target_include_directories(test_components_parameter_dump PRIVATE
+    ${PROJECT_SOURCE_DIR}/test/ros)
+  target_link_libraries(test_components_parameter_dump PRIVATE
+    orchard_nav_ros orchard_nav_warnings GTest::gtest_main)
+  target_compile_definitions(test_components_parameter_dump PRIVATE
+    PERCEPTION_PATH="$<TARGET_FILE:orchard_nav_perception_node>"
+    PLANNER_PATH="$<TARGET_FILE:orchard_nav_planner_node>"
+    PERCEPTION_PARAMS="${PROJECT_SOURCE_DIR}/params/perception.yaml"
+    PLANNER_PARAMS="${PROJECT_SOURCE_DIR}/params/planner.yaml")
+  add_dependencies(test_components_parameter_dump orchard_nav_perception_node
+    orchard_nav_planner_node)
+  gtest_discover_tests(test_components_parameter_dump DISCOVERY_TIMEOUT 120
+    PROPERTIES TIMEOUT 120 LABELS dds)
+endif()
+
 # The schemas, docs/parameters.md's generated tables and params/<node>.yaml agree (no DDS).
 if(TARGET orchard_nav_parameter_tables)
   add_test(NAME ParameterTables.DocsAndParameterFilesMatchTheSchemas
