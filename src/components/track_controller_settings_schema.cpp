@@ -1,7 +1,5 @@
 // The track controller node's own parameters (topics, time-outs, the /local_plan steering),
 // in the same schema form as the core's (controller/parameter_schema.hpp).
-#include <cmath>
-
 #include "orchard_nav/components/track_controller_component.hpp"
 #include "orchard_nav/controller/parameter_schema.hpp"
 
