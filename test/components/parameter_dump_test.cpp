@@ -1,9 +1,11 @@
 // `ros2 param dump` output, loaded back with --params-file, starts a node with the same values:
 // the perception node (nested names) and the planner (every planner::Parameters row).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <string>
 #include <thread>
@@ -27,11 +29,28 @@ TEST(Ros2ParamDumpFormat, FloatsAsPythonRepr) {
   EXPECT_EQ(pythonFloat(0.0001), "0.0001");
 }
 
-/// Starts `argv`, dumps node `fq_name` as `ros2 param dump` would, starts the same executable
-/// from the dump alone and returns both parameter sets (empty on a failure, reported).
+/// A copy of the parameter file `path` under the name `copy` whose `<node>:` section applies to
+/// every node (`/**:`), for a node started under another name.
+std::string forAnyNode(const std::string& path, const std::string& node, const std::string& copy) {
+  std::ifstream in(path);
+  std::string text{std::istreambuf_iterator<char>(in), {}};
+  const std::string key = "\n" + node + ":\n";
+  const auto at = text.find(key);
+  EXPECT_NE(at, std::string::npos) << path << " has no '" << node << ":' section";
+  if (at != std::string::npos) text.replace(at, key.size(), "\n/**:\n");
+  std::ofstream(copy) << text;
+  return copy;
+}
+
+/// Starts `argv` with the node renamed to `name` (unique to this test process, so that no other
+/// node of that name on the host can answer for it), dumps it as `ros2 param dump` would,
+/// starts the same executable from the dump alone (the dump's key is the renamed node's fully
+/// qualified name) and returns both parameter sets (empty on a failure, reported).
 std::pair<std::map<std::string, msg::ParameterValue>, std::map<std::string, msg::ParameterValue>>
-dumpAndReload(RawParticipant& participant, const std::vector<std::string>& argv,
-              const std::string& fq_name, const std::string& dump_path, std::string& dump) {
+dumpAndReload(RawParticipant& participant, std::vector<std::string> argv, const std::string& name,
+              const std::string& dump_path, std::string& dump) {
+  const std::string fq_name = "/" + name;
+  argv.insert(argv.begin() + 2, {"-r", "__node:=" + name});  // after the executable, --ros-args
   Ros2ParamClient client(participant, fq_name);
   std::map<std::string, msg::ParameterValue> before;
   {
@@ -47,7 +66,8 @@ dumpAndReload(RawParticipant& participant, const std::vector<std::string>& argv,
   while (client.get.available() && std::chrono::steady_clock::now() < gone) {
     std::this_thread::sleep_for(milliseconds(50));
   }
-  ChildProcess node({argv.front(), "--ros-args", "--params-file", dump_path}, {});
+  ChildProcess node(
+      {argv.front(), "--ros-args", "-r", "__node:=" + name, "--params-file", dump_path}, {});
   EXPECT_TRUE(client.waitForServices(seconds(20)));
   auto after = fetchAll(client);
   EXPECT_EQ(node.stop(), 0);
@@ -75,9 +95,11 @@ TEST_F(ParameterServicesTest, ADumpLoadedBackWithParamsFileGivesTheSameValues) {
   std::string dump;
   const auto [before, after] = dumpAndReload(
       participant,
-      {PERCEPTION_PATH, "--ros-args", "--params-file", PERCEPTION_PARAMS, "-p", "voxel_size:=0.15",
-       "-p", "crop.max_x:=17.5"},
-      "/perception",
+      {PERCEPTION_PATH, "--ros-args", "--params-file",
+       forAnyNode(PERCEPTION_PARAMS, "perception",
+                  ::testing::TempDir() + "perception_any_" + std::to_string(lease_.id()) + ".yaml"),
+       "-p", "voxel_size:=0.15", "-p", "crop.max_x:=17.5"},
+      "perception_dump_" + std::to_string(getpid()),
       ::testing::TempDir() + "perception_dump_" + std::to_string(lease_.id()) + ".yaml", dump);
   ASSERT_GT(before.size(), 20u);
   ASSERT_EQ(before.count("crop.max_x"), 1u);
@@ -94,10 +116,13 @@ TEST_F(ParameterServicesTest, APlannerDumpLoadedBackWithParamsFileGivesTheSameVa
   // integer, a bool and a small exponent (Python prints 2.5e-05 as "2.5e-05").
   const auto [before, after] = dumpAndReload(
       participant,
-      {PLANNER_PATH, "--ros-args", "--params-file", PLANNER_PARAMS, "-p", "max_speed:=0.7", "-p",
-       "max_iterations:=150", "-p", "hot_start:=false", "-p", "relative_cost_tolerance:=2.5e-05"},
-      "/planner", ::testing::TempDir() + "planner_dump_" + std::to_string(lease_.id()) + ".yaml",
-      dump);
+      {PLANNER_PATH, "--ros-args", "--params-file",
+       forAnyNode(PLANNER_PARAMS, "planner",
+                  ::testing::TempDir() + "planner_any_" + std::to_string(lease_.id()) + ".yaml"),
+       "-p", "max_speed:=0.7", "-p", "max_iterations:=150", "-p", "hot_start:=false", "-p",
+       "relative_cost_tolerance:=2.5e-05"},
+      "planner_dump_" + std::to_string(getpid()),
+      ::testing::TempDir() + "planner_dump_" + std::to_string(lease_.id()) + ".yaml", dump);
   ASSERT_GT(before.size(), 40u);
   EXPECT_DOUBLE_EQ(before.at("max_speed").double_value(), 0.7);
   EXPECT_EQ(before.at("max_iterations").integer_value(), 150);
