@@ -93,12 +93,13 @@ void printStage(const char* name, const std::vector<double>& v) {
 struct Trial {
   int index = 0;
   Clock::time_point started;
+  double started_sim = 0.0;  ///< [s] sim time (the sim may run slower than real time)
   reliability::LoopPose goal;
   bool drove = false;
 };
 
 struct Truth {
-  double x = 0.0, y = 0.0, speed = 0.0;
+  double x = 0.0, y = 0.0, speed = 0.0, t = 0.0;  ///< t: the sample's sim time [s]
   bool valid = false;
 };
 
@@ -113,7 +114,8 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.add_option("--sample-period", o.sample_period, "RSS sampling period [s]")
       ->check(CLI::PositiveNumber);
-  app.add_option("--trial-timeout", o.trial_timeout, "a trial not at its goal by then failed [s]")
+  app.add_option("--trial-timeout", o.trial_timeout,
+                 "a trial not at its goal after this much sim time failed [s]")
       ->check(CLI::PositiveNumber);
   app.add_option("--columns", o.columns, "the sim's LiDAR columns")
       ->check(CLI::IsMember({1024, 2048}));
@@ -197,7 +199,7 @@ int main(int argc, char** argv) {
       [&](const std::shared_ptr<const nav_msgs::msg::Odometry>& m) {
         truth = {m->pose().pose().position().x(), m->pose().pose().position().y(),
                  std::hypot(m->twist().twist().linear().x(), m->twist().twist().linear().y()),
-                 true};
+                 ros::toSeconds(m->header().stamp()), true};
       });
   auto collision_sub = node.createSubscription<geometry_msgs::msg::PoseStamped>(
       "/sim/collision", ros::Qos::latched(),
@@ -241,7 +243,7 @@ int main(int argc, char** argv) {
   struct TrialResult {
     int index;
     bool reached;
-    double seconds;
+    double sim_seconds, wall_seconds;
   };
   std::vector<TrialResult> results;
   const auto start = Clock::now();
@@ -250,22 +252,28 @@ int main(int argc, char** argv) {
                                std::chrono::duration<double>(o.duration));
   const auto startTrial = [&](int index) {
     const auto poses = reliability::loopTrialPath(index, 0.5);
-    trial = Trial{index, Clock::now(), poses.back(), false};
+    trial = Trial{index, Clock::now(), truth.t, poses.back(), false};
     task_pub->publish(taskMessage(poses));
   };
   startTrial(0);
   auto trial_timer = node.createTimer(std::chrono::milliseconds(100), [&] {
     if (!trial || !truth.valid) return;
     if (truth.speed > kDrivingSpeed) trial->drove = true;
-    const double elapsed = std::chrono::duration<double>(Clock::now() - trial->started).count();
+    const double sim_elapsed = truth.t - trial->started_sim;
     const bool reached =
         trial->drove && distanceToGoal() < kGoalTolerance && truth.speed < kRestSpeed;
-    if (!reached && elapsed < o.trial_timeout) return;
-    results.push_back({trial->index, reached, elapsed});
-    std::printf("trial %d: %s after %.1f s (%.2f m from the goal)\n", trial->index,
-                reached ? "at its goal" : "TIMED OUT", elapsed, distanceToGoal());
+    if (!reached && sim_elapsed < o.trial_timeout) return;
+    const double wall = std::chrono::duration<double>(Clock::now() - trial->started).count();
+    results.push_back({trial->index, reached, sim_elapsed, wall});
+    std::printf("trial %d: %s after %.1f s of sim time (%.1f s wall; %.2f m from the goal)\n",
+                trial->index, reached ? "at its goal" : "TIMED OUT", sim_elapsed, wall,
+                distanceToGoal());
     std::fflush(stdout);
-    if (Clock::now() < end) startTrial(trial->index + 1);
+    if (Clock::now() < end) {
+      startTrial(trial->index + 1);
+    } else {
+      trial.reset();
+    }
   });
 
   std::vector<reliability::RssSample> samples;
@@ -324,13 +332,17 @@ int main(int argc, char** argv) {
       "\n=== closed-loop soak summary: %.0f s, sim LiDAR 64 x %lld, after %.0f s warm-up ===\n",
       o.duration, static_cast<long long>(o.columns), o.warmup);
   std::size_t reached = 0;
-  double longest = 0.0;
+  double longest = 0.0, total = 0.0;
   for (const auto& r : results) {
     reached += r.reached ? 1 : 0;
-    if (r.reached) longest = std::max(longest, r.seconds);
+    total += r.sim_seconds;
+    if (r.reached) longest = std::max(longest, r.sim_seconds);
   }
-  std::printf("trials finished %zu, at their goal %zu (longest %.1f s)%s\n", results.size(),
-              reached, longest, trial ? ", the last one still running at the end" : "");
+  std::printf(
+      "trials finished %zu, at their goal %zu (sim time per trial: mean %.1f s, longest %.1f "
+      "s)%s\n",
+      results.size(), reached, results.empty() ? 0.0 : total / results.size(), longest,
+      trial ? ", one more still running at the end" : "");
   std::printf("collisions: %zu%s%s\n", collisions.size(), collisions.empty() ? "" : ", first ",
               collisions.empty() ? "" : collisions.front().c_str());
   std::printf("LiDAR scans %zu, lost before /obstacle_points %zu (%.2f %%)\n", stages.published,
