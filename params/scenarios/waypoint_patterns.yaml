@@ -4,7 +4,7 @@
 # controllers, the controller driving the waypoints directly (no planner, no LiDAR) on open
 # ground -> closest-approach waypoint error MAE / RMSE / max (headline: to the continuous
 # trajectory; the paper's formula on 0.2 s samples beside it) and kappa max of the executed
-# trajectory beside the paper's values, under each of patterns.conditions (81 runs, about 25 min
+# trajectory beside the paper's values, under each of patterns.conditions (81 runs, about 35 min
 # on 2 cores). Keys: docs/scenarios.md; metrics: docs/metrics.md.
 kind: waypoint_patterns
 name: waypoint_patterns
