@@ -3,8 +3,8 @@
 // while a node runs. The default is the member's initialiser (read from a default-constructed
 // struct), so each parameter is declared once: in the struct (type, default, the why) and in its
 // schema row (name, limits, description). The table drives the core's validate(), the node's
-// declarations and descriptors (src/ros/schema_parameters.hpp), live tuning, the closed loop's
-// scenario overrides and the generated tables of docs/parameters.md. Like
+// declarations and descriptors (orchard_nav/ros/schema_parameters.hpp), live tuning, the closed
+// loop's scenario overrides and the generated tables of docs/parameters.md. Like
 // generate_parameter_library's YAML, but a C++ table, so no code is generated; no DDS inside.
 #pragma once
 
