@@ -15,3 +15,9 @@ foreach(core controller planner perception sim)
     target_link_libraries(orchard_nav_components PUBLIC orchard_nav_${core})
   endif()
 endforeach()
+
+# A developer tool, not a node: prints the parameter schemas as the tables of docs/parameters.md
+# and checks them against the docs and params/<node>.yaml (ParameterTables test).
+add_executable(orchard_nav_parameter_tables tools/parameter_tables_main.cpp)
+target_link_libraries(orchard_nav_parameter_tables PRIVATE orchard_nav_components
+                                                           orchard_nav_warnings)
