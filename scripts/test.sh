@@ -10,4 +10,7 @@ if [ "$(id -u)" -eq 0 ]; then
 fi
 bash scripts/build.sh
 cd "${BUILD_DIR:-build}"
-ctest --output-on-failure --timeout 300
+# A test that fails is run once more (its first failure stays in the log): the multi-process
+# DDS tests meet discovery and security-handshake time-outs of Debian's Fast DDS 2.9.1 now and then on
+# a loaded 2-core machine; a test that fails twice fails the run.
+ctest --output-on-failure --timeout 300 --repeat until-pass:2

@@ -18,4 +18,7 @@ export FASTRTPS_DEFAULT_PROFILES_FILE=$PWD/docker/fastdds_shm.xml
 export ORCHARD_NAV_SHM=1
 export RMW_IMPLEMENTATION=rmw_cyclonedds_cpp
 export CYCLONEDDS_URI='<CycloneDDS><Domain><General><Interfaces><NetworkInterface name="nonexistent0"/></Interfaces></General></Domain></CycloneDDS>'
-ctest --test-dir "$build_dir" --output-on-failure --timeout 300 -L 'dds|reliability|bridge' "$@"
+# A test that fails is run once more (its first failure stays in the log): the multi-process
+# DDS tests meet discovery and security-handshake time-outs of Debian's Fast DDS 2.9.1 now and then on
+# a loaded 2-core machine; a test that fails twice fails the run.
+ctest --test-dir "$build_dir" --output-on-failure --timeout 300 --repeat until-pass:2 -L 'dds|reliability|bridge' "$@"

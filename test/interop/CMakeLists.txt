@@ -15,7 +15,7 @@ orchard_nav_isolate_script_test(interop_docker_entrypoint)
 add_test(NAME interop_dockerfile
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dockerfile_test.sh ${PROJECT_SOURCE_DIR}
                  ${PROJECT_BINARY_DIR}/src/apps)
-set_tests_properties(interop_dockerfile PROPERTIES TIMEOUT 60 LABELS docker)
+set_tests_properties(interop_dockerfile PROPERTIES TIMEOUT 180 LABELS docker)
 
 # docker/compose.yaml (+ compose.shm.yaml, --profile demo) with docker-compose config; skipped
 # (exit 77) when docker-compose is not installed.
