@@ -43,6 +43,11 @@ set(ORCHARD_NAV_ALL_PARTS geometry parameters controller planner perception sim 
 if(NOT ORCHARD_NAV_PARTS)
   set(ORCHARD_NAV_PARTS ${ORCHARD_NAV_ALL_PARTS})
 endif()
+# Every core's parameters are rows of the schema type in `parameters`, so a subset that names a
+# core without it (an older build script, a hand-made list) gets it too.
+if(NOT "parameters" IN_LIST ORCHARD_NAV_PARTS)
+  list(PREPEND ORCHARD_NAV_PARTS parameters)
+endif()
 foreach(part IN LISTS ORCHARD_NAV_PARTS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${part}/CMakeLists.txt)
     add_subdirectory(src/${part})

@@ -33,7 +33,7 @@ COPY src/ /src/src/
 ARG JOBS=2
 RUN cmake -S /src -B /build -G Ninja -DCMAKE_BUILD_TYPE=Release \
       -DORCHARD_NAV_BUILD_TESTS=OFF -DORCHARD_NAV_BUILD_BENCHMARKS=OFF \
-      "-DORCHARD_NAV_PARTS=geometry;controller;planner;perception;sim;msgs;ros;components;apps;bridge" \
+      "-DORCHARD_NAV_PARTS=geometry;parameters;controller;planner;perception;sim;msgs;ros;components;apps;bridge" \
  && cmake --build /build -j "${JOBS}" --target \
       orchard_nav_perception_node orchard_nav_planner_node orchard_nav_track_controller \
       orchard_nav_sim_node orchard_nav_container orchard_nav_bridge

@@ -33,7 +33,7 @@ if "$main_job_only"; then
   # The parts the node executables and the CLI are built from (CMakeLists.txt).
   cmake -S . -B "$build_dir" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release \
     -DORCHARD_NAV_BUILD_TESTS=OFF -DORCHARD_NAV_BUILD_BENCHMARKS=OFF \
-    "-DORCHARD_NAV_PARTS=geometry;controller;planner;perception;sim;evaluation;mcap;msgs;ros;components;runner;apps"
+    "-DORCHARD_NAV_PARTS=geometry;parameters;controller;planner;perception;sim;evaluation;mcap;msgs;ros;components;runner;apps"
   cmake --build "$build_dir" -j "$jobs" --target orchard_nav orchard_nav_sim_node \
     orchard_nav_perception_node orchard_nav_planner_node orchard_nav_track_controller
 else

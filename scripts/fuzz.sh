@@ -41,7 +41,7 @@ cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_FLAGS="$sanitizers -fno-omit-frame-pointer" \
   -DCMAKE_CXX_FLAGS="$sanitizers -fno-omit-frame-pointer" \
   -DORCHARD_NAV_BUILD_FUZZERS=ON -DORCHARD_NAV_BUILD_BENCHMARKS=OFF \
-  -DORCHARD_NAV_PARTS="geometry;controller;planner;perception;sim;msgs;ros;components;reliability" \
+  -DORCHARD_NAV_PARTS="geometry;parameters;controller;planner;perception;sim;msgs;ros;components;reliability" \
   > "$build_dir/configure.log"
 names=()
 for t in "${targets[@]}"; do names+=("${t%%|*}"); done

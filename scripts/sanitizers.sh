@@ -12,7 +12,7 @@ cd "$(dirname "$0")/.."
 jobs=${JOBS:-$(nproc)}
 # Parts with the core libraries, the ROS layer, the components and the node executables; the
 # DDS multi-node reliability, bridge and interop suites are left to the ordinary build.
-parts=${SANITIZER_PARTS:-"geometry;controller;planner;perception;sim;evaluation;msgs;ros;components;apps"}
+parts=${SANITIZER_PARTS:-"geometry;parameters;controller;planner;perception;sim;evaluation;msgs;ros;components;apps"}
 launcher=()
 if command -v ccache >/dev/null; then
   launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
