@@ -37,6 +37,7 @@
 #include "orchard_nav/ros/signal_watcher.hpp"
 #include "orchard_nav/ros/time.hpp"
 #include "orchard_nav/runner/child_process.hpp"
+#include "sample_loop.hpp"
 #include "soak_stats.hpp"
 
 namespace {
@@ -295,15 +296,7 @@ int main(int argc, char** argv) {
   std::printf("closed-loop soak: %.0f s (warm-up %.0f s), sim LiDAR 64 x %lld at 10 Hz\n",
               o.duration, o.warmup, static_cast<long long>(o.columns));
   sample();
-  auto next_sample = start;
-  while (!stop && Clock::now() < end) {
-    next_sample +=
-        std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.sample_period));
-    context.executor().spinUntil([&] { return stop.load() || Clock::now() >= next_sample; },
-                                 std::chrono::duration_cast<std::chrono::milliseconds>(
-                                     next_sample - Clock::now() + std::chrono::milliseconds(1)));
-    if (Clock::now() >= next_sample) sample();
-  }
+  reliability::spinAndSample(context, start, end, o.sample_period, stop, sample);
   trial_timer.reset();
   context.executor().spinUntil([] { return false; }, std::chrono::milliseconds(500));
   for (const auto& [name, child] : nodes) {
