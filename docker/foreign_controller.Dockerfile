@@ -1,7 +1,7 @@
 # A node from another DDS vendor for the node-swap check (scripts/docker_check.sh): the Cyclone
 # DDS go-to-goal controller of test/interop/foreign_controller.c, in place of orchard_nav's
 # track_controller. It is built with the tests (its types come from our IDL through Cyclone's
-# idlc, test/interop/cyclone_types.cmake); the build context is a folder holding only that
+# idlc, cmake/cyclone_test_programs.cmake); the build context is a folder holding only that
 # executable, so this image has Debian's Cyclone DDS runtime and nothing of orchard_nav.
 #
 #   docker build -f docker/foreign_controller.Dockerfile -t orchard_nav_foreign_controller DIR

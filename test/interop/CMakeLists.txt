@@ -56,7 +56,7 @@ if(NOT CycloneDDS_FOUND OR NOT CYCLONE_IDLC OR NOT TARGET orchard_nav_sim_node)
                  "test_interop_node_swap is not built")
   return()
 endif()
-include(${CMAKE_CURRENT_SOURCE_DIR}/cyclone_types.cmake)
+include(${PROJECT_SOURCE_DIR}/cmake/cyclone_test_programs.cmake)
 orchard_nav_add_cyclone_types(orchard_nav_test_interop_types TYPES
   builtin_interfaces/msg/Time std_msgs/msg/Header
   geometry_msgs/msg/Vector3 geometry_msgs/msg/Twist geometry_msgs/msg/Point
@@ -67,73 +67,44 @@ orchard_nav_add_cyclone_types(orchard_nav_test_interop_types TYPES
   geometry_msgs/msg/Transform geometry_msgs/msg/TransformStamped tf2_msgs/msg/TFMessage
   rcl_interfaces/msg/Log)
 
-add_executable(orchard_nav_test_foreign_controller foreign_controller.c)
-# cyclone_program.h: the helpers it shares with the Cyclone interop peer.
-target_include_directories(orchard_nav_test_foreign_controller PRIVATE
-  ${PROJECT_SOURCE_DIR}/test/ros/cyclone)
-set_target_properties(orchard_nav_test_foreign_controller PROPERTIES C_STANDARD 99
-                                                                     C_STANDARD_REQUIRED ON)
-target_link_libraries(orchard_nav_test_foreign_controller
-  PRIVATE orchard_nav_test_interop_types orchard_nav_warnings m)
+# interop_node_test(<target> <source> TIMEOUT <s> PATHS NAME=<executable target> ...)
+# A GoogleTest that starts executables (our nodes, the Cyclone programs): each NAME is defined
+# as the path of its target's file and the target built first; the shipped params/ is PARAMS_DIR.
+function(interop_node_test target source)
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "TIMEOUT" "PATHS")
+  add_executable(${target} ${source})
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/test/ros)
+  target_link_libraries(${target} PRIVATE orchard_nav_ros orchard_nav_warnings GTest::gtest_main)
+  target_compile_definitions(${target} PRIVATE PARAMS_DIR="${PROJECT_SOURCE_DIR}/params")
+  foreach(path IN LISTS arg_PATHS)
+    string(REPLACE "=" ";" name_and_target ${path})
+    list(GET name_and_target 0 name)
+    list(GET name_and_target 1 program)
+    target_compile_definitions(${target} PRIVATE ${name}="$<TARGET_FILE:${program}>")
+    add_dependencies(${target} ${program})
+  endforeach()
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 120
+                       PROPERTIES TIMEOUT ${arg_TIMEOUT} LABELS dds)
+endfunction()
 
-add_executable(test_interop_node_swap node_swap_test.cpp)
-target_include_directories(test_interop_node_swap PRIVATE ${PROJECT_SOURCE_DIR}/test/ros)
-target_link_libraries(test_interop_node_swap
-  PRIVATE orchard_nav_ros orchard_nav_warnings GTest::gtest_main)
-target_compile_definitions(test_interop_node_swap PRIVATE
-  FOREIGN_CONTROLLER_PATH="$<TARGET_FILE:orchard_nav_test_foreign_controller>"
-  SIM_PATH="$<TARGET_FILE:orchard_nav_sim_node>"
-  PARAMS_DIR="${PROJECT_SOURCE_DIR}/params")
-add_dependencies(test_interop_node_swap orchard_nav_test_foreign_controller orchard_nav_sim_node)
-gtest_discover_tests(test_interop_node_swap DISCOVERY_TIMEOUT 120
-                     PROPERTIES TIMEOUT 60 LABELS dds)
+orchard_nav_add_cyclone_program(orchard_nav_test_foreign_controller SOURCES foreign_controller.c
+                                TYPES orchard_nav_test_interop_types)
+interop_node_test(test_interop_node_swap node_swap_test.cpp TIMEOUT 60 PATHS
+  FOREIGN_CONTROLLER_PATH=orchard_nav_test_foreign_controller SIM_PATH=orchard_nav_sim_node)
 
 # 6. A mission from volatile Cyclone DDS writers (as `ros2 topic pub`) moves our sim through our
 # track_controller: the subscriptions of /waypoints and /waypoint_speeds hear volatile writers.
 if(TARGET orchard_nav_track_controller)
-  add_executable(orchard_nav_test_volatile_mission volatile_mission.c)
-  target_include_directories(orchard_nav_test_volatile_mission PRIVATE
-    ${PROJECT_SOURCE_DIR}/test/ros/cyclone)
-  set_target_properties(orchard_nav_test_volatile_mission PROPERTIES C_STANDARD 99
-                                                                     C_STANDARD_REQUIRED ON)
-  target_link_libraries(orchard_nav_test_volatile_mission
-    PRIVATE orchard_nav_test_interop_types orchard_nav_warnings)
-
-  add_executable(test_interop_volatile_mission volatile_mission_test.cpp)
-  target_include_directories(test_interop_volatile_mission PRIVATE
-    ${PROJECT_SOURCE_DIR}/test/ros)
-  target_link_libraries(test_interop_volatile_mission
-    PRIVATE orchard_nav_ros orchard_nav_warnings GTest::gtest_main)
-  target_compile_definitions(test_interop_volatile_mission PRIVATE
-    VOLATILE_MISSION_PATH="$<TARGET_FILE:orchard_nav_test_volatile_mission>"
-    SIM_PATH="$<TARGET_FILE:orchard_nav_sim_node>"
-    TRACK_CONTROLLER_PATH="$<TARGET_FILE:orchard_nav_track_controller>"
-    PARAMS_DIR="${PROJECT_SOURCE_DIR}/params")
-  add_dependencies(test_interop_volatile_mission orchard_nav_test_volatile_mission
-                   orchard_nav_sim_node orchard_nav_track_controller)
-  gtest_discover_tests(test_interop_volatile_mission DISCOVERY_TIMEOUT 120
-                       PROPERTIES TIMEOUT 90 LABELS dds)
+  orchard_nav_add_cyclone_program(orchard_nav_test_volatile_mission SOURCES volatile_mission.c
+                                  TYPES orchard_nav_test_interop_types)
+  interop_node_test(test_interop_volatile_mission volatile_mission_test.cpp TIMEOUT 90 PATHS
+    VOLATILE_MISSION_PATH=orchard_nav_test_volatile_mission SIM_PATH=orchard_nav_sim_node
+    TRACK_CONTROLLER_PATH=orchard_nav_track_controller)
 endif()
 
 # 7. Late joiners from Cyclone DDS: /rosout records logged before the reader started, and the
 # sim's /tf_static.
-add_executable(orchard_nav_test_late_reader late_reader.c)
-target_include_directories(orchard_nav_test_late_reader PRIVATE
-  ${PROJECT_SOURCE_DIR}/test/ros/cyclone)
-set_target_properties(orchard_nav_test_late_reader PROPERTIES C_STANDARD 99
-                                                              C_STANDARD_REQUIRED ON)
-target_link_libraries(orchard_nav_test_late_reader
-  PRIVATE orchard_nav_test_interop_types orchard_nav_warnings)
-
-add_executable(test_interop_late_joiner late_joiner_test.cpp)
-target_include_directories(test_interop_late_joiner PRIVATE
-  ${PROJECT_SOURCE_DIR}/test/ros)
-target_link_libraries(test_interop_late_joiner
-  PRIVATE orchard_nav_ros orchard_nav_warnings GTest::gtest_main)
-target_compile_definitions(test_interop_late_joiner PRIVATE
-  LATE_READER_PATH="$<TARGET_FILE:orchard_nav_test_late_reader>"
-  SIM_PATH="$<TARGET_FILE:orchard_nav_sim_node>"
-  PARAMS_DIR="${PROJECT_SOURCE_DIR}/params")
-add_dependencies(test_interop_late_joiner orchard_nav_test_late_reader orchard_nav_sim_node)
-gtest_discover_tests(test_interop_late_joiner DISCOVERY_TIMEOUT 120
-                     PROPERTIES TIMEOUT 60 LABELS dds)
+orchard_nav_add_cyclone_program(orchard_nav_test_late_reader SOURCES late_reader.c
+                                TYPES orchard_nav_test_interop_types)
+interop_node_test(test_interop_late_joiner late_joiner_test.cpp TIMEOUT 60 PATHS
+  LATE_READER_PATH=orchard_nav_test_late_reader SIM_PATH=orchard_nav_sim_node)

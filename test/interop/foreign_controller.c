@@ -116,39 +116,19 @@ int main(void) {
 
   const dds_entity_t participant =
       check(dds_create_participant(parse_domain(), NULL, NULL), "participant");
-  const dds_data_representation_id_t xcdr1 = DDS_DATA_REPRESENTATION_XCDR1;
-
-  dds_qos_t* qos = dds_create_qos();
-  dds_qset_data_representation(qos, 1, &xcdr1);
-  dds_qset_reliability(qos, DDS_RELIABILITY_BEST_EFFORT, 0);
-  dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 1);
+  /* The sim's odometry is best effort; the mission is latched (transient local), as a
+   * mission publisher sends it; the command is rmw_qos_profile_default. */
+  dds_qos_t* qos = create_ros_qos(DDS_RELIABILITY_BEST_EFFORT, DDS_DURABILITY_VOLATILE, 1);
   const dds_entity_t odom =
-      check(dds_create_reader(participant,
-                              check(dds_create_topic(participant, &nav_msgs_msg_dds__Odometry__desc,
-                                                     "rt/odom", NULL, NULL),
-                                    "rt/odom"),
-                              qos, NULL),
-            "odom reader");
-
-  dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
-  dds_qset_durability(qos, DDS_DURABILITY_TRANSIENT_LOCAL);
-  const dds_entity_t waypoints = check(
-      dds_create_reader(participant,
-                        check(dds_create_topic(participant, &geometry_msgs_msg_dds__PoseArray__desc,
-                                               "rt/waypoints", NULL, NULL),
-                              "rt/waypoints"),
-                        qos, NULL),
-      "waypoints reader");
-
-  dds_qset_durability(qos, DDS_DURABILITY_VOLATILE);
-  dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 10);
-  const dds_entity_t cmd_vel = check(
-      dds_create_writer(participant,
-                        check(dds_create_topic(participant, &geometry_msgs_msg_dds__Twist__desc,
-                                               "rt/cmd_vel", NULL, NULL),
-                              "rt/cmd_vel"),
-                        qos, NULL),
-      "cmd_vel writer");
+      create_ros_reader(participant, &nav_msgs_msg_dds__Odometry__desc, "rt/odom", qos);
+  dds_delete_qos(qos);
+  qos = create_ros_qos(DDS_RELIABILITY_RELIABLE, DDS_DURABILITY_TRANSIENT_LOCAL, 1);
+  const dds_entity_t waypoints =
+      create_ros_reader(participant, &geometry_msgs_msg_dds__PoseArray__desc, "rt/waypoints", qos);
+  dds_delete_qos(qos);
+  qos = create_ros_qos(DDS_RELIABILITY_RELIABLE, DDS_DURABILITY_VOLATILE, 10);
+  const dds_entity_t cmd_vel =
+      create_ros_writer(participant, &geometry_msgs_msg_dds__Twist__desc, "rt/cmd_vel", qos);
   dds_delete_qos(qos);
 
   state_t state;

@@ -51,17 +51,12 @@ int main(int argc, char** argv) {
 
   const dds_entity_t participant =
       check(dds_create_participant(parse_domain(), NULL, NULL), "participant");
-  dds_qos_t* qos = dds_create_qos();
-  const dds_data_representation_id_t xcdr1 = DDS_DATA_REPRESENTATION_XCDR1;
-  dds_qset_data_representation(qos, 1, &xcdr1);
-  dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
-  dds_qset_durability(qos, DDS_DURABILITY_TRANSIENT_LOCAL);
-  dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, rosout ? 1000 : 100);
+  dds_qos_t* qos =
+      create_ros_qos(DDS_RELIABILITY_RELIABLE, DDS_DURABILITY_TRANSIENT_LOCAL, rosout ? 1000 : 100);
   const dds_topic_descriptor_t* type =
       rosout ? &rcl_interfaces_msg_dds__Log__desc : &tf2_msgs_msg_dds__TFMessage__desc;
   const char* name = rosout ? "rt/rosout" : "rt/tf_static";
-  const dds_entity_t topic = check(dds_create_topic(participant, type, name, NULL, NULL), name);
-  const dds_entity_t reader = check(dds_create_reader(participant, topic, qos, NULL), name);
+  const dds_entity_t reader = create_ros_reader(participant, type, name, qos);
   dds_delete_qos(qos);
 
   const dds_time_t deadline = dds_time() + DDS_SECS(60);

@@ -28,12 +28,6 @@ static int matched(dds_entity_t writer) {
   return status.current_count > 0;
 }
 
-static dds_entity_t writer_on(dds_entity_t participant, const dds_topic_descriptor_t* type,
-                              const char* name, const dds_qos_t* qos) {
-  const dds_entity_t topic = check(dds_create_topic(participant, type, name, NULL, NULL), name);
-  return check(dds_create_writer(participant, topic, qos, NULL), name);
-}
-
 int main(int argc, char** argv) {
   if (argc != 4) {
     fprintf(stderr, "usage: %s X Y SPEED\n", argv[0]);
@@ -45,16 +39,11 @@ int main(int argc, char** argv) {
 
   const dds_entity_t participant =
       check(dds_create_participant(parse_domain(), NULL, NULL), "participant");
-  dds_qos_t* qos = dds_create_qos();
-  const dds_data_representation_id_t xcdr1 = DDS_DATA_REPRESENTATION_XCDR1;
-  dds_qset_data_representation(qos, 1, &xcdr1);
-  dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
-  dds_qset_durability(qos, DDS_DURABILITY_VOLATILE);
-  dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 10);
+  dds_qos_t* qos = create_ros_qos(DDS_RELIABILITY_RELIABLE, DDS_DURABILITY_VOLATILE, 10);
   const dds_entity_t poses_writer =
-      writer_on(participant, &geometry_msgs_msg_dds__PoseArray__desc, "rt/waypoints", qos);
-  const dds_entity_t speeds_writer =
-      writer_on(participant, &std_msgs_msg_dds__Float32MultiArray__desc, "rt/waypoint_speeds", qos);
+      create_ros_writer(participant, &geometry_msgs_msg_dds__PoseArray__desc, "rt/waypoints", qos);
+  const dds_entity_t speeds_writer = create_ros_writer(
+      participant, &std_msgs_msg_dds__Float32MultiArray__desc, "rt/waypoint_speeds", qos);
   dds_delete_qos(qos);
 
   const dds_time_t match_deadline = dds_time() + DDS_SECS(30);

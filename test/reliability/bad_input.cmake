@@ -8,7 +8,7 @@ if(NOT CycloneDDS_FOUND OR NOT CYCLONE_IDLC OR NOT reliability_have_nodes)
                  "test_reliability_bad_input is not built")
   return()
 endif()
-include(${PROJECT_SOURCE_DIR}/test/interop/cyclone_types.cmake)
+include(${PROJECT_SOURCE_DIR}/cmake/cyclone_test_programs.cmake)
 orchard_nav_add_cyclone_types(orchard_nav_test_reliability_types TYPES
   builtin_interfaces/msg/Time std_msgs/msg/Header
   std_msgs/msg/MultiArrayDimension std_msgs/msg/MultiArrayLayout std_msgs/msg/Float32MultiArray
@@ -18,13 +18,8 @@ orchard_nav_add_cyclone_types(orchard_nav_test_reliability_types TYPES
   geometry_msgs/msg/TwistWithCovariance nav_msgs/msg/Odometry nav_msgs/msg/Path
   sensor_msgs/msg/PointField sensor_msgs/msg/PointCloud2)
 
-add_executable(orchard_nav_test_bad_publisher bad_publisher.c)
-target_include_directories(orchard_nav_test_bad_publisher PRIVATE
-  ${PROJECT_SOURCE_DIR}/test/ros/cyclone)
-set_target_properties(orchard_nav_test_bad_publisher PROPERTIES C_STANDARD 99
-                                                                C_STANDARD_REQUIRED ON)
-target_link_libraries(orchard_nav_test_bad_publisher
-  PRIVATE orchard_nav_test_reliability_types orchard_nav_warnings m)
+orchard_nav_add_cyclone_program(orchard_nav_test_bad_publisher SOURCES bad_publisher.c
+                                TYPES orchard_nav_test_reliability_types)
 
 add_executable(test_reliability_bad_input bad_input_test.cpp)
 reliability_node_paths(test_reliability_bad_input)

@@ -50,9 +50,7 @@ static writer_t make_writer(const dds_topic_descriptor_t* descriptor, const char
                             int32_t readers) {
   char name[128];
   snprintf(name, sizeof name, "rt%s", ros_name);
-  const dds_entity_t topic =
-      check(dds_create_topic(participant, descriptor, name, NULL, NULL), name);
-  writer_t w = {check(dds_create_writer(participant, topic, qos, NULL), name), readers};
+  writer_t w = {create_ros_writer(participant, descriptor, name, qos), readers};
   return w;
 }
 
@@ -199,12 +197,7 @@ int main(int argc, char** argv) {
   participant = check(dds_create_participant(domain_id, NULL, NULL), "participant");
   /* Reliable, transient local, keep last 1: matches every reader of these topics (volatile or
    * transient local, reliable or best effort); classic CDR as ROS 2 uses on the wire. */
-  qos = dds_create_qos();
-  dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
-  dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 1);
-  dds_qset_durability(qos, DDS_DURABILITY_TRANSIENT_LOCAL);
-  const dds_data_representation_id_t xcdr1 = DDS_DATA_REPRESENTATION_XCDR1;
-  dds_qset_data_representation(qos, 1, &xcdr1);
+  qos = create_ros_qos(DDS_RELIABILITY_RELIABLE, DDS_DURABILITY_TRANSIENT_LOCAL, 1);
 
   writer_t writers[kMaxWriters];
   int n_writers = 0;

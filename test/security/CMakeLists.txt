@@ -32,24 +32,19 @@ if(security_have_nodes)
                                                     GTest::gtest_main)
   add_dependencies(test_security_graph ${security_nodes})
   # The unauthenticated participant of another vendor: a Cyclone DDS C program (types from
-  # orchard_nav_msggen's IDL, test/interop/cyclone_types.cmake); left out without Cyclone.
+  # orchard_nav_msggen's IDL, cmake/cyclone_test_programs.cmake); left out without Cyclone.
   find_package(CycloneDDS CONFIG QUIET)
   find_program(CYCLONE_IDLC idlc)
   if(CycloneDDS_FOUND AND CYCLONE_IDLC)
-    include(${PROJECT_SOURCE_DIR}/test/interop/cyclone_types.cmake)
+    include(${PROJECT_SOURCE_DIR}/cmake/cyclone_test_programs.cmake)
     orchard_nav_add_cyclone_types(orchard_nav_test_security_cyclone_types TYPES
       builtin_interfaces/msg/Time std_msgs/msg/Header
       geometry_msgs/msg/Vector3 geometry_msgs/msg/Twist geometry_msgs/msg/Point
       geometry_msgs/msg/Quaternion geometry_msgs/msg/Pose geometry_msgs/msg/PoseArray
       geometry_msgs/msg/PoseWithCovariance geometry_msgs/msg/TwistWithCovariance
       nav_msgs/msg/Odometry)
-    add_executable(orchard_nav_test_cyclone_intruder cyclone_intruder.c)
-    target_include_directories(orchard_nav_test_cyclone_intruder PRIVATE
-      ${PROJECT_SOURCE_DIR}/test/ros/cyclone)
-    set_target_properties(orchard_nav_test_cyclone_intruder PROPERTIES C_STANDARD 99
-                                                                      C_STANDARD_REQUIRED ON)
-    target_link_libraries(orchard_nav_test_cyclone_intruder
-      PRIVATE orchard_nav_test_security_cyclone_types orchard_nav_warnings m)
+    orchard_nav_add_cyclone_program(orchard_nav_test_cyclone_intruder SOURCES cyclone_intruder.c
+                                    TYPES orchard_nav_test_security_cyclone_types)
     target_sources(test_security_graph PRIVATE cyclone_intruder_test.cpp)
     target_compile_definitions(test_security_graph PRIVATE
       CYCLONE_INTRUDER_PATH="$<TARGET_FILE:orchard_nav_test_cyclone_intruder>")

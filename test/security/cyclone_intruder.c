@@ -68,14 +68,6 @@ static int take_ros_endpoints(dds_entity_t builtin, const dds_guid_t* self) {
   return found;
 }
 
-static dds_entity_t writer(dds_entity_t participant, const dds_topic_descriptor_t* type,
-                           const char* name, const dds_qos_t* qos) {
-  return check(dds_create_writer(participant,
-                                 check(dds_create_topic(participant, type, name, NULL, NULL), name),
-                                 qos, NULL),
-               name);
-}
-
 int main(int argc, char** argv) {
   const double seconds = argc == 2 ? atof(argv[1]) : 0.0;
   if (seconds <= 0.0) {
@@ -92,26 +84,17 @@ int main(int argc, char** argv) {
   const dds_entity_t subscriptions = check(
       dds_create_reader(participant, DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, NULL, NULL), "DCPSSub");
 
-  const dds_data_representation_id_t xcdr1 = DDS_DATA_REPRESENTATION_XCDR1;
-  dds_qos_t* qos = dds_create_qos();
-  dds_qset_data_representation(qos, 1, &xcdr1);
-  dds_qset_reliability(qos, DDS_RELIABILITY_BEST_EFFORT, 0);
-  dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 5);
+  dds_qos_t* qos = create_ros_qos(DDS_RELIABILITY_BEST_EFFORT, DDS_DURABILITY_VOLATILE, 5);
   const dds_entity_t odom =
-      check(dds_create_reader(participant,
-                              check(dds_create_topic(participant, &nav_msgs_msg_dds__Odometry__desc,
-                                                     "rt/odom", NULL, NULL),
-                                    "rt/odom"),
-                              qos, NULL),
-            "odom reader");
-  dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
-  dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 10);
+      create_ros_reader(participant, &nav_msgs_msg_dds__Odometry__desc, "rt/odom", qos);
+  dds_delete_qos(qos);
+  qos = create_ros_qos(DDS_RELIABILITY_RELIABLE, DDS_DURABILITY_VOLATILE, 10);
   const dds_entity_t cmd_vel =
-      writer(participant, &geometry_msgs_msg_dds__Twist__desc, "rt/cmd_vel", qos);
-  dds_qset_durability(qos, DDS_DURABILITY_TRANSIENT_LOCAL);
-  dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 1);
+      create_ros_writer(participant, &geometry_msgs_msg_dds__Twist__desc, "rt/cmd_vel", qos);
+  dds_delete_qos(qos);
+  qos = create_ros_qos(DDS_RELIABILITY_RELIABLE, DDS_DURABILITY_TRANSIENT_LOCAL, 1);
   const dds_entity_t waypoints =
-      writer(participant, &geometry_msgs_msg_dds__PoseArray__desc, "rt/waypoints", qos);
+      create_ros_writer(participant, &geometry_msgs_msg_dds__PoseArray__desc, "rt/waypoints", qos);
   dds_delete_qos(qos);
 
   geometry_msgs_msg_dds__Pose_ goal;

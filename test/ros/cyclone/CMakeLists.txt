@@ -9,47 +9,23 @@ if(NOT CycloneDDS_FOUND OR NOT CYCLONE_IDLC)
   return()
 endif()
 
-# 1. IDL with the ROS 2 wire names, written at build time (never committed).
-set(cyclone_idl ${CMAKE_CURRENT_BINARY_DIR}/idl)
-set(cyclone_gen ${CMAKE_CURRENT_BINARY_DIR}/gen)
-set(idl_stamp ${cyclone_idl}/.stamp)
-add_custom_command(
-  OUTPUT ${idl_stamp}
-  COMMAND orchard_nav_msggen --dds-names ${cyclone_idl}
-  COMMAND ${CMAKE_COMMAND} -E touch ${idl_stamp}
-  DEPENDS orchard_nav_msggen
-  COMMENT "Generating dds_-named IDL for Cyclone DDS")
-
-# 2. idlc (C) for the four echoed types and every type they include, each into a folder that
-# mirrors pkg/msg, because the generated headers include one another as "pkg/msg/Name.h".
-set(cyclone_types
+# 1. Cyclone C types for the four echoed types and every type they include, from
+# orchard_nav_msggen's --dds-names IDL (written at build time, never committed).
+include(${PROJECT_SOURCE_DIR}/cmake/cyclone_test_programs.cmake)
+orchard_nav_add_cyclone_types(orchard_nav_test_cyclone_types TYPES
   builtin_interfaces/msg/Time std_msgs/msg/Header
   geometry_msgs/msg/Vector3 geometry_msgs/msg/Twist geometry_msgs/msg/Point
   geometry_msgs/msg/Quaternion geometry_msgs/msg/Pose geometry_msgs/msg/PoseStamped
   geometry_msgs/msg/PoseWithCovariance geometry_msgs/msg/TwistWithCovariance
   nav_msgs/msg/Odometry nav_msgs/msg/Path
   sensor_msgs/msg/PointField sensor_msgs/msg/PointCloud2)
-set(cyclone_sources "")
-foreach(type IN LISTS cyclone_types)
-  add_custom_command(
-    OUTPUT ${cyclone_gen}/${type}.c ${cyclone_gen}/${type}.h
-    COMMAND ${CYCLONE_IDLC} -l c -Wno-implicit-extensibility -I ${cyclone_idl} -b ${cyclone_idl}
-            -o ${cyclone_gen} ${cyclone_idl}/${type}.idl
-    DEPENDS ${idl_stamp}
-    COMMENT "idlc ${type}")
-  list(APPEND cyclone_sources ${cyclone_gen}/${type}.c)
-endforeach()
-add_library(orchard_nav_test_cyclone_types STATIC ${cyclone_sources})
-target_include_directories(orchard_nav_test_cyclone_types PUBLIC ${cyclone_gen})
-target_link_libraries(orchard_nav_test_cyclone_types PUBLIC CycloneDDS::ddsc)
-target_compile_options(orchard_nav_test_cyclone_types PRIVATE -w)  # generated code
 
-# 3. The peer, in C99 against the Cyclone DDS C API only.
-add_executable(orchard_nav_test_cyclone_peer cyclone_peer.c peer_print.c)
-set_target_properties(orchard_nav_test_cyclone_peer PROPERTIES C_STANDARD 99
-                                                               C_STANDARD_REQUIRED ON)
-target_link_libraries(orchard_nav_test_cyclone_peer
-  PRIVATE orchard_nav_test_cyclone_types orchard_nav_warnings)
+# 2., 3. The peers, in C99 against the Cyclone DDS C API only.
+orchard_nav_add_cyclone_program(orchard_nav_test_cyclone_peer SOURCES cyclone_peer.c peer_print.c
+                                TYPES orchard_nav_test_cyclone_types)
+orchard_nav_add_cyclone_program(orchard_nav_test_cyclone_discovery_peer
+                                SOURCES cyclone_discovery_peer.c peer_print.c
+                                TYPES orchard_nav_test_cyclone_types)
 
 # 4. The test, on our Fast DDS layer.
 add_executable(test_ros_cyclone_interop cyclone_interop_test.cpp)
@@ -65,11 +41,6 @@ gtest_discover_tests(test_ros_cyclone_interop DISCOVERY_TIMEOUT 120
 # 5. Discovery with multicast off: our probe (test/ros/discovery_probe.cpp) and a Cyclone
 # participant find each other through ROS_STATIC_PEERS / Cyclone's Peers across two network
 # namespaces (root).
-add_executable(orchard_nav_test_cyclone_discovery_peer cyclone_discovery_peer.c peer_print.c)
-set_target_properties(orchard_nav_test_cyclone_discovery_peer PROPERTIES C_STANDARD 99
-                                                                         C_STANDARD_REQUIRED ON)
-target_link_libraries(orchard_nav_test_cyclone_discovery_peer
-  PRIVATE orchard_nav_test_cyclone_types orchard_nav_warnings)
 add_executable(test_ros_cyclone_discovery cyclone_discovery_test.cpp)
 target_include_directories(test_ros_cyclone_discovery PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..
                                                               ${PROJECT_SOURCE_DIR}/include)

@@ -53,12 +53,8 @@ static void create_echo(dds_entity_t participant, const dds_qos_t* qos, echo_t* 
   char in_name[64], out_name[64];
   snprintf(in_name, sizeof in_name, "rt/cyclone/in/%s", echo->name);
   snprintf(out_name, sizeof out_name, "rt/cyclone/out/%s", echo->name);
-  const dds_entity_t in_topic =
-      check(dds_create_topic(participant, echo->descriptor, in_name, NULL, NULL), in_name);
-  const dds_entity_t out_topic =
-      check(dds_create_topic(participant, echo->descriptor, out_name, NULL, NULL), out_name);
-  echo->reader = check(dds_create_reader(participant, in_topic, qos, NULL), in_name);
-  echo->writer = check(dds_create_writer(participant, out_topic, qos, NULL), out_name);
+  echo->reader = create_ros_reader(participant, echo->descriptor, in_name, qos);
+  echo->writer = create_ros_writer(participant, echo->descriptor, out_name, qos);
 }
 
 static void drain_echo(const echo_t* echo) {
@@ -125,12 +121,7 @@ int main(void) {
   check(dds_get_guid(participant, &own), "participant guid");
 
   /* rmw_qos_profile_default, and classic CDR as ROS 2 uses on the wire. */
-  dds_qos_t* qos = dds_create_qos();
-  dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
-  dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 10);
-  dds_qset_durability(qos, DDS_DURABILITY_VOLATILE);
-  const dds_data_representation_id_t xcdr1 = DDS_DATA_REPRESENTATION_XCDR1;
-  dds_qset_data_representation(qos, 1, &xcdr1);
+  dds_qos_t* qos = create_ros_qos(DDS_RELIABILITY_RELIABLE, DDS_DURABILITY_VOLATILE, 10);
   for (size_t i = 0; i < kEchoCount; ++i) create_echo(participant, qos, &echoes[i]);
   dds_delete_qos(qos);
 

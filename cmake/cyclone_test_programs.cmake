@@ -1,3 +1,5 @@
+# Cyclone DDS test programs: the types they need and the programs themselves.
+
 # orchard_nav_add_cyclone_types(<target> TYPES pkg/msg/Name ...)
 #
 # A static library <target> holding Cyclone DDS C types for the given ROS messages, made from
@@ -34,4 +36,20 @@ function(orchard_nav_add_cyclone_types target)
   target_include_directories(${target} PUBLIC ${gen_dir})
   target_link_libraries(${target} PUBLIC CycloneDDS::ddsc)
   target_compile_options(${target} PRIVATE -w)  # generated code
+endfunction()
+
+# orchard_nav_add_cyclone_program(<target> SOURCES file.c ... TYPES <types library>)
+#
+# A C99 test program against the Cyclone DDS C API only (a "someone else's node" in the tests),
+# with test/ros/cyclone/cyclone_program.h on its include path and the Cyclone types library
+# made by orchard_nav_add_cyclone_types.
+function(orchard_nav_add_cyclone_program target)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "TYPES" "SOURCES")
+  if(NOT arg_SOURCES OR NOT arg_TYPES)
+    message(FATAL_ERROR "orchard_nav_add_cyclone_program(${target}): SOURCES and TYPES are required")
+  endif()
+  add_executable(${target} ${arg_SOURCES})
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/test/ros/cyclone)
+  set_target_properties(${target} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON)
+  target_link_libraries(${target} PRIVATE ${arg_TYPES} orchard_nav_warnings m)
 endfunction()
