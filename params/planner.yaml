@@ -53,6 +53,15 @@ planner:
     # --- Hot start ---
     hot_start: true                # start from the previous cycle's solution shifted to now
     hot_start_max_deviation: 0.3   # reuse it only if it passes this close to the robot [m], > 0
+    # --- Extensions beyond the paper: false = the paper's form (params/paper_pure.yaml turns all off) ---
+    rejoin_blend: true             # Phi_0 blends from the robot's offset into the task path (paper: fitted to the path from the projection)
+    free_start_acceleration: true  # the start acceleration is optimised (paper: first P_b control points fixed by the start state)
+    start_from_previous_plan: true # start speed and normal acceleration from the previous plan (paper: measured speed, no acceleration)
+    start_speed_recovery: true     # start tangential acceleration towards the path speed, <= a_max/2 (paper: none)
+    retry_push_anchors: true       # retries push the anchors away along the distance gradient (paper: no gradient pushes)
+    astar_two_tier: true           # A* may enter clearance_margin at a cost in narrow gaps (paper: one inflation)
+    astar_side_hysteresis: true    # A* prefers the previous cycle's detour side (paper: no memory)
+    brake_before_collision: true   # a collision far ahead brakes before it, status collision_ahead (paper: stopping trajectory at once)
     # --- Output ---
     output_spacing: 0.10           # arc-length spacing of the /local_plan poses [m], [0.01, 2]
     # --- Planner input limits ---

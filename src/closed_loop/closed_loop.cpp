@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "orchard_nav/controller/mission.hpp"
+#include "orchard_nav/controller/plan_waypoints.hpp"
 #include "orchard_nav/controller/track_controller.hpp"
 #include "orchard_nav/perception/obstacle_pipeline.hpp"
 #include "orchard_nav/perception/pose_buffer.hpp"
@@ -55,6 +56,9 @@ void ClosedLoopConfig::validate() const {
   require(task_path.size() >= 2, "task_path needs at least 2 points");
   for (const auto& q : task_path) require(q.allFinite(), "task_path has a non-finite point");
   require(std::isfinite(planner_period) && planner_period > 0.0, "planner_period must be > 0");
+  require(std::isfinite(local_plan_spacing) &&
+              (local_plan_spacing == 0.0 || local_plan_spacing >= 0.05),
+          "local_plan_spacing must be 0 or >= 0.05");
   require(std::isfinite(controller_period) && controller_period > 0.0,
           "controller_period must be > 0");
   require(std::isfinite(timeout) && timeout > 0.0, "timeout must be > 0");
@@ -101,7 +105,11 @@ ClosedLoopResult runClosedLoop(const ClosedLoopConfig& config, const ProgressCal
     timed.reserve(r.samples.size());
     for (const auto& s : r.samples) timed.push_back({Pose2D{s.x, s.y, s.theta}, s.t});
     if (timed.empty()) return;
-    controller.replaceMission(controller::missionFromTimedPath(timed), odom->pose, now);
+    controller::Mission mission = controller::missionFromTimedPath(timed);
+    if (config.controller.mode != controller::Mode::kPurePursuit && config.local_plan_spacing > 0.0)
+      mission = controller::waypointsAlongArcLength(mission, config.local_plan_spacing);
+    controller.replaceMission(mission, odom->pose, now);
+    if (!config.control_on_plan) return;
     // As the node with control_on_plan: a new plan is acted on at once.
     const controller::Command c = controller.update(odom->pose, now);
     command = {c.v, c.omega};

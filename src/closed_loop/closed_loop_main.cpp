@@ -1,7 +1,8 @@
 // orchard_nav_closed_loop: an orchard_avoidance scenario through the core libraries in one
 // process, without DDS (closed_loop.hpp), with the runner's metrics and done criteria.
 //
-//   orchard_nav_closed_loop params/scenarios/ci_smoke.yaml [--trials N] [--first K] [--csv DIR]
+//   orchard_nav_closed_loop params/scenarios/ci_smoke.yaml [--trials N] [--first K] [--variant V]
+//                           [--csv DIR]
 //
 // Prints one line per trial and the checks; exit status 0 when every check passes, 1 when one
 // fails, 2 for a bad scenario or command line.
@@ -50,6 +51,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 1000));
   app.add_option("--first", first, "index of the first trial (its seed as the runner picks it)")
       ->check(CLI::Range(0, 1000));
+  std::string variant;
+  app.add_option("--variant", variant, "run this one of the scenario's variants");
   app.add_option("--csv", csv_dir, "write DIR/trial_KK.csv (full-rate ground truth)");
   CLI11_PARSE(app, argc, argv);
 
@@ -57,7 +60,7 @@ int main(int argc, char** argv) {
   try {
     scenario = orchard_nav::runner::loadScenario(file);
     if (trials == 0) trials = scenario.trials;
-    cl::configFromScenario(scenario, first);
+    cl::configFromScenario(scenario, first, variant);
   } catch (const std::exception& e) {
     std::cerr << "orchard_nav_closed_loop: " << e.what() << "\n";
     return 2;
@@ -66,7 +69,7 @@ int main(int argc, char** argv) {
 
   Checks checks;
   for (int k = first; k < first + trials; ++k) {
-    const cl::ClosedLoopConfig config = cl::configFromScenario(scenario, k);
+    const cl::ClosedLoopConfig config = cl::configFromScenario(scenario, k, variant);
     const cl::ClosedLoopResult r = cl::runClosedLoop(config);
     const orchard_nav::sim::World world(config.world, config.world_seed);
     const auto scene = orchard_nav::runner::sceneGeometry(scenario, world);
@@ -84,7 +87,13 @@ int main(int argc, char** argv) {
               << m.full_rate.nearest_obstacle << "), after "
               << fixed(m.logged.post_avoidance_max_abs_lateral_deviation) << " m, manoeuvre "
               << fixed(m.logged.avoidance_duration, 1) << " s / "
-              << fixed(m.logged.avoidance_path_length, 2) << " m; planner";
+              << fixed(m.logged.avoidance_path_length, 2) << " m, paper's span x "
+              << fixed(m.full_rate.span.start_station, 2) << " -> "
+              << fixed(m.full_rate.span.clear_station, 2) << " (peak "
+              << fixed(m.full_rate.span.peak_station, 2) << ", end "
+              << fixed(m.full_rate.span.end_station, 2) << ") "
+              << fixed(m.full_rate.span.paper_duration, 2) << " s / "
+              << fixed(m.full_rate.span.paper_path_length, 2) << " m; planner";
     for (const auto& [status, count] : r.planner_status_counts) {
       std::cout << " " << status << " " << count;
     }

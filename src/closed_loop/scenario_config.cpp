@@ -1,5 +1,6 @@
 #include "orchard_nav/closed_loop/scenario_config.hpp"
 
+#include <algorithm>
 #include <functional>
 #include <map>
 #include <stdexcept>
@@ -44,6 +45,13 @@ Setter planner(double planner::Parameters::*member) {
   };
 }
 
+Setter plannerFlag(bool planner::Parameters::*member) {
+  return [member](ClosedLoopConfig& c, const std::string& k, const std::string& v) {
+    if (v != "true" && v != "false") throw std::invalid_argument(k + ": expected true or false");
+    c.planner.*member = v == "true";
+  };
+}
+
 Setter controllerNumber(double controller::Parameters::*member) {
   return [member](ClosedLoopConfig& c, const std::string& k, const std::string& v) {
     c.controller.*member = toNumber(k, v);
@@ -72,13 +80,29 @@ const std::map<std::string, std::map<std::string, Setter>>& knownOverrides() {
         {"lambda_path", planner(&planner::Parameters::lambda_path)},
         {"lambda_clearance", planner(&planner::Parameters::lambda_clearance)},
         {"clearance_margin", planner(&planner::Parameters::clearance_margin)},
-        {"astar_resolution", planner(&planner::Parameters::astar_resolution)}}},
+        {"astar_resolution", planner(&planner::Parameters::astar_resolution)},
+        {"rejoin_blend", plannerFlag(&planner::Parameters::rejoin_blend)},
+        {"free_start_acceleration", plannerFlag(&planner::Parameters::free_start_acceleration)},
+        {"start_from_previous_plan", plannerFlag(&planner::Parameters::start_from_previous_plan)},
+        {"start_speed_recovery", plannerFlag(&planner::Parameters::start_speed_recovery)},
+        {"retry_push_anchors", plannerFlag(&planner::Parameters::retry_push_anchors)},
+        {"astar_two_tier", plannerFlag(&planner::Parameters::astar_two_tier)},
+        {"astar_side_hysteresis", plannerFlag(&planner::Parameters::astar_side_hysteresis)},
+        {"brake_before_collision", plannerFlag(&planner::Parameters::brake_before_collision)}}},
       {"track_controller",
        {{"local_plan_mode",
          [](ClosedLoopConfig& c, const std::string&, const std::string& v) {
            c.controller.mode = controller::modeFromString(v);
          }},
         {"local_plan_lookahead", controllerNumber(&controller::Parameters::lookahead_distance)},
+        {"control_on_plan",
+         [](ClosedLoopConfig& c, const std::string& k, const std::string& v) {
+           if (v != "true" && v != "false")
+             throw std::invalid_argument(k + ": expected true or false");
+           c.control_on_plan = v == "true";
+         }},
+        {"local_plan_spacing", [](ClosedLoopConfig& c, const std::string& k,
+                                  const std::string& v) { c.local_plan_spacing = toNumber(k, v); }},
         {"tangent_blending_radius",
          controllerNumber(&controller::Parameters::tangent_blending_radius)},
         {"reach_radius", controllerNumber(&controller::Parameters::reach_radius)}}},
@@ -89,7 +113,8 @@ const std::map<std::string, std::map<std::string, Setter>>& knownOverrides() {
 
 }  // namespace
 
-ClosedLoopConfig configFromScenario(const runner::Scenario& s, int trial) {
+ClosedLoopConfig configFromScenario(const runner::Scenario& s, int trial,
+                                    const std::string& variant) {
   if (s.kind != runner::ScenarioKind::kOrchardAvoidance) {
     throw std::invalid_argument(s.file + ": the closed loop runs orchard_avoidance scenarios only");
   }
@@ -130,16 +155,29 @@ ClosedLoopConfig configFromScenario(const runner::Scenario& s, int trial) {
   c.timeout = s.timeout;
   c.goal_tolerance = s.goal_tolerance;
   const auto& known = knownOverrides();
-  for (const auto& [node, overrides] : s.node_parameters) {
-    const auto table = known.find(node);
-    for (const auto& [key, value] : overrides) {
-      if (table == known.end() || table->second.count(key) == 0) {
-        throw std::invalid_argument(s.file + ": nodes." + node + "." + key +
-                                    ": not supported by the closed loop (it maps only the core "
-                                    "parameters listed in closed_loop/scenario_config.cpp)");
+  auto apply = [&](const runner::NodeOverrides& all, const std::string& path) {
+    for (const auto& [node, overrides] : all) {
+      const auto table = known.find(node);
+      for (const auto& [key, value] : overrides) {
+        const std::string where = path + "." + node + "." + key;
+        if (table == known.end() || table->second.count(key) == 0) {
+          throw std::invalid_argument(s.file + ": " + where +
+                                      ": not supported by the closed loop (it maps only the core "
+                                      "parameters listed in closed_loop/scenario_config.cpp)");
+        }
+        table->second.at(key)(c, where, value);
       }
-      table->second.at(key)(c, "nodes." + node + "." + key, value);
     }
+  };
+  apply(s.node_parameters, "nodes");
+  if (!variant.empty()) {
+    const auto it =
+        std::find_if(s.variants.begin(), s.variants.end(),
+                     [&](const runner::ScenarioVariant& v) { return v.name == variant; });
+    if (it == s.variants.end()) {
+      throw std::invalid_argument(s.file + ": no variant named '" + variant + "'");
+    }
+    apply(it->node_parameters, "variants." + variant + ".nodes");
   }
   c.validate();
   return c;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "orchard_nav/planner/trajectory_output.hpp"
 #include "orchard_nav/ros/time.hpp"
@@ -362,6 +363,28 @@ void PlannerComponent::declareParameters() {
            "smallest step of the dense post-check along the curve [m], (0, 0.5]", 0.0, 0.5);
   c.hot_start = p.declare<bool>("hot_start", d.hot_start,
                                 "start from the previous cycle's solution shifted to now");
+  // Extensions beyond the paper: false gives the paper's form (params/paper_pure.yaml).
+  auto extension = [&](const char* name, bool value, const char* what) {
+    return p.declare<bool>(name, value, std::string("extension, false = paper: ") + what);
+  };
+  c.rejoin_blend = extension("rejoin_blend", d.rejoin_blend,
+                             "Phi_0 blends from the robot's offset into the task path");
+  c.free_start_acceleration = extension("free_start_acceleration", d.free_start_acceleration,
+                                        "the start acceleration is optimised");
+  c.start_from_previous_plan =
+      extension("start_from_previous_plan", d.start_from_previous_plan,
+                "start speed and normal acceleration from the previous plan");
+  c.start_speed_recovery = extension("start_speed_recovery", d.start_speed_recovery,
+                                     "start tangential acceleration towards the path speed");
+  c.retry_push_anchors = extension("retry_push_anchors", d.retry_push_anchors,
+                                   "retries push anchors away along the distance gradient");
+  c.astar_two_tier = extension("astar_two_tier", d.astar_two_tier,
+                               "A* may enter clearance_margin at a cost in narrow gaps");
+  c.astar_side_hysteresis = extension("astar_side_hysteresis", d.astar_side_hysteresis,
+                                      "A* prefers the previous cycle's detour side");
+  c.brake_before_collision =
+      extension("brake_before_collision", d.brake_before_collision,
+                "a collision far ahead brakes before it (collision_ahead) instead of stopping");
   c.hot_start_max_deviation = real(
       "hot_start_max_deviation", d.hot_start_max_deviation,
       "reuse the previous solution only if it passes this close to the robot [m], > 0", 0.0, 100.0);

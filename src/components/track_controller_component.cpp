@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "orchard_nav/controller/plan_waypoints.hpp"
 #include "orchard_nav/ros/time.hpp"
 #include "text_format.hpp"
 #include "track_controller_conversions.hpp"
@@ -104,6 +105,16 @@ void TrackControllerComponent::declareParameters() {
   settings_.local_plan_lookahead =
       p.declare<double>("local_plan_lookahead", settings_.local_plan_lookahead,
                         "Pure Pursuit lookahead L for /local_plan [m]", 0.0, 100.0);
+  settings_.local_plan_spacing = p.declare<double>(
+      "local_plan_spacing", settings_.local_plan_spacing,
+      "P2P modes on /local_plan: waypoints this far apart along the plan, 0 = every pose [m]", 0.0,
+      100.0);
+  if (settings_.local_plan_spacing > 0.0 && settings_.local_plan_spacing < 0.05) {
+    throw std::invalid_argument(
+        "track_controller parameter 'local_plan_spacing' must be 0 or in "
+        "[0.05, 100] (got " +
+        std::to_string(settings_.local_plan_spacing) + ")");
+  }
   settings_.control_on_plan =
       p.declare<bool>("control_on_plan", settings_.control_on_plan,
                       "run a control cycle (and publish /cmd_vel) on each new /local_plan too");
@@ -195,6 +206,10 @@ void TrackControllerComponent::onOdometry(const nav_msgs::msg::Odometry& msg) {
 void TrackControllerComponent::onLocalPlan(const nav_msgs::msg::Path& msg) {
   try {
     auto mission = conv::missionFromPath(msg, settings_.max_waypoints);
+    if (settings_.local_plan_mode != controller::Mode::kPurePursuit &&
+        settings_.local_plan_spacing > 0.0) {
+      mission = controller::waypointsAlongArcLength(mission, settings_.local_plan_spacing);
+    }
     plan_received_ = now();
     followMission(mission, Source::kLocalPlan);
   } catch (const std::invalid_argument& e) {

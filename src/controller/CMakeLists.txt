@@ -2,6 +2,7 @@
 add_library(orchard_nav_controller STATIC
   parameters.cpp
   mission.cpp
+  plan_waypoints.cpp
   feasibility.cpp
   route.cpp
   track_controller.cpp

@@ -1,6 +1,7 @@
 # Trial metrics (both papers), aggregation and report output; no DDS inside.
 add_library(orchard_nav_evaluation STATIC
   avoidance_metrics.cpp
+  avoidance_span.cpp
   clearance.cpp
   gnuplot_plots.cpp
   path_errors.cpp

@@ -121,6 +121,8 @@ AvoidanceMetrics computeAvoidanceMetrics(const Trajectory& trajectory, const Avo
   m.avoidance_end_station = scene.task_path.project(s1.x, s1.y).station;
   m.avoidance_path_length =
       arcLengthBetween(trajectory, m.avoidance_start_time, m.avoidance_end_time);
+  m.span = avoidanceSpan(trajectory, scene.task_path, scene.obstacles, m.avoidance_start_time,
+                         m.time_of_max_lateral_deviation, m.avoidance_end_time);
   m.post_avoidance_max_abs_lateral_deviation = 0.0;
   for (std::size_t k = runs[hi].last + 1; k < a.size(); ++k) {
     if (trajectory[k].t < m.avoidance_end_time + parameters.merge_gap) continue;

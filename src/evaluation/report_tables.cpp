@@ -99,10 +99,18 @@ std::string avoidanceSummaryTable(const std::vector<AvoidanceMetrics>& trials) {
        &paper::kMinSafetyMargin, "2.25 m − max \\|e\\| (paper's definition)"},
       {"Min. footprint clearance (m)", [](const M& m) { return m.min_footprint_clearance; },
        nullptr, "L×W rectangle to nearest obstacle or trunk"},
-      {"Avoidance duration (s)", [](const M& m) { return m.avoidance_duration; },
+      {"Avoidance duration, paper's span (s)", [](const M& m) { return m.span.paper_duration; },
+       &paper::kAvoidanceDuration, "start (\\|e\\| above the threshold) to obstacle cleared"},
+      {"Path length, paper's span (m)", [](const M& m) { return m.span.paper_path_length; },
+       &paper::kPathLength, "arc length, start to obstacle cleared"},
+      {"Avoidance duration, full excursion (s)", [](const M& m) { return m.avoidance_duration; },
        &paper::kAvoidanceDuration, "\\|e\\| above the threshold, start to end"},
-      {"Path length of the manoeuvre (m)", [](const M& m) { return m.avoidance_path_length; },
+      {"Path length, full excursion (m)", [](const M& m) { return m.avoidance_path_length; },
        &paper::kPathLength, "arc length, start to end"},
+      {"Return leg duration (s)", [](const M& m) { return m.span.return_duration; }, nullptr,
+       "obstacle cleared to end of the excursion"},
+      {"Return leg length (m)", [](const M& m) { return m.span.return_path_length; }, nullptr,
+       "arc length, obstacle cleared to end"},
       {"Max. heading deviation (rad)", [](const M& m) { return m.max_abs_heading_deviation; },
        nullptr, "max \\|θ − ψ_path\\|"},
       {"Max. \\|e\\| after the manoeuvre (m)",
@@ -135,6 +143,22 @@ std::string avoidanceTrialsTable(const std::vector<AvoidanceMetrics>& trials) {
       << fixed(m.avoidance_start_time, 2) << " | " << fixed(m.avoidance_end_time, 2) << " | "
       << fixed(m.avoidance_duration, 2) << " | " << fixed(m.avoidance_path_length, 3) << " | "
       << fixed(m.max_abs_heading_deviation, 3) << " | " << (m.collision ? "yes" : "no") << " |\n";
+  }
+  return s.str();
+}
+
+std::string avoidanceStationsTable(const std::vector<AvoidanceMetrics>& trials) {
+  std::ostringstream s;
+  s << "| Trial | x start (m) | x peak (m) | x cleared (m) | x end (m) | obstacle far end x (m) | "
+       "paper's span (s) | (m) | return leg (s) | (m) |\n";
+  s << "|---|---|---|---|---|---|---|---|---|---|\n";
+  for (std::size_t i = 0; i < trials.size(); ++i) {
+    const AvoidanceSpan& a = trials[i].span;
+    s << "| " << i << " | " << fixed(a.start_station, 2) << " | " << fixed(a.peak_station, 2)
+      << " | " << fixed(a.clear_station, 2) << " | " << fixed(a.end_station, 2) << " | "
+      << fixed(a.obstacle_far_station, 2) << " | " << fixed(a.paper_duration, 2) << " | "
+      << fixed(a.paper_path_length, 3) << " | " << fixed(a.return_duration, 2) << " | "
+      << fixed(a.return_path_length, 3) << " |\n";
   }
   return s.str();
 }

@@ -23,8 +23,13 @@ Eigen::Vector2d pointAlongPolyline(const std::vector<Eigen::Vector2d>& polyline,
   return polyline.back();
 }
 
-FrontEnd::FrontEnd(double safe_distance, double resolution, double clearance_margin)
-    : safe_distance_(safe_distance), resolution_(resolution), clearance_margin_(clearance_margin) {
+FrontEnd::FrontEnd(double safe_distance, double resolution, double clearance_margin, bool two_tier,
+                   bool side_hysteresis)
+    : safe_distance_(safe_distance),
+      resolution_(resolution),
+      clearance_margin_(clearance_margin),
+      two_tier_(two_tier),
+      side_hysteresis_(side_hysteresis) {
   if (!(safe_distance > 0.0) || !(resolution >= 0.01 && resolution <= 10.0) ||
       !(clearance_margin >= 0.0)) {
     throw std::invalid_argument(
@@ -113,11 +118,12 @@ FrontEndResult FrontEnd::run(const Eigen::Matrix2Xd& q, int fixed_front, int fix
     const Eigen::Vector2d mid = 0.5 * (q.col(a) + q.col(b)) + origin_;
     int preferred = 0;
     for (const auto& [where, side] : previous_sides_) {
-      if ((where - mid).norm() < 2.0) preferred = side;
+      if (side_hysteresis_ && (where - mid).norm() < 2.0) preferred = side;
     }
     // Two-tier A*: the margin is kept where the row allows, given up (never below d_safe) only in
-    // a gap narrower than 2 (d_safe + margin).
-    auto path = astar_.search(grid, q.col(a), q.col(b), preferred, safe_distance_);
+    // a gap narrower than 2 (d_safe + margin). Single tier: the whole inflation is a hard bound.
+    const double hard_clearance = two_tier_ ? safe_distance_ : safe_distance_ + clearance_margin_;
+    auto path = astar_.search(grid, q.col(a), q.col(b), preferred, hard_clearance);
     out.expansions += astar_.lastExpansions();
     if (!path) {
       std::ostringstream os;

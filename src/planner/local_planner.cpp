@@ -108,7 +108,8 @@ FusedMapSettings mapSettings(const Parameters& P) {
 
 LocalPlanner::LocalPlanner(const Parameters& params)
     : params_((params.validate(), params)),
-      front_end_(params.safeDistance(), params.astar_resolution, params.clearance_margin),
+      front_end_(params.safeDistance(), params.astar_resolution, params.clearance_margin,
+                 params.astar_two_tier, params.astar_side_hysteresis),
       map_(mapSettings(params)) {
   front_end_.setObstacles(&map_obstacles_.points(), map_.windowLow(), map_.windowHigh());
   front_end_on_map_ = true;
@@ -297,7 +298,8 @@ PlanningResult LocalPlanner::planValidated(const PlanningRequest& request) {
                                     P.lambda_velocity, P.lambda_acceleration);
   const CurvatureCost curvature(P.curvature_max);
   const ClearanceCost clearance(obstacles, p, d_safe + P.clearance_margin);
-  const Eigen::VectorXd accel_weights = startAccelerationWeights(p, P.knot_interval);
+  const Eigen::VectorXd accel_weights =
+      P.free_start_acceleration ? startAccelerationWeights(p, P.knot_interval) : Eigen::VectorXd();
   double budget = P.max_solve_time;
   // Escaping (step 0) the curve must bend away within the first segments, which takes a few
   // more anchor updates than an ordinary detour (still within the time budget).
@@ -336,6 +338,7 @@ PlanningResult LocalPlanner::planValidated(const PlanningRequest& request) {
          << ", y = " << at.y() << ") after " << attempt << " retries";
       // A collision farther ahead than the robot needs to brake does not stop it now: it follows
       // the clear part and brakes before the collision unless a later cycle resolves it.
+      if (!P.brake_before_collision) return stop(PlanStatus::kCollisionUnresolved, os.str());
       std::optional<replan::BrakingPlan> braking = replan::brakeBeforeCollision(
           sampleTrajectory(spline, origin, request.time, P.output_spacing, request.pose.theta),
           request.time, *hit, v0, P.max_acceleration);

@@ -141,7 +141,8 @@ std::optional<ReferenceTrajectory> buildReference(
     const Eigen::Vector2d offset = start.position - window.points.front();
     const double rejoin = std::max(kMinRejoinLength, kRejoinLengthPerOffset * offset.norm());
     auto sampleAt = [&](double s) {
-      return Eigen::Vector2d(interpolate(window, s).position + rejoinWeight(s, rejoin) * offset);
+      const double weight = params.rejoin_blend ? rejoinWeight(s, rejoin) : 0.0;
+      return Eigen::Vector2d(interpolate(window, s).position + weight * offset);
     };
     const int steps = std::max(4, static_cast<int>(std::ceil(s_end / kTargetSpacing)));
     std::vector<FitTarget> targets;

@@ -75,14 +75,16 @@ BoundaryState startState(double heading_angle, double measured_speed, double pat
   const double v0 = std::max(0.0, measured_speed);
   double v_start = v0;
   Eigen::Vector2d a = Eigen::Vector2d::Zero();
-  if (previous) {
+  if (previous && params.start_from_previous_plan) {
     const Eigen::Vector2d normal(-heading.y(), heading.x());
     v_start = previous->spline->derivative(previous->elapsed, 1).norm();
     a = normal.dot(previous->spline->derivative(previous->elapsed, 2)) * normal;
   }
-  a += std::clamp((path_speed - v_start) / kSpeedRecoveryTime, -kSpeedRecoveryShare,
-                  kSpeedRecoveryShare) *
-       a_max * heading;
+  if (params.start_speed_recovery) {
+    a += std::clamp((path_speed - v_start) / kSpeedRecoveryTime, -kSpeedRecoveryShare,
+                    kSpeedRecoveryShare) *
+         a_max * heading;
+  }
   if (a.norm() > a_max) a *= a_max / a.norm();
   BoundaryState start;
   start.velocity = v_start * heading;
@@ -144,6 +146,7 @@ int pushAnchorsAway(std::vector<CollisionAnchor>& anchors, const UniformBSpline&
   const int p = curve.degree();
   const int n = static_cast<int>(curve.controlPoints().cols());
   const int segment = std::clamp(static_cast<int>(hit_time / params.knot_interval), 0, n - p - 1);
+  if (!params.retry_push_anchors) return segment;
   const Eigen::Vector2d at_hit = curve.value(hit_time);
   const double lack =
       params.safeDistance() + params.clearance_margin - obstacles.nearestDistance(at_hit);

@@ -1,5 +1,6 @@
 #include "report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -11,6 +12,7 @@
 #include "orchard_nav/evaluation/report_tables.hpp"
 #include "orchard_nav/geometry/pose2d.hpp"
 #include "orchard_nav/runner/scene.hpp"
+#include "variant_table.hpp"
 
 namespace orchard_nav::runner {
 namespace {
@@ -76,12 +78,21 @@ void check(RunOutcome& outcome, bool ok, const std::string& text) {
   if (!ok) outcome.all_checks_passed = false;
 }
 
-void avoidanceReport(const Scenario& s, const SceneGeometry& scene, const RunOptions& o,
-                     RunOutcome& outcome, std::ostringstream& md) {
+// The report of the trials of one variant (all trials when the scenario has no variants).
+void avoidanceVariantReport(const Scenario& s, const SceneGeometry& scene, const RunOptions& o,
+                            const std::string& variant, RunOutcome& outcome,
+                            std::ostringstream& md) {
+  const std::string title = variant.empty() ? "" : " — variant " + variant;
+  const std::string suffix = variant.empty() ? "" : "_" + variant;
   std::vector<evaluation::AvoidanceMetrics> logged, full;
   std::vector<evaluation::LabelledTrajectory> paths;
   std::vector<evaluation::TimeSeries> lateral, heading;
+  std::vector<const TrialRecord*> trials;
   for (const auto& r : outcome.trials) {
+    if (r.variant == variant) trials.push_back(&r);
+  }
+  for (const TrialRecord* t : trials) {
+    const TrialRecord& r = *t;
     if (!r.evaluated) continue;
     logged.push_back(r.avoidance.logged);
     full.push_back(r.avoidance.full_rate);
@@ -91,19 +102,31 @@ void avoidanceReport(const Scenario& s, const SceneGeometry& scene, const RunOpt
     heading.emplace_back();
     deviationSeries(sampled, *scene.task_path, r.label, lateral.back(), heading.back());
   }
-  const std::string summary = "Summary over " + std::to_string(logged.size()) +
-                              " trials (0.2 s samples, as Smooth-Planner logs):\n\n" +
-                              evaluation::avoidanceSummaryTable(logged);
-  outcome.summary_markdown = summary;
+  const std::string summary =
+      (variant.empty() ? std::string("Summary") : "Variant " + variant + ": summary") + " over " +
+      std::to_string(logged.size()) + " trials (0.2 s samples, as Smooth-Planner logs):\n\n" +
+      evaluation::avoidanceSummaryTable(logged);
+  outcome.summary_markdown += (outcome.summary_markdown.empty() ? "" : "\n") + summary;
   md << "## Table 1 of \"Smooth-Planner: a robust gradient-based local trajectory planning method "
-        "for non-holonomic orchard robots\": mean ± std beside the paper\n\n"
+        "for non-holonomic orchard robots\": mean ± std beside the paper"
+     << title << "\n\n"
      << summary << "\n";
   md << "The same at the full ground-truth rate:\n\n"
-     << evaluation::avoidanceSummaryTable(full) << "\n## Per trial (0.2 s samples)\n\n"
-     << evaluation::avoidanceTrialsTable(logged) << "\n## Per trial (full rate)\n\n"
-     << evaluation::avoidanceTrialsTable(full) << "\n";
+     << evaluation::avoidanceSummaryTable(full) << "\n## Per trial (0.2 s samples)" << title
+     << "\n\n"
+     << evaluation::avoidanceTrialsTable(logged) << "\n## Per trial (full rate)" << title << "\n\n"
+     << evaluation::avoidanceTrialsTable(full) << "\n## Stations and spans per trial (full rate)"
+     << title << "\n\n"
+     << "The paper's span runs from the start of the manoeuvre to the obstacle cleared (the "
+        "robot's "
+        "centre past the obstacle's far end), the full excursion on to the end of the return "
+        "(docs/metrics.md). The paper's 9.65 s and 4.12 m do not fit each other at its 0.6 m/s "
+        "(4.12 m take 6.9 s; 9.65 s cover 5.8 m).\n\n"
+     << evaluation::avoidanceStationsTable(full) << "\n";
 
-  for (const auto& r : outcome.trials) {
+  for (const TrialRecord* t : trials) {
+    const TrialRecord& r = *t;
+    if (!r.checked) continue;
     const std::string who = r.label + ": ";
     check(outcome, r.result.reached_goal, who + "reached the goal (" + r.result.end_reason + ")");
     check(outcome, !r.result.collided && r.evaluated && !r.avoidance.full_rate.collision,
@@ -124,21 +147,38 @@ void avoidanceReport(const Scenario& s, const SceneGeometry& scene, const RunOpt
               (r.avoidance.logged.avoidance_detected ? "" : " (no manoeuvre detected)"));
   }
 
-  md << "## Plots\n\n";
+  md << "## Plots" << title << "\n\n";
   const std::vector<evaluation::Point2> task = scene.task_path->vertices();
-  plotted(evaluation::plotTopDown(o.out_dir + "/trajectories.png",
-                                  s.name + ": trajectories over the rows", paths, task,
-                                  scene.obstacles),
-          "trajectories.png", md, "Trajectories over the rows and the obstacle");
-  plotted(evaluation::plotTimeSeries(o.out_dir + "/heading_deviation.png",
-                                     s.name + ": heading deviation", "heading - path heading [rad]",
+  const std::string name = s.name + (variant.empty() ? "" : " " + variant);
+  plotted(
+      evaluation::plotTopDown(o.out_dir + "/trajectories" + suffix + ".png",
+                              name + ": trajectories over the rows", paths, task, scene.obstacles),
+      "trajectories" + suffix + ".png", md, "Trajectories over the rows and the obstacle");
+  plotted(evaluation::plotTimeSeries(o.out_dir + "/heading_deviation" + suffix + ".png",
+                                     name + ": heading deviation", "heading - path heading [rad]",
                                      heading, {0.0}),
-          "heading_deviation.png", md, "Heading deviation over time");
-  plotted(evaluation::plotTimeSeries(o.out_dir + "/lateral_deviation.png",
-                                     s.name + ": lateral deviation", "lateral deviation [m]",
-                                     lateral, {0.0, s.row_half_width, -s.row_half_width}),
-          "lateral_deviation.png", md,
+          "heading_deviation" + suffix + ".png", md, "Heading deviation over time");
+  plotted(evaluation::plotTimeSeries(o.out_dir + "/lateral_deviation" + suffix + ".png",
+                                     name + ": lateral deviation", "lateral deviation [m]", lateral,
+                                     {0.0, s.row_half_width, -s.row_half_width}),
+          "lateral_deviation" + suffix + ".png", md,
           "Lateral deviation over time (dashed: path and row boundary)");
+}
+
+void avoidanceReport(const Scenario& s, const SceneGeometry& scene, const RunOptions& o,
+                     RunOutcome& outcome, std::ostringstream& md) {
+  std::vector<std::string> variants;  // in run order; one empty name without variants
+  for (const auto& r : outcome.trials) {
+    if (std::find(variants.begin(), variants.end(), r.variant) == variants.end()) {
+      variants.push_back(r.variant);
+    }
+  }
+  if (!s.variants.empty()) {
+    md << "## Variants side by side (Table 1 metrics on 0.2 s samples, mean ± std; goal rate "
+          "and collisions over the trials)\n\n"
+       << variantsTable(outcome.trials, variants) << "\n";
+  }
+  for (const auto& v : variants) avoidanceVariantReport(s, scene, o, v, outcome, md);
 }
 
 void patternsReport(const Scenario& s, const RunOptions& o, RunOutcome& outcome,

@@ -71,6 +71,14 @@ class MapReader {
     }
     return v;
   }
+  bool flag(const std::string& key, bool fallback) {
+    if (!has(key)) return fallback;
+    const YAML::Node n = node_[key];
+    if (!n.IsScalar() || (n.Scalar() != "true" && n.Scalar() != "false")) {
+      fail(keyPath(key), "expected true or false");
+    }
+    return n.Scalar() == "true";
+  }
   std::vector<double> numbers(const std::string& key, const std::vector<double>& fallback,
                               double lo_open, double hi) {
     if (!has(key)) return fallback;
@@ -178,16 +186,18 @@ std::string parameterValue(const MapReader& reader, const YAML::Node& n, const s
   reader.fail(where, "expected a scalar or a list of scalars");
 }
 
-void readNodes(MapReader& top, Scenario& s) {
-  MapReader nodes(top.raw("nodes"), s.file, "nodes");
+// A `nodes:` section (`path` is its key path, "nodes" or "variants[k].nodes") into `out`.
+void readNodeSection(const YAML::Node& node, const std::string& file, const std::string& path,
+                     NodeOverrides& out) {
+  MapReader nodes(node, file, path);
   for (const auto& name : kNodeNames) {
     const YAML::Node section = nodes.raw(name);
     if (!section || section.IsNull()) continue;
-    if (!section.IsMap()) nodes.fail("nodes." + name, "expected a map of parameter: value");
-    auto& list = s.node_parameters[name];
+    if (!section.IsMap()) nodes.fail(path + "." + name, "expected a map of parameter: value");
+    auto& list = out[name];
     for (const auto& kv : section) {
       const std::string key = kv.first.Scalar();
-      const std::string where = "nodes." + name + "." + key;
+      const std::string where = path + "." + name + "." + key;
       // The runner sets these per trial; a value in the file would be silently overridden.
       static const std::set<std::string> owned{"use_sim_time", "world_file",       "seed",
                                                "world_seed",   "real_time_factor", "initial_pose"};
@@ -198,6 +208,31 @@ void readNodes(MapReader& top, Scenario& s) {
     }
   }
   nodes.finish();
+}
+
+void readVariants(MapReader& top, Scenario& s) {
+  if (!top.has("variants")) return;
+  const YAML::Node list = top.raw("variants");
+  if (!list.IsSequence() || list.size() == 0) {
+    top.fail("variants", "expected a non-empty list of {name, nodes, checked}");
+  }
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const std::string path = "variants[" + std::to_string(k) + "]";
+    MapReader v(list[k], s.file, path);
+    ScenarioVariant variant;
+    variant.name = v.text("name", "");
+    const bool simple = !variant.name.empty() &&
+                        variant.name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") ==
+                            std::string::npos;
+    if (!simple) v.fail(path + ".name", "expected a name of [a-z0-9_] (it names the folders)");
+    for (const auto& other : s.variants) {
+      if (other.name == variant.name) v.fail(path + ".name", "'" + variant.name + "' twice");
+    }
+    variant.checked = v.flag("checked", true);
+    readNodeSection(v.raw("nodes"), s.file, path + ".nodes", variant.node_parameters);
+    v.finish();
+    s.variants.push_back(std::move(variant));
+  }
 }
 
 void readAvoidance(MapReader& top, Scenario& s) {
@@ -325,7 +360,12 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& file) {
     readPatterns(top, s);
     if (top.has("task")) top.fail("task", "only for kind orchard_avoidance");
   }
-  readNodes(top, s);
+  readNodeSection(top.raw("nodes"), file, "nodes", s.node_parameters);
+  if (s.kind == ScenarioKind::kOrchardAvoidance) {
+    readVariants(top, s);
+  } else if (top.has("variants")) {
+    top.fail("variants", "only for kind orchard_avoidance");
+  }
   if (s.kind == ScenarioKind::kWaypointPatterns) {
     for (const char* name : {"perception", "planner"}) {
       if (s.node_parameters.count(name) != 0) {

@@ -34,10 +34,17 @@ void writeWorldFile(const Scenario& s, const std::string& path) {
   if (!out) throw std::runtime_error("cannot write " + path);
 }
 
-void addOverrides(const Scenario& s, const std::string& node, NodeLaunch& launch) {
-  const auto it = s.node_parameters.find(node);
-  if (it == s.node_parameters.end()) return;
+void addOverrides(const NodeOverrides& overrides, const std::string& node, NodeLaunch& launch) {
+  const auto it = overrides.find(node);
+  if (it == overrides.end()) return;
   launch.parameters.insert(launch.parameters.end(), it->second.begin(), it->second.end());
+}
+
+// The scenario's overrides, then the variant's (the later value of a parameter wins).
+void addOverrides(const Scenario& s, const ScenarioVariant* variant, const std::string& node,
+                  NodeLaunch& launch) {
+  addOverrides(s.node_parameters, node, launch);
+  if (variant != nullptr) addOverrides(variant->node_parameters, node, launch);
 }
 
 struct TrialPlan {
@@ -45,8 +52,9 @@ struct TrialPlan {
   TrialConfig config;
 };
 
-TrialConfig baseConfig(const Scenario& s, const RunOptions& o, const std::string& folder,
-                       std::int64_t seed, bool lidar, const Pose2D& start) {
+TrialConfig baseConfig(const Scenario& s, const ScenarioVariant* variant, const RunOptions& o,
+                       const std::string& folder, std::int64_t seed, bool lidar,
+                       const Pose2D& start) {
   TrialConfig c;
   c.bin_dir = o.bin_dir;
   c.log_dir = folder;
@@ -69,19 +77,19 @@ TrialConfig baseConfig(const Scenario& s, const RunOptions& o, const std::string
                   {"lidar_enabled", lidar ? "true" : "false"},
                   {"initial_pose", "[" + number(start.x) + ", " + number(start.y) + ", " +
                                        number(start.theta) + "]"}}};
-  addOverrides(s, "sim", sim);
+  addOverrides(s, variant, "sim", sim);
   c.nodes.push_back(sim);
   return c;
 }
 
-NodeLaunch simTimeNode(const Scenario& s, const RunOptions& o, const std::string& name,
-                       const std::string& executable) {
+NodeLaunch simTimeNode(const Scenario& s, const ScenarioVariant* variant, const RunOptions& o,
+                       const std::string& name, const std::string& executable) {
   NodeLaunch n{name, executable, o.params_dir + "/" + name + ".yaml", {{"use_sim_time", "true"}}};
   if (name == "planner") {
     n.parameters.push_back({"robot_length", number(s.robot_length)});
     n.parameters.push_back({"robot_width", number(s.robot_width)});
   }
-  addOverrides(s, name, n);
+  addOverrides(s, variant, name, n);
   return n;
 }
 
@@ -116,30 +124,42 @@ std::vector<TrialPlan> planTrials(const Scenario& s, const RunOptions& o, const 
   if (s.kind == ScenarioKind::kOrchardAvoidance) {
     const bool perception = usePerception(s, o, o);
     const Pose2D start{s.task.start_x, s.task.start_y, 0.0};
-    for (int k = 0; k < trials; ++k) {
-      char name[32];
-      std::snprintf(name, sizeof(name), "trial_%02d", k + 1);
-      TrialPlan plan;
-      plan.record.label = "trial " + std::to_string(k + 1);
-      plan.record.folder = name;
-      plan.record.seed = seedOf(k);
-      plan.config = baseConfig(s, o, folderFor(name), plan.record.seed, perception, start);
-      if (perception) {
-        plan.config.nodes.push_back(simTimeNode(s, o, "perception", "orchard_nav_perception"));
-      } else {
-        plan.config.oracle_obstacles = oracleCloud(world);
+    std::vector<const ScenarioVariant*> variants;
+    for (const auto& v : s.variants) variants.push_back(&v);
+    if (variants.empty()) variants.push_back(nullptr);
+    for (const ScenarioVariant* variant : variants)
+      for (int k = 0; k < trials; ++k) {
+        char trial[32];
+        std::snprintf(trial, sizeof(trial), "trial_%02d", k + 1);
+        const std::string name = variant != nullptr ? variant->name + "/" + trial : trial;
+        TrialPlan plan;
+        plan.record.label =
+            (variant != nullptr ? variant->name + " " : "") + "trial " + std::to_string(k + 1);
+        plan.record.folder = name;
+        plan.record.seed = seedOf(k);
+        if (variant != nullptr) {
+          plan.record.variant = variant->name;
+          plan.record.checked = variant->checked;
+        }
+        plan.config =
+            baseConfig(s, variant, o, folderFor(name), plan.record.seed, perception, start);
+        if (perception) {
+          plan.config.nodes.push_back(
+              simTimeNode(s, variant, o, "perception", "orchard_nav_perception"));
+        } else {
+          plan.config.oracle_obstacles = oracleCloud(world);
+        }
+        plan.config.nodes.push_back(simTimeNode(s, variant, o, "planner", "orchard_nav_planner"));
+        plan.config.nodes.push_back(
+            simTimeNode(s, variant, o, "track_controller", "orchard_nav_track_controller"));
+        plan.config.mission.kind = TrialMission::Kind::kPlan;
+        const int n = std::max(1, static_cast<int>(std::ceil(s.task.length / s.task.spacing)));
+        for (int i = 0; i <= n; ++i) {
+          plan.config.mission.poses.push_back(
+              {s.task.start_x + s.task.length * i / n, s.task.start_y, 0.0});
+        }
+        plans.push_back(std::move(plan));
       }
-      plan.config.nodes.push_back(simTimeNode(s, o, "planner", "orchard_nav_planner"));
-      plan.config.nodes.push_back(
-          simTimeNode(s, o, "track_controller", "orchard_nav_track_controller"));
-      plan.config.mission.kind = TrialMission::Kind::kPlan;
-      const int n = std::max(1, static_cast<int>(std::ceil(s.task.length / s.task.spacing)));
-      for (int i = 0; i <= n; ++i) {
-        plan.config.mission.poses.push_back(
-            {s.task.start_x + s.task.length * i / n, s.task.start_y, 0.0});
-      }
-      plans.push_back(std::move(plan));
-    }
     return plans;
   }
   for (const auto& pattern : s.matrix.patterns) {
@@ -162,10 +182,10 @@ std::vector<TrialPlan> planTrials(const Scenario& s, const RunOptions& o, const 
           plan.record.spacing = spacing;
           plan.record.controller = mode;
           const Pose2D start = mission.waypoints().front().pose;
-          plan.config =
-              baseConfig(s, o, folderFor(name), plan.record.seed, false, {0.0, 0.0, start.theta});
+          plan.config = baseConfig(s, nullptr, o, folderFor(name), plan.record.seed, false,
+                                   {0.0, 0.0, start.theta});
           NodeLaunch controller =
-              simTimeNode(s, o, "track_controller", "orchard_nav_track_controller");
+              simTimeNode(s, nullptr, o, "track_controller", "orchard_nav_track_controller");
           controller.parameters.push_back({"mode", mode});
           plan.config.nodes.push_back(controller);
           plan.config.mission.kind = TrialMission::Kind::kWaypoints;

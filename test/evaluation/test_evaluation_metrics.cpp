@@ -94,6 +94,44 @@ TEST(AvoidanceMetrics, TrapezoidManoeuvreHasAnExactPathLength) {
   EXPECT_NEAR(m.max_abs_heading_deviation, M_PI / 4, 1e-12);
 }
 
+TEST(AvoidanceMetrics, PaperSpanEndsWhereTheRobotPassesTheObstaclesFarEnd) {
+  // The trapezoid above around a 1 m deep box centred at x = 4 (far end x = 4.5), a circle far
+  // ahead at x = 10 (not the avoided one). Start x = 2.05 (t = 2.05 s), peak at x = 3 (first
+  // sample at |e| = 1), cleared at x = 4.5, end x = 5.95. Paper's span: 2.45 s over the ramp
+  // (1 - 0.05)·√2 and 1.5 m of flat; return leg: 1.45 s, 0.5 m flat and the other ramp.
+  auto f = [](double x) {
+    if (x <= 2 || x >= 6) return 0.0;
+    if (x < 3) return x - 2;
+    if (x <= 5) return 1.0;
+    return 6 - x;
+  };
+  auto df = [](double x) { return (x > 2 && x < 3) ? 1.0 : (x > 5 && x < 6) ? -1.0 : 0.0; };
+  const auto tr = test::graphTrajectory(1.0, 8.0, 0.01, f, df);
+  AvoidanceScene scene = straightRow();
+  scene.obstacles.boxes.push_back({4.0, -0.3, 0.0, 1.0, 0.4});
+  scene.obstacles.circles.push_back({10.0, 0.0, 0.3});
+  const auto m = computeAvoidanceMetrics(tr, scene);
+  ASSERT_TRUE(m.avoidance_detected);
+  const AvoidanceSpan& a = m.span;
+  EXPECT_EQ(a.obstacle, "box 0");
+  EXPECT_NEAR(a.obstacle_far_station, 4.5, 1e-9);
+  EXPECT_NEAR(a.start_station, 2.05, 1e-9);
+  EXPECT_NEAR(a.peak_station, 3.0, 1e-6);
+  EXPECT_NEAR(a.clear_station, 4.5, 1e-9);
+  EXPECT_NEAR(a.end_station, 5.95, 1e-9);
+  EXPECT_NEAR(a.clear_time, 4.5, 1e-9);
+  EXPECT_NEAR(a.paper_duration, 2.45, 1e-9);
+  EXPECT_NEAR(a.paper_path_length, 1.5 + 0.95 * std::sqrt(2.0), 1e-9);
+  EXPECT_NEAR(a.return_duration, 1.45, 1e-9);
+  EXPECT_NEAR(a.return_path_length, 0.5 + 0.95 * std::sqrt(2.0), 1e-9);
+  EXPECT_NEAR(a.paper_duration + a.return_duration, m.avoidance_duration, 1e-9);
+  // Without a box or circle there is nothing to clear: stations only.
+  const auto bare = computeAvoidanceMetrics(tr, straightRow());
+  EXPECT_TRUE(bare.span.obstacle.empty());
+  EXPECT_NEAR(bare.span.start_station, 2.05, 1e-9);
+  EXPECT_TRUE(std::isnan(bare.span.paper_duration));
+}
+
 TEST(AvoidanceMetrics, OvershootWithinTheMergeGapBelongsToTheManoeuvre) {
   // A 1 m bump on x in [2, 6] (x = t), then an overshoot of -0.2 m on x in [6.5, 7.5]:
   // the gap between the excursions (|e| crosses 0.05 at 6 - (4/π) asin 0.05 = 5.936 and at

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "orchard_nav/planner/reference_trajectory.hpp"
 #include "orchard_nav/planner/replan_steps.hpp"
 #include "orchard_nav/planner/trajectory_output.hpp"
 
@@ -130,6 +131,71 @@ TEST(ReplanSteps, PushAnchorsAwayMovesOnlyTheSupportOfTheHitSegmentByTheLack) {
   EXPECT_DOUBLE_EQ(anchors[2].anchor.y(), 0.0);  // index 9: untouched
   EXPECT_EQ(segmentSupport(10, 3, 3),
             (std::vector<bool>{false, false, false, true, true, true, true, false, false, false}));
+}
+
+TEST(ReplanSteps, PaperFormRetryLeavesTheAnchorsWhereTheGuidingPathPutThem) {
+  Parameters params;
+  params.retry_push_anchors = false;
+  const UniformBSpline curve = straightCurve(0.0, 1.0, 12, params);
+  const ObstacleIndex obstacle = indexOf({curve.value(2.0) + Eigen::Vector2d(0.0, -0.5)});
+  std::vector<CollisionAnchor> anchors{{5, {2.5, 0.0}}};
+  EXPECT_EQ(pushAnchorsAway(anchors, curve, 2.0, obstacle, params), 4);
+  EXPECT_DOUBLE_EQ(anchors[0].anchor.x(), 2.5);
+  EXPECT_DOUBLE_EQ(anchors[0].anchor.y(), 0.0);
+}
+
+TEST(ReplanSteps, PaperFormStartStateIsTheMeasuredSpeedWithoutAcceleration) {
+  Parameters params;
+  params.start_from_previous_plan = false;
+  params.start_speed_recovery = false;
+  const ObstacleIndex none;
+  // A previous plan turning left at 0.8 m/s: ignored; the measured 0.5 m/s along the heading.
+  Eigen::Matrix2Xd q(2, 12);
+  for (int i = 0; i < 12; ++i) q.col(i) = Eigen::Vector2d(0.4 * i, 0.02 * i * i);
+  const UniformBSpline turning(q, params.spline_degree, params.knot_interval);
+  const BoundaryState start =
+      startState(0.0, 0.5, 1.5, PreviousAtNow{&turning, 2.0}, false, none, params);
+  EXPECT_NEAR(start.velocity.x(), 0.5, 1e-12);
+  EXPECT_NEAR(start.velocity.y(), 0.0, 1e-12);
+  EXPECT_NEAR(start.acceleration.norm(), 0.0, 1e-12);
+  // Each extension alone: the previous plan's normal acceleration, or the speed recovery.
+  params.start_from_previous_plan = true;
+  const BoundaryState continued =
+      startState(0.0, 0.5, 1.5, PreviousAtNow{&turning, 2.0}, false, none, params);
+  EXPECT_GT(continued.acceleration.y(), 0.0);
+  EXPECT_NEAR(continued.acceleration.x(), 0.0, 1e-12);
+  params.start_from_previous_plan = false;
+  params.start_speed_recovery = true;
+  const BoundaryState recovering = startState(0.0, 0.5, 1.5, std::nullopt, false, none, params);
+  EXPECT_NEAR(recovering.acceleration.x(), 0.5 * params.max_acceleration, 1e-12);
+}
+
+TEST(ReplanSteps, RejoinBlendStartsPhiZeroAtTheRobotAndThePaperFormOnThePath) {
+  // The robot 0.5 m left of a straight path: the blend runs over max(1, 3 * 0.5) = 1.5 m with
+  // weight (1 + cos(pi s / 1.5)) / 2 on the offset, 0.75 at s = 0.5 m.
+  PathWindow window;
+  for (int i = 0; i <= 16; ++i) {
+    window.points.emplace_back(0.5 * i, 0.0);
+    window.speeds.push_back(0.6);
+    window.arc_length.push_back(0.5 * i);
+  }
+  window.remaining_length = 20.0;
+  BoundaryState start;
+  start.position = {0.0, 0.5};
+  start.velocity = {0.6, 0.0};
+  auto free = [](const Eigen::Vector2d&) { return true; };
+  Parameters params;
+  const auto blended = buildReference(window, start, params, free);
+  ASSERT_TRUE(blended.has_value());
+  ASSERT_GT(blended->targets.size(), 6u);  // samples every 0.1 m
+  EXPECT_NEAR(blended->targets[0].position.y(), 0.5, 1e-9);
+  EXPECT_NEAR(blended->targets[5].position.y(), 0.375, 1e-9);
+  EXPECT_NEAR(blended->targets[20].position.y(), 0.0, 1e-12);
+  params.rejoin_blend = false;
+  const auto paper = buildReference(window, start, params, free);
+  ASSERT_TRUE(paper.has_value());
+  EXPECT_NEAR(paper->targets[0].position.y(), 0.0, 1e-12);
+  EXPECT_NEAR(paper->targets[5].position.y(), 0.0, 1e-12);
 }
 
 TEST(ReplanSteps, BrakeBeforeCollisionStopsShortOfAFarCollisionOnly) {

@@ -10,6 +10,7 @@
 using orchard_nav::runner::loadScenario;
 using orchard_nav::runner::ObstacleSource;
 using orchard_nav::runner::parseScenario;
+using orchard_nav::runner::Scenario;
 using orchard_nav::runner::ScenarioKind;
 
 namespace {
@@ -77,6 +78,44 @@ nodes: {planner: {horizon: 6.0, lambda_path: [1, 2]}}
   EXPECT_EQ(s.node_parameters.at("planner")[0].first, "horizon");
   EXPECT_EQ(s.node_parameters.at("planner")[0].second, "6.0");
   EXPECT_EQ(s.node_parameters.at("planner")[1].second, "[1, 2]");
+}
+
+TEST(ScenarioLoader, VariantsCarryTheirOwnOverridesAndChecks) {
+  const Scenario s = parseScenario(R"(kind: orchard_avoidance
+nodes: {planner: {horizon: 6.0}}
+variants:
+  - {name: clipped_p2p, nodes: {track_controller: {local_plan_mode: clipped_p2p}}}
+  - {name: paper_pure, checked: false, nodes: {planner: {rejoin_blend: false}}}
+  - {name: default}
+)",
+                                   "s.yaml");
+  ASSERT_EQ(s.variants.size(), 3u);
+  EXPECT_EQ(s.variants[0].name, "clipped_p2p");
+  EXPECT_TRUE(s.variants[0].checked);
+  EXPECT_EQ(s.variants[0].node_parameters.at("track_controller")[0].second, "clipped_p2p");
+  EXPECT_FALSE(s.variants[1].checked);
+  EXPECT_EQ(s.variants[1].node_parameters.at("planner")[0].first, "rejoin_blend");
+  EXPECT_TRUE(s.variants[2].node_parameters.empty());
+  EXPECT_EQ(s.node_parameters.at("planner")[0].first, "horizon");  // the shared ones stay
+}
+
+TEST(ScenarioLoader, BadVariantsAreNamed) {
+  EXPECT_NE(errorOf("kind: orchard_avoidance\nvariants: []\n").find("variants"), std::string::npos);
+  EXPECT_NE(errorOf("kind: orchard_avoidance\nvariants: [{name: A b}]\n").find("variants[0].name"),
+            std::string::npos);
+  EXPECT_NE(errorOf("kind: orchard_avoidance\nvariants: [{name: a}, {name: a}]\n").find("twice"),
+            std::string::npos);
+  EXPECT_NE(errorOf("kind: orchard_avoidance\nvariants: [{name: a, checked: 3}]\n")
+                .find("variants[0].checked"),
+            std::string::npos);
+  EXPECT_NE(errorOf("kind: orchard_avoidance\nvariants: [{name: a, nodes: {x: {}}}]\n")
+                .find("variants[0].nodes.x"),
+            std::string::npos);
+  EXPECT_NE(errorOf("kind: orchard_avoidance\nvariants: [{name: a, nodes: {planner: {seed: 1}}}]\n")
+                .find("set by the runner"),
+            std::string::npos);
+  EXPECT_NE(errorOf("kind: waypoint_patterns\nvariants: [{name: a}]\n").find("only for kind"),
+            std::string::npos);
 }
 
 TEST(ScenarioLoader, UnknownKeysAreNamedWithTheFile) {

@@ -47,10 +47,16 @@ struct ClosedLoopConfig {
   planner::Parameters planner;
   controller::Parameters controller;
   std::vector<Eigen::Vector2d> task_path;  ///< >= 2 points, in odom (= world)
-  double planner_period = 0.1;             ///< planner timer period [s], > 0 (node: 1 / rate_hz)
-  double controller_period = 0.1;          ///< controller period [s], > 0 (node: 1 / rate_hz)
-  double timeout = 60.0;                   ///< sim seconds, > 0
-  double goal_tolerance = 0.3;             ///< end of the task path within this [m], > 0
+  /// P2P modes: the plan thinned to waypoints this far apart (track_controller
+  /// local_plan_spacing; controller::waypointsAlongArcLength), 0 = every pose [m].
+  double local_plan_spacing = 0.5;
+  /// A new plan is acted on at once, as the node with control_on_plan (track_controller
+  /// control_on_plan); false: at the next controller period only.
+  bool control_on_plan = true;
+  double planner_period = 0.1;     ///< planner timer period [s], > 0 (node: 1 / rate_hz)
+  double controller_period = 0.1;  ///< controller period [s], > 0 (node: 1 / rate_hz)
+  double timeout = 60.0;           ///< sim seconds, > 0
+  double goal_tolerance = 0.3;     ///< end of the task path within this [m], > 0
 
   /// @throws std::invalid_argument naming the first invalid field.
   void validate() const;

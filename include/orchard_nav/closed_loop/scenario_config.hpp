@@ -17,7 +17,11 @@ namespace orchard_nav::closed_loop {
 /// local_plan_mode and local_plan_lookahead); any other override throws std::invalid_argument
 /// naming the key, so a scenario is never silently run with different parameters than the nodes
 /// would get.
-/// @pre scenario.kind == kOrchardAvoidance (throws std::invalid_argument otherwise).
-ClosedLoopConfig configFromScenario(const runner::Scenario& scenario, int trial);
+/// `variant` names one of the scenario's `variants:`, whose overrides apply after the scenario's;
+/// empty runs the scenario's overrides alone.
+/// @pre scenario.kind == kOrchardAvoidance (throws std::invalid_argument otherwise, and for an
+///      unknown variant).
+ClosedLoopConfig configFromScenario(const runner::Scenario& scenario, int trial,
+                                    const std::string& variant = "");
 
 }  // namespace orchard_nav::closed_loop

@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "orchard_nav/evaluation/avoidance_span.hpp"
 #include "orchard_nav/evaluation/clearance.hpp"
 #include "orchard_nav/evaluation/polyline.hpp"
 #include "orchard_nav/evaluation/trajectory.hpp"
@@ -73,6 +74,9 @@ struct AvoidanceMetrics {
   /// Arc length of the executed trajectory from start to end [m] ("Total Path Length", paper
   /// Table 1: the length of the manoeuvre, 4.12 m for a ~4 m long bypass).
   double avoidance_path_length = 0.0;
+  /// The stations of the manoeuvre and the paper's span, initiation -> obstacle cleared
+  /// (avoidance_span.hpp); the avoidance_* fields above are the full excursion.
+  AvoidanceSpan span;
   /// Arc length of the whole recorded trajectory [m].
   double total_path_length = 0.0;
   /// Return to the path after the manoeuvre: max a_k over the samples from t_end + merge_gap on

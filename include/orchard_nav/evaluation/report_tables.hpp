@@ -27,6 +27,10 @@ std::string avoidanceSummaryTable(const std::vector<AvoidanceMetrics>& trials);
 /// Markdown table with one row per trial (the numbers behind avoidanceSummaryTable()).
 std::string avoidanceTrialsTable(const std::vector<AvoidanceMetrics>& trials);
 
+/// Markdown table with one row per trial of the manoeuvre's stations (x at the start, the peak,
+/// the obstacle cleared, the end) and both legs: the paper's span and the return (AvoidanceSpan).
+std::string avoidanceStationsTable(const std::vector<AvoidanceMetrics>& trials);
+
 /// One executed waypoint run of the controller experiment.
 struct WaypointRun {
   std::string pattern;     // "straight", "curved", "zigzag"

@@ -52,7 +52,12 @@ class FrontEnd {
   /// @pre safe_distance > 0, resolution in [0.01, 10], clearance_margin >= 0.
   ///      The collision set and the occupancy's inflation use safe_distance + clearance_margin;
   ///      A* never goes below safe_distance (Parameters::clearance_margin).
-  FrontEnd(double safe_distance, double resolution, double clearance_margin);
+  /// @param two_tier  A* may enter the margin at a cost where a gap is narrower (else the whole
+  ///        inflation is a hard bound; Parameters::astar_two_tier).
+  /// @param side_hysteresis  A* prefers the previous cycle's detour side near the same place
+  ///        (Parameters::astar_side_hysteresis).
+  FrontEnd(double safe_distance, double resolution, double clearance_margin, bool two_tier = true,
+           bool side_hysteresis = true);
 
   /// Sets the obstacles and the window (planning frame; the caller keeps `points` alive and
   /// unchanged until the next call). The occupancy is built lazily, only when a collision run
@@ -82,6 +87,8 @@ class FrontEnd {
   double safe_distance_;
   double resolution_;
   double clearance_margin_;
+  bool two_tier_;
+  bool side_hysteresis_;
   const std::vector<Eigen::Vector2d>* points_ = nullptr;
   Eigen::Vector2d lo_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d hi_ = Eigen::Vector2d::Ones();

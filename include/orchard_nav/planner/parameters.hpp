@@ -143,6 +143,47 @@ struct Parameters {
   /// Arc-length spacing of the output samples [m]. Default 0.10. Range [0.01, 2].
   double output_spacing = 0.10;
 
+  // --- Extensions beyond the paper (each false = the paper's form) ------------------------------
+  // params/paper_pure.yaml sets all of these false and lambda_path, clearance_margin to 0 (with
+  // lambda_curvature and lambda_clearance, already 0): the planner as the paper describes it.
+  // docs/planner_extensions.md measures what each buys in the avoidance experiment.
+  /// Phi_0 starts at the robot and blends into the task path over
+  /// max(1 m, 3 * offset) of path length (a half-cosine weight on the robot's offset). false
+  /// (paper): Phi_0 is fitted to the task path's samples from the robot's projection on it; only
+  /// its fixed start control points sit at the robot, so after a detour it rejoins at once and
+  /// overshoots past the path. Default true.
+  bool rejoin_blend = true;
+  /// The start acceleration is an optimisation variable (2 extra unknowns that move the first
+  /// P_b control points together, keeping the start position and velocity). false (paper): the
+  /// first P_b control points are fixed by the start position, velocity and acceleration.
+  /// Default true.
+  bool free_start_acceleration = true;
+  /// While the robot is on the previous plan, the start speed and the start's normal
+  /// acceleration are the previous plan's at now (curvature-continuous replanning, as
+  /// EGO-Planner). false (paper: "starting at the robot's pose, heading and speed"): measured
+  /// speed and no normal acceleration. Default true.
+  bool start_from_previous_plan = true;
+  /// The start's tangential acceleration closes the gap to the task path's speed in 1 s, at most
+  /// max_acceleration / 2. false (paper): no tangential start acceleration. Default true.
+  bool start_speed_recovery = true;
+  /// A retry moves the anchors of the still-colliding segment away from the obstacle along the
+  /// distance gradient by the missing clearance. false (paper: it rejects gradient-based pushes
+  /// from irregular surfaces): a retry only anchors the segment's other control points on the
+  /// guiding path and raises lambda_c. Default true.
+  bool retry_push_anchors = true;
+  /// Two-tier A* (GridAStar): cells between d_safe and d_safe + clearance_margin are passable at
+  /// a cost, so a gap narrower than 2 (d_safe + margin) is still found. false: A* on the grid
+  /// inflated by d_safe + clearance_margin only (the paper's single inflation; identical when
+  /// clearance_margin = 0). Default true.
+  bool astar_two_tier = true;
+  /// A* prefers the side a detour took in the previous cycle near the same place (cost x 1.5 on
+  /// the other side), so replanning does not flip sides. false (paper): no memory. Default true.
+  bool astar_side_hysteresis = true;
+  /// A collision left after the retries farther ahead than the braking distance publishes the
+  /// clear part braking to rest 0.3 m before it (status collision_ahead), so a later cycle can
+  /// still resolve it. false (paper): a stopping trajectory at once. Default true.
+  bool brake_before_collision = true;
+
   // --- Input limits (oversized inputs are refused, not processed) -------------------------------
   /// Most obstacle points accepted per request. Default 500000. >= 1.
   int max_obstacle_points = 500000;

@@ -50,6 +50,18 @@ struct ScenarioChecks {
   double kappa_max = 10.0;         ///< clipped_p2p must not exceed this κ [rad/m]
 };
 
+/// `nodes.<name>.<parameter>: value` overrides per node, in file order, as ROS argument strings.
+using NodeOverrides = std::map<std::string, std::vector<std::pair<std::string, std::string>>>;
+
+/// One configuration of an orchard_avoidance scenario (`variants:`, docs/scenarios.md): every
+/// trial runs once per variant, with the variant's overrides applied after the scenario's.
+struct ScenarioVariant {
+  std::string name;  ///< [a-z0-9_]+, unique; names the trial folders and the report's sections
+  NodeOverrides node_parameters;
+  /// Whether the report's done criteria apply to it (an ablation row may be expected to fail).
+  bool checked = true;
+};
+
 struct Scenario {
   std::string file;  ///< the path it was loaded from (messages, report)
   std::string name;  ///< `name:`, default the file's stem
@@ -79,7 +91,9 @@ struct Scenario {
   /// all). A 64 x 1024 scan is 3 MB, 1.2 GB per 40 s trial at 10 Hz; the scenarios keep 1 Hz.
   int lidar_record_every = 1;
   /// `nodes.<name>.<parameter>: value` overrides, in file order, as ROS argument strings.
-  std::map<std::string, std::vector<std::pair<std::string, std::string>>> node_parameters;
+  NodeOverrides node_parameters;
+  /// orchard_avoidance only; empty: the trials run once, with node_parameters alone.
+  std::vector<ScenarioVariant> variants;
 };
 
 /// "orchard_avoidance" / "waypoint_patterns".

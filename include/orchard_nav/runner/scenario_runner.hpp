@@ -40,6 +40,8 @@ struct TrialRecord {
   evaluation::WaypointTrialEvaluation waypoints;   ///< waypoint_patterns
   std::string pattern, controller;
   double spacing = 0.0;
+  std::string variant;  ///< orchard_avoidance: the ScenarioVariant's name, empty without variants
+  bool checked = true;  ///< whether the done criteria apply (ScenarioVariant::checked)
   std::vector<evaluation::Point2> waypoint_positions;
 };
 

@@ -1,0 +1,89 @@
+// waypointsAlongArcLength: the controller paper's resampling rule on a dense plan's arc length.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "orchard_nav/controller/plan_waypoints.hpp"
+
+namespace orchard_nav::controller {
+namespace {
+
+/// A dense straight plan along +x from 0 to `length` every 0.1 m at `speed`, the last at rest.
+Mission densePlan(double length, double speed) {
+  std::vector<Waypoint> w;
+  const int n = static_cast<int>(std::round(length / 0.1));
+  for (int i = 0; i <= n; ++i) w.push_back({{length * i / n, 0.0, 0.0}, i == n ? 0.0 : speed});
+  return Mission(std::move(w));
+}
+
+TEST(PlanWaypoints, TwoMetresAtHalfAMetreKeepsEveryFifthPose) {
+  // l = 2.0, s = 0.5: n = ceil(4) - 1 = 3 interior waypoints at 0.5, 1.0, 1.5 m.
+  const Mission thin = waypointsAlongArcLength(densePlan(2.0, 0.6), 0.5);
+  ASSERT_EQ(thin.size(), 5u);
+  const double expected[] = {0.0, 0.5, 1.0, 1.5, 2.0};
+  for (std::size_t i = 0; i < thin.size(); ++i) {
+    EXPECT_NEAR(thin[i].pose.x, expected[i], 1e-9) << i;
+    EXPECT_NEAR(thin[i].pose.y, 0.0, 1e-12);
+  }
+  EXPECT_DOUBLE_EQ(thin[2].speed, 0.6);
+  EXPECT_DOUBLE_EQ(thin[4].speed, 0.0) << "the final stop is kept";
+}
+
+TEST(PlanWaypoints, UnevenLengthGetsEqualStepsNoLongerThanTheSpacing) {
+  // l = 2.1, s = 0.5: n = ceil(4.2) - 1 = 4, steps 2.1 / 5 = 0.42 m.
+  const Mission thin = waypointsAlongArcLength(densePlan(2.1, 0.6), 0.5);
+  ASSERT_EQ(thin.size(), 6u);
+  for (std::size_t i = 1; i < thin.size(); ++i) {
+    EXPECT_NEAR(thin[i].pose.x - thin[i - 1].pose.x, 0.42, 1e-9) << i;
+  }
+}
+
+TEST(PlanWaypoints, APauseInsideThePlanIsKeptAndSplitsTheStretches) {
+  std::vector<Waypoint> w;
+  for (int i = 0; i <= 30; ++i) {
+    const bool pause = i == 10 || i == 30;
+    w.push_back({{0.1 * i, 0.0, 0.0}, pause ? 0.0 : 0.5});
+  }
+  const Mission thin = waypointsAlongArcLength(Mission(std::move(w)), 0.4);
+  // [0, 1.0]: n = ceil(2.5) - 1 = 2 (steps 1/3); [1.0, 3.0]: n = 4 (steps 0.4).
+  ASSERT_EQ(thin.size(), 1u + 2u + 1u + 4u + 1u);
+  EXPECT_NEAR(thin[3].pose.x, 1.0, 1e-9);
+  EXPECT_DOUBLE_EQ(thin[3].speed, 0.0) << "the pause stays a pause";
+  EXPECT_NEAR(thin[1].pose.x, 1.0 / 3.0, 1e-9);
+  EXPECT_NEAR(thin[4].pose.x, 1.4, 1e-9);
+  for (std::size_t i = 0; i < thin.size(); ++i) {
+    if (i != 3 && i + 1 != thin.size()) {
+      EXPECT_GT(thin[i].speed, 0.0) << i;
+    }
+  }
+}
+
+TEST(PlanWaypoints, InterpolatesOnTheDenseSegmentAndTakesItsHeading) {
+  // An L: 1 m along +x, then 1 m along +y, every 0.25 m; s = 0.6 over l = 2: n = 3, step 0.5.
+  std::vector<Waypoint> w;
+  for (int i = 0; i <= 4; ++i) w.push_back({{0.25 * i, 0.0, 0.0}, 0.4});
+  for (int i = 1; i <= 4; ++i) w.push_back({{1.0, 0.25 * i, M_PI / 2}, i == 4 ? 0.0 : 0.4});
+  const Mission thin = waypointsAlongArcLength(Mission(std::move(w)), 0.6);
+  ASSERT_EQ(thin.size(), 5u);
+  EXPECT_NEAR(thin[1].pose.x, 0.5, 1e-9);
+  EXPECT_NEAR(thin[2].pose.x, 1.0, 1e-9);
+  EXPECT_NEAR(thin[2].pose.y, 0.0, 1e-9);
+  EXPECT_NEAR(thin[3].pose.x, 1.0, 1e-9);
+  EXPECT_NEAR(thin[3].pose.y, 0.5, 1e-9);
+  EXPECT_NEAR(thin[3].pose.theta, M_PI / 2, 1e-12);
+}
+
+TEST(PlanWaypoints, ASpacingLongerThanThePlanKeepsItsEnds) {
+  const Mission thin = waypointsAlongArcLength(densePlan(1.0, 0.6), 5.0);
+  ASSERT_EQ(thin.size(), 2u);
+  EXPECT_NEAR(thin[1].pose.x, 1.0, 1e-12);
+}
+
+TEST(PlanWaypoints, RejectsABadSpacing) {
+  EXPECT_THROW(waypointsAlongArcLength(densePlan(1.0, 0.6), 0.0), std::invalid_argument);
+  EXPECT_THROW(waypointsAlongArcLength(densePlan(1.0, 0.6), std::nan("")), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace orchard_nav::controller
