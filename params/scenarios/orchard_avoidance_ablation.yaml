@@ -12,7 +12,7 @@ trials: 2                      # per variant
 seeds: 1                       # noise seed of trial k is 1 + k (or a list: [11, 12, ...])
 world_seed: 1                  # the same orchard in every trial ("identical conditions")
 real_time_factor: 2.0          # sim seconds per wall second (the LiDAR ray casting limits it)
-timeout: 90.0                  # sim seconds per trial (the 20 m path takes ~35 s at 0.6 m/s)
+timeout: 60.0                  # sim seconds per trial (a run reaching the goal takes ~36 s)
 startup_timeout: 30.0          # wall seconds until the sim's first ground-truth sample
 goal_tolerance: 0.3            # goal reached within this distance of the path end, at rest [m]
 obstacle_source: auto          # perception | oracle | auto (perception when it is built)

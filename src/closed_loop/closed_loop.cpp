@@ -107,7 +107,9 @@ ClosedLoopResult runClosedLoop(const ClosedLoopConfig& config, const ProgressCal
     if (timed.empty()) return;
     controller::Mission mission = controller::missionFromTimedPath(timed);
     if (config.controller.mode != controller::Mode::kPurePursuit && config.local_plan_spacing > 0.0)
-      mission = controller::waypointsAlongArcLength(mission, config.local_plan_spacing);
+      mission = controller::waypointsAlongArcLength(mission, config.local_plan_spacing,
+                                                    controller.drivenWaypoint(),
+                                                    config.controller.reach_radius);
     controller.replaceMission(mission, odom->pose, now);
     if (!config.control_on_plan) return;
     // As the node with control_on_plan: a new plan is acted on at once.

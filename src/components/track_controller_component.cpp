@@ -208,7 +208,11 @@ void TrackControllerComponent::onLocalPlan(const nav_msgs::msg::Path& msg) {
     auto mission = conv::missionFromPath(msg, settings_.max_waypoints);
     if (settings_.local_plan_mode != controller::Mode::kPurePursuit &&
         settings_.local_plan_spacing > 0.0) {
-      mission = controller::waypointsAlongArcLength(mission, settings_.local_plan_spacing);
+      // The waypoint being driven to stays one of the next plan's (waypointsAlongArcLength).
+      const std::optional<controller::Vec2> keep =
+          source_ == Source::kLocalPlan ? controller_->drivenWaypoint() : std::nullopt;
+      mission = controller::waypointsAlongArcLength(mission, settings_.local_plan_spacing, keep,
+                                                    params_.reach_radius);
     }
     plan_received_ = now();
     followMission(mission, Source::kLocalPlan);

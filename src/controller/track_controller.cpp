@@ -91,6 +91,11 @@ void TrackController::setParameters(const Parameters& params) {
   params_ = params;
 }
 
+std::optional<Vec2> TrackController::drivenWaypoint() const {
+  if (!route_ || (state_ != State::kAlign && state_ != State::kGoto)) return std::nullopt;
+  return route_->position(target_);
+}
+
 ServiceResult TrackController::start() { return request(Request::kStart); }
 ServiceResult TrackController::stop() { return request(Request::kStop); }
 ServiceResult TrackController::reset() { return request(Request::kReset); }

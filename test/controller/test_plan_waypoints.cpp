@@ -80,6 +80,22 @@ TEST(PlanWaypoints, ASpacingLongerThanThePlanKeepsItsEnds) {
   EXPECT_NEAR(thin[1].pose.x, 1.0, 1e-12);
 }
 
+TEST(PlanWaypoints, TheDrivenWaypointStaysOneOfTheNextPlansOnly) {
+  // keep (0.7, 0.05) projects to station 0.7 within 0.15 m: [0, 0.7] gets n = ceil(1.4) - 1 = 1
+  // (0.35), [0.7, 2.0] n = ceil(2.6) - 1 = 2 at steps 1.3 / 3.
+  const Mission kept = waypointsAlongArcLength(densePlan(2.0, 0.6), 0.5, Vec2{0.7, 0.05}, 0.15);
+  const double expected[] = {0.0, 0.35, 0.7, 0.7 + 1.3 / 3, 0.7 + 2.6 / 3, 2.0};
+  ASSERT_EQ(kept.size(), 6u);
+  for (std::size_t i = 0; i < kept.size(); ++i) {
+    EXPECT_NEAR(kept[i].pose.x, expected[i], 1e-9) << i;
+    EXPECT_NEAR(kept[i].pose.y, 0.0, 1e-12) << "on the new plan, not at the old point";
+  }
+  EXPECT_DOUBLE_EQ(kept[2].speed, 0.6);
+  // Farther from the plan than the tolerance, or at its end: ignored.
+  EXPECT_EQ(waypointsAlongArcLength(densePlan(2.0, 0.6), 0.5, Vec2{0.7, 0.5}, 0.15).size(), 5u);
+  EXPECT_EQ(waypointsAlongArcLength(densePlan(2.0, 0.6), 0.5, Vec2{2.5, 0.0}, 0.15).size(), 5u);
+}
+
 TEST(PlanWaypoints, RejectsABadSpacing) {
   EXPECT_THROW(waypointsAlongArcLength(densePlan(1.0, 0.6), 0.0), std::invalid_argument);
   EXPECT_THROW(waypointsAlongArcLength(densePlan(1.0, 0.6), std::nan("")), std::invalid_argument);

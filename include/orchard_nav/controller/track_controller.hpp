@@ -123,6 +123,9 @@ class TrackController {
   /// The mission as driven (after resampling). @pre hasMission().
   const Mission& mission() const { return route_->mission(); }
   std::size_t targetIndex() const { return target_; }
+  /// The waypoint being driven to while in Align or Goto (for waypointsAlongArcLength's `keep`
+  /// on the next plan); nullopt in any other state.
+  std::optional<Vec2> drivenWaypoint() const;
   /// Commands queued during the current pause.
   std::size_t pendingCommands() const { return pending_.size(); }
 
