@@ -1,7 +1,8 @@
 # Ablation of the avoidance experiment (docs/planner_extensions.md): the planner as the
 # Smooth-Planner paper describes it (paper_pure: every extension off, as params/paper_pure.yaml),
-# each extension on alone over it, and today's default; 2 trials per row (seeds 1, 2).
-# Not part of the main job or CI (13 rows x 2 trials, ~20 min on an idle machine):
+# each extension on alone over it, today's default, and the default with each extension off
+# (leave-one-out); 2 trials per row (seeds 1, 2).
+# Not part of the main job or CI (24 rows x 2 trials, ~30 min on an idle machine):
 #   ROS_DOMAIN_ID=61 orchard_nav run params/scenarios/orchard_avoidance_ablation.yaml --out DIR
 # The table "Variants side by side" of DIR/report.md is the ablation. Only the default row is
 # checked against the done criteria. Every row follows /local_plan with Pure Pursuit (the main
@@ -119,5 +120,49 @@ variants:                      # docs/scenarios.md; each runs every trial
       track_controller: {control_on_plan: true}
   - name: default                # every extension on (params/planner.yaml, track_controller.yaml)
     nodes: {}
+  - name: without_lambda_path
+    checked: false
+    nodes:
+      planner: {lambda_path: 0.0}
+  - name: without_clearance_margin
+    checked: false
+    nodes:
+      planner: {clearance_margin: 0.0}
+  - name: without_rejoin_blend
+    checked: false
+    nodes:
+      planner: {rejoin_blend: false}
+  - name: without_free_start_acceleration
+    checked: false
+    nodes:
+      planner: {free_start_acceleration: false}
+  - name: without_start_from_previous_plan
+    checked: false
+    nodes:
+      planner: {start_from_previous_plan: false}
+  - name: without_start_speed_recovery
+    checked: false
+    nodes:
+      planner: {start_speed_recovery: false}
+  - name: without_retry_push_anchors
+    checked: false
+    nodes:
+      planner: {retry_push_anchors: false}
+  - name: without_astar_two_tier
+    checked: false
+    nodes:
+      planner: {astar_two_tier: false}
+  - name: without_astar_side_hysteresis
+    checked: false
+    nodes:
+      planner: {astar_side_hysteresis: false}
+  - name: without_brake_before_collision
+    checked: false
+    nodes:
+      planner: {brake_before_collision: false}
+  - name: without_control_on_plan
+    checked: false
+    nodes:
+      track_controller: {control_on_plan: false}
 recording:
   lidar_every: 10              # record /ouster/points at 1 Hz (3 MB per scan); all else in full

@@ -2,6 +2,8 @@
 // out-of-range value is an error naming the file and the key.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <map>
 #include <stdexcept>
 #include <string>
 
@@ -47,6 +49,34 @@ TEST(ScenarioLoader, ShippedPatternsAndSmokeFilesLoad) {
   EXPECT_EQ(p.matrix.patterns.size() * p.matrix.spacings.size() * p.matrix.controllers.size(), 27u);
   const auto c = loadScenario(std::string(ORCHARD_NAV_SCENARIO_DIR) + "/ci_smoke.yaml");
   EXPECT_EQ(c.trials, 1);
+}
+
+TEST(ScenarioLoader, ShippedAblationTurnsEveryExtensionOffInItsPaperPureRow) {
+  const auto a =
+      loadScenario(std::string(ORCHARD_NAV_SCENARIO_DIR) + "/orchard_avoidance_ablation.yaml");
+  ASSERT_FALSE(a.variants.empty());
+  const auto& pure = a.variants.front();
+  EXPECT_EQ(pure.name, "paper_pure");
+  EXPECT_FALSE(pure.checked);
+  std::map<std::string, std::string> planner(pure.node_parameters.at("planner").begin(),
+                                             pure.node_parameters.at("planner").end());
+  for (const char* flag : {"rejoin_blend", "free_start_acceleration", "start_from_previous_plan",
+                           "start_speed_recovery", "retry_push_anchors", "astar_two_tier",
+                           "astar_side_hysteresis", "brake_before_collision"}) {
+    EXPECT_EQ(planner[flag], "false") << flag;
+  }
+  EXPECT_DOUBLE_EQ(std::stod(planner["lambda_path"]), 0.0);
+  EXPECT_DOUBLE_EQ(std::stod(planner["clearance_margin"]), 0.0);
+  EXPECT_EQ(pure.node_parameters.at("track_controller")[0],
+            std::make_pair(std::string("control_on_plan"), std::string("false")));
+  // The default row overrides nothing and is the only one checked.
+  const auto last = std::find_if(a.variants.begin(), a.variants.end(),
+                                 [](const auto& v) { return v.name == "default"; });
+  ASSERT_NE(last, a.variants.end());
+  EXPECT_TRUE(last->node_parameters.empty());
+  EXPECT_EQ(
+      std::count_if(a.variants.begin(), a.variants.end(), [](const auto& v) { return v.checked; }),
+      1);
 }
 
 TEST(ScenarioLoader, GoodInlineFileKeepsEveryValue) {
