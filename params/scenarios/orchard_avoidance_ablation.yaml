@@ -5,8 +5,9 @@
 # Not part of the main job or CI (24 rows x 2 trials, ~30 min on an idle machine):
 #   ROS_DOMAIN_ID=61 orchard_nav run params/scenarios/orchard_avoidance_ablation.yaml --out DIR
 # The table "Variants side by side" of DIR/report.md is the ablation. Only the default row is
-# checked against the done criteria. Every row follows /local_plan with Pure Pursuit (the main
-# job's tracker), so the rows differ only in the planner (and control_on_plan).
+# checked against the done criteria. Every row but the last two follows /local_plan with Pure
+# Pursuit (the main job's tracker), so they differ only in the planner (and control_on_plan);
+# the last two follow it with the controller paper's clipped P2P law (local_plan_spacing).
 kind: orchard_avoidance        # orchard_avoidance | waypoint_patterns
 name: orchard_avoidance_ablation
 trials: 2                      # per variant
@@ -164,5 +165,13 @@ variants:                      # docs/scenarios.md; each runs every trial
     checked: false
     nodes:
       track_controller: {control_on_plan: false}
+  - name: clipped_p2p           # the default planner, /local_plan followed by the paper's clipped P2P law
+    checked: false
+    nodes:
+      track_controller: {local_plan_mode: clipped_p2p, local_plan_spacing: 0.5}
+  - name: clipped_p2p_no_blending
+    checked: false
+    nodes:
+      track_controller: {local_plan_mode: clipped_p2p, local_plan_spacing: 0.5, tangent_blending_radius: 0.0}
 recording:
   lidar_every: 10              # record /ouster/points at 1 Hz (3 MB per scan); all else in full

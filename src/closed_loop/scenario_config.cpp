@@ -82,6 +82,7 @@ const std::map<std::string, std::map<std::string, Setter>>& knownOverrides() {
         {"clearance_margin", planner(&planner::Parameters::clearance_margin)},
         {"astar_resolution", planner(&planner::Parameters::astar_resolution)},
         {"rejoin_blend", plannerFlag(&planner::Parameters::rejoin_blend)},
+        {"rejoin_length_per_offset", planner(&planner::Parameters::rejoin_length_per_offset)},
         {"free_start_acceleration", plannerFlag(&planner::Parameters::free_start_acceleration)},
         {"start_from_previous_plan", plannerFlag(&planner::Parameters::start_from_previous_plan)},
         {"start_speed_recovery", plannerFlag(&planner::Parameters::start_speed_recovery)},

@@ -369,6 +369,9 @@ void PlannerComponent::declareParameters() {
   };
   c.rejoin_blend = extension("rejoin_blend", d.rejoin_blend,
                              "Phi_0 blends from the robot's offset into the task path");
+  c.rejoin_length_per_offset =
+      real("rejoin_length_per_offset", d.rejoin_length_per_offset,
+           "rejoin blend length per metre of offset from the path (the return leg)", 0.5, 20.0);
   c.free_start_acceleration = extension("free_start_acceleration", d.free_start_acceleration,
                                         "the start acceleration is optimised");
   c.start_from_previous_plan =

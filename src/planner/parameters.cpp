@@ -65,6 +65,7 @@ void Parameters::validate() const {
   requirePositive(max_acceleration, "max_acceleration");
   requireRange(astar_resolution, "astar_resolution", 0.02, 1.0, false);
   requireRange(clearance_margin, "clearance_margin", 0.0, 1.0, false);
+  requireRange(rejoin_length_per_offset, "rejoin_length_per_offset", 0.5, 20.0, false);
   requireRange(window_margin, "window_margin", 0.5, 50.0, false);
   requireRange(map_window_radius, "map_window_radius", 1.0, 1000.0, false);
   require(map_window_radius >= horizon + window_margin + 1.0, "map_window_radius",

@@ -16,9 +16,8 @@ constexpr double kEndBackoff = 0.5;
 /// Fraction of max_acceleration used to brake towards the end of the task path.
 constexpr double kBrakingFraction = 0.5;
 /// A robot off the task path (after a detour, or a tracking error) rejoins it over
-/// max(kMinRejoinLength, kRejoinLengthPerOffset * offset) of path length.
+/// max(kMinRejoinLength, rejoin_length_per_offset * offset) of path length.
 constexpr double kMinRejoinLength = 1.0;
-constexpr double kRejoinLengthPerOffset = 3.0;
 
 /// Weight of the robot's offset from the path at arc length s of a rejoin over `length`: 1 at
 /// s = 0, falling to 0 at s = length with zero slope at both ends (half a cosine).
@@ -139,7 +138,8 @@ std::optional<ReferenceTrajectory> buildReference(
     // samples starting on the path would have to jump sideways at once and overshoot past it, so
     // Phi_0 and its control points would lie on the far side of the path).
     const Eigen::Vector2d offset = start.position - window.points.front();
-    const double rejoin = std::max(kMinRejoinLength, kRejoinLengthPerOffset * offset.norm());
+    const double rejoin =
+        std::max(kMinRejoinLength, params.rejoin_length_per_offset * offset.norm());
     auto sampleAt = [&](double s) {
       const double weight = params.rejoin_blend ? rejoinWeight(s, rejoin) : 0.0;
       return Eigen::Vector2d(interpolate(window, s).position + weight * offset);

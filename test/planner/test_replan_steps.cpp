@@ -171,8 +171,8 @@ TEST(ReplanSteps, PaperFormStartStateIsTheMeasuredSpeedWithoutAcceleration) {
 }
 
 TEST(ReplanSteps, RejoinBlendStartsPhiZeroAtTheRobotAndThePaperFormOnThePath) {
-  // The robot 0.5 m left of a straight path: the blend runs over max(1, 3 * 0.5) = 1.5 m with
-  // weight (1 + cos(pi s / 1.5)) / 2 on the offset, 0.75 at s = 0.5 m.
+  // The robot 0.5 m left of a straight path: with 3 per metre of offset the blend runs over
+  // max(1, 3 * 0.5) = 1.5 m with weight (1 + cos(pi s / 1.5)) / 2 on the offset, 0.75 at 0.5 m.
   PathWindow window;
   for (int i = 0; i <= 16; ++i) {
     window.points.emplace_back(0.5 * i, 0.0);
@@ -185,12 +185,19 @@ TEST(ReplanSteps, RejoinBlendStartsPhiZeroAtTheRobotAndThePaperFormOnThePath) {
   start.velocity = {0.6, 0.0};
   auto free = [](const Eigen::Vector2d&) { return true; };
   Parameters params;
+  params.rejoin_length_per_offset = 3.0;
   const auto blended = buildReference(window, start, params, free);
   ASSERT_TRUE(blended.has_value());
   ASSERT_GT(blended->targets.size(), 6u);  // samples every 0.1 m
   EXPECT_NEAR(blended->targets[0].position.y(), 0.5, 1e-9);
   EXPECT_NEAR(blended->targets[5].position.y(), 0.375, 1e-9);
   EXPECT_NEAR(blended->targets[20].position.y(), 0.0, 1e-12);
+  // 1.5 per metre of offset: max(1, 0.75) = 1 m, weight 0.5 at s = 0.5 m, 0 from s = 1 m on.
+  params.rejoin_length_per_offset = 1.5;
+  const auto shorter = buildReference(window, start, params, free);
+  ASSERT_TRUE(shorter.has_value());
+  EXPECT_NEAR(shorter->targets[5].position.y(), 0.25, 1e-9);
+  EXPECT_NEAR(shorter->targets[10].position.y(), 0.0, 1e-12);
   params.rejoin_blend = false;
   const auto paper = buildReference(window, start, params, free);
   ASSERT_TRUE(paper.has_value());

@@ -148,11 +148,17 @@ struct Parameters {
   // lambda_curvature and lambda_clearance, already 0): the planner as the paper describes it.
   // docs/planner_extensions.md measures what each buys in the avoidance experiment.
   /// Phi_0 starts at the robot and blends into the task path over
-  /// max(1 m, 3 * offset) of path length (a half-cosine weight on the robot's offset). false
-  /// (paper): Phi_0 is fitted to the task path's samples from the robot's projection on it; only
-  /// its fixed start control points sit at the robot, so after a detour it rejoins at once and
-  /// overshoots past the path. Default true.
+  /// max(1 m, rejoin_length_per_offset * offset) of path length (a half-cosine weight on the
+  /// offset). false (paper): Phi_0 is fitted to the task path's samples from the robot's projection
+  /// on it; only its fixed start control points sit at the robot, so after a detour it rejoins at
+  /// once and overshoots past the path. Default true.
   bool rejoin_blend = true;
+  /// Length of the rejoin blend per metre of the robot's offset from the path (at least 1 m):
+  /// it sets how fast a plan returns to the path after a detour (the return leg). Default 1.5:
+  /// on orchard_avoidance (closed loop, seed 1) 3.0 / 2.0 / 1.5 gave a full excursion of
+  /// 12.7 / 10.1 / 9.3 s with a return overshoot of 0.033 / 0.044 / 0.049 m (check: <= 0.1 m).
+  /// Range [0.5, 20].
+  double rejoin_length_per_offset = 1.5;
   /// The start acceleration is an optimisation variable (2 extra unknowns that move the first
   /// P_b control points together, keeping the start position and velocity). false (paper): the
   /// first P_b control points are fixed by the start position, velocity and acceleration.
