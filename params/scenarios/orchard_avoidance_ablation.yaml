@@ -2,7 +2,7 @@
 # Smooth-Planner paper describes it (paper_pure: every extension off, as params/paper_pure.yaml),
 # each extension on alone over it, today's default, and the default with each extension off
 # (leave-one-out); 2 trials per row (seeds 1, 2).
-# Not part of the main job or CI (24 rows x 2 trials, ~30 min on an idle machine):
+# Not part of the main job or CI (26 rows x 2 trials, ~35 min on an idle machine):
 #   ROS_DOMAIN_ID=61 orchard_nav run params/scenarios/orchard_avoidance_ablation.yaml --out DIR
 # The table "Variants side by side" of DIR/report.md is the ablation. Only the default row is
 # checked against the done criteria. Every row but the last two follows /local_plan with Pure

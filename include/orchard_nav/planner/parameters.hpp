@@ -154,11 +154,13 @@ struct Parameters {
   /// once and overshoots past the path. Default true.
   bool rejoin_blend = true;
   /// Length of the rejoin blend per metre of the robot's offset from the path (at least 1 m):
-  /// it sets how fast a plan returns to the path after a detour (the return leg). Default 1.5:
+  /// it sets how fast a plan returns to the path after a detour (the return leg). Default 3.0:
   /// on orchard_avoidance (closed loop, seed 1) 3.0 / 2.0 / 1.5 gave a full excursion of
-  /// 12.7 / 10.1 / 9.3 s with a return overshoot of 0.033 / 0.044 / 0.049 m (check: <= 0.1 m).
+  /// 12.7 / 10.1 / 9.3 s with a return overshoot of 0.033 / 0.044 / 0.049 m, and 1.5 passed the
+  /// 10 trials over DDS (40/40 checks), but ci_smoke (the box level with a trunk) collided with
+  /// 1.5 (footprint clearance 0.004 m): the shorter return swings the rear into the gap.
   /// Range [0.5, 20].
-  double rejoin_length_per_offset = 1.5;
+  double rejoin_length_per_offset = 3.0;
   /// The start acceleration is an optimisation variable (2 extra unknowns that move the first
   /// P_b control points together, keeping the start position and velocity). false (paper): the
   /// first P_b control points are fixed by the start position, velocity and acceleration.
