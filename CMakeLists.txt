@@ -37,11 +37,16 @@ endif()
 # Each part lives in src/<part>/ with its tests in test/<part>/.
 # A subset can be chosen with -DORCHARD_NAV_PARTS="geometry;msgs;ros" (not cached otherwise, so a
 # new part is picked up by existing build trees).
-set(ORCHARD_NAV_ALL_PARTS geometry controller planner perception sim evaluation mcap
+set(ORCHARD_NAV_ALL_PARTS geometry parameters controller planner perception sim evaluation mcap
                           msgs ros components runner closed_loop apps bridge interop reliability
                           project security)
 if(NOT ORCHARD_NAV_PARTS)
   set(ORCHARD_NAV_PARTS ${ORCHARD_NAV_ALL_PARTS})
+endif()
+# Every core's parameters are rows of the schema type in `parameters`, so a subset that names a
+# core without it (an older build script, a hand-made list) gets it too.
+if(NOT "parameters" IN_LIST ORCHARD_NAV_PARTS)
+  list(PREPEND ORCHARD_NAV_PARTS parameters)
 endif()
 foreach(part IN LISTS ORCHARD_NAV_PARTS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${part}/CMakeLists.txt)

@@ -1,115 +1,74 @@
 #include "orchard_nav/closed_loop/scenario_config.hpp"
 
 #include <algorithm>
-#include <functional>
-#include <map>
 #include <stdexcept>
 #include <string>
 
+#include "orchard_nav/controller/parameter_schema.hpp"
+#include "orchard_nav/perception/parameter_schema.hpp"
+#include "orchard_nav/planner/parameter_schema.hpp"
 #include "orchard_nav/sim/sim_yaml.hpp"
 
 namespace orchard_nav::closed_loop {
 namespace {
 
-double toNumber(const std::string& key, const std::string& text) {
-  std::size_t used = 0;
-  double value = 0.0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
+/// Sets `key` = `text` in `values` through the row of `schema`; false when there is none.
+/// @throws std::invalid_argument naming `where` when the text is not of the row's type or out
+/// of its range.
+template <class Struct>
+bool setFromText(const parameters::Schema<Struct>& schema, Struct& values, const std::string& key,
+                 const std::string& text, const std::string& where) {
+  const auto* field = schema.find(key);
+  if (field == nullptr) return false;
+  const parameters::Value value = parameters::parse(field->type, where, text);
+  if (const std::string refusal = field->refusal(value); !refusal.empty()) {
+    throw std::invalid_argument(where + ": " + refusal + ", got " + text);
   }
-  if (used != text.size()) {
-    throw std::invalid_argument(key + ": expected a number, got '" + text + "'");
+  field->set(values, value);
+  return true;
+}
+
+/// The track controller node's /local_plan settings that the closed loop acts out itself
+/// (components::trackControllerSettingsSchema() holds the node's rows, with the same names and
+/// ranges; the closed loop does not link the DDS node).
+const parameters::Schema<ClosedLoopConfig>& planFollowingSchema() {
+  using namespace orchard_nav::parameters;
+  using C = ClosedLoopConfig;
+  constexpr auto kRo = Mutability::kReadOnly;
+  static const Schema<C> kSchema{
+      "track_controller",
+      {
+          field<&C::local_plan_spacing>(
+              "local_plan_spacing", "m", zeroOr(closed(0.05, 100)), kRo,
+              "P2P modes on /local_plan: waypoints this far apart along the plan, 0 = every pose"),
+          field<&C::control_on_plan>("control_on_plan", "", finite(), kRo,
+                                     "act on a new /local_plan at once"),
+      }};
+  return kSchema;
+}
+
+/// One `nodes.<node>.<key>: text` override, by the ROS parameter name of the node's schema.
+/// The closed loop steers along the planner's trajectory, so the track controller's
+/// local_plan_mode / local_plan_lookahead (node parameters, not in the core's schema) set the
+/// core's mode / lookahead_distance, and local_plan_spacing / control_on_plan the closed loop's
+/// own (planFollowingSchema()).
+bool applyOverride(ClosedLoopConfig& c, const std::string& node, const std::string& key,
+                   const std::string& text, const std::string& where) {
+  if (node == "planner")
+    return setFromText(planner::parameterSchema(), c.planner, key, text, where);
+  if (node == "perception") {
+    return setFromText(perception::parameterSchema(), c.perception, key, text, where);
   }
-  return value;
-}
-
-using Setter = std::function<void(ClosedLoopConfig&, const std::string& key, const std::string&)>;
-
-Setter number(double perception::Parameters::*member) {
-  return [member](ClosedLoopConfig& c, const std::string& k, const std::string& v) {
-    c.perception.*member = toNumber(k, v);
-  };
-}
-
-Setter crop(double perception::AxisBox::*member) {
-  return [member](ClosedLoopConfig& c, const std::string& k, const std::string& v) {
-    c.perception.crop.*member = toNumber(k, v);
-  };
-}
-
-Setter planner(double planner::Parameters::*member) {
-  return [member](ClosedLoopConfig& c, const std::string& k, const std::string& v) {
-    c.planner.*member = toNumber(k, v);
-  };
-}
-
-Setter plannerFlag(bool planner::Parameters::*member) {
-  return [member](ClosedLoopConfig& c, const std::string& k, const std::string& v) {
-    if (v != "true" && v != "false") throw std::invalid_argument(k + ": expected true or false");
-    c.planner.*member = v == "true";
-  };
-}
-
-Setter controllerNumber(double controller::Parameters::*member) {
-  return [member](ClosedLoopConfig& c, const std::string& k, const std::string& v) {
-    c.controller.*member = toNumber(k, v);
-  };
-}
-
-/// The overrides the closed loop understands, per node, by ROS parameter name.
-const std::map<std::string, std::map<std::string, Setter>>& knownOverrides() {
-  static const std::map<std::string, std::map<std::string, Setter>> table{
-      {"perception",
-       {{"crop.min_x", crop(&perception::AxisBox::min_x)},
-        {"crop.max_x", crop(&perception::AxisBox::max_x)},
-        {"crop.min_y", crop(&perception::AxisBox::min_y)},
-        {"crop.max_y", crop(&perception::AxisBox::max_y)},
-        {"crop.min_z", crop(&perception::AxisBox::min_z)},
-        {"crop.max_z", crop(&perception::AxisBox::max_z)},
-        {"voxel_size", number(&perception::Parameters::voxel_size)},
-        {"outlier_radius", number(&perception::Parameters::outlier_radius)}}},
-      {"planner",
-       {{"safety_buffer", planner(&planner::Parameters::safety_buffer)},
-        {"horizon", planner(&planner::Parameters::horizon)},
-        {"knot_interval", planner(&planner::Parameters::knot_interval)},
-        {"lambda_smoothness", planner(&planner::Parameters::lambda_smoothness)},
-        {"lambda_collision", planner(&planner::Parameters::lambda_collision)},
-        {"lambda_feasibility", planner(&planner::Parameters::lambda_feasibility)},
-        {"lambda_path", planner(&planner::Parameters::lambda_path)},
-        {"lambda_clearance", planner(&planner::Parameters::lambda_clearance)},
-        {"clearance_margin", planner(&planner::Parameters::clearance_margin)},
-        {"astar_resolution", planner(&planner::Parameters::astar_resolution)},
-        {"rejoin_blend", plannerFlag(&planner::Parameters::rejoin_blend)},
-        {"rejoin_length_per_offset", planner(&planner::Parameters::rejoin_length_per_offset)},
-        {"free_start_acceleration", plannerFlag(&planner::Parameters::free_start_acceleration)},
-        {"start_from_previous_plan", plannerFlag(&planner::Parameters::start_from_previous_plan)},
-        {"start_speed_recovery", plannerFlag(&planner::Parameters::start_speed_recovery)},
-        {"retry_push_anchors", plannerFlag(&planner::Parameters::retry_push_anchors)},
-        {"astar_two_tier", plannerFlag(&planner::Parameters::astar_two_tier)},
-        {"astar_side_hysteresis", plannerFlag(&planner::Parameters::astar_side_hysteresis)},
-        {"brake_before_collision", plannerFlag(&planner::Parameters::brake_before_collision)}}},
-      {"track_controller",
-       {{"local_plan_mode",
-         [](ClosedLoopConfig& c, const std::string&, const std::string& v) {
-           c.controller.mode = controller::modeFromString(v);
-         }},
-        {"local_plan_lookahead", controllerNumber(&controller::Parameters::lookahead_distance)},
-        {"control_on_plan",
-         [](ClosedLoopConfig& c, const std::string& k, const std::string& v) {
-           if (v != "true" && v != "false")
-             throw std::invalid_argument(k + ": expected true or false");
-           c.control_on_plan = v == "true";
-         }},
-        {"local_plan_spacing", [](ClosedLoopConfig& c, const std::string& k,
-                                  const std::string& v) { c.local_plan_spacing = toNumber(k, v); }},
-        {"tangent_blending_radius",
-         controllerNumber(&controller::Parameters::tangent_blending_radius)},
-        {"reach_radius", controllerNumber(&controller::Parameters::reach_radius)}}},
-      {"sim", {}},
-  };
-  return table;
+  if (node == "track_controller") {
+    const auto& schema = controller::parameterSchema();
+    if (key == "local_plan_mode") return setFromText(schema, c.controller, "mode", text, where);
+    if (key == "local_plan_lookahead") {
+      return setFromText(schema, c.controller, "lookahead_distance", text, where);
+    }
+    if (setFromText(planFollowingSchema(), c, key, text, where)) return true;
+    return setFromText(schema, c.controller, key, text, where);
+  }
+  return false;
 }
 
 }  // namespace
@@ -155,18 +114,15 @@ ClosedLoopConfig configFromScenario(const runner::Scenario& s, int trial,
   }
   c.timeout = s.timeout;
   c.goal_tolerance = s.goal_tolerance;
-  const auto& known = knownOverrides();
   auto apply = [&](const runner::NodeOverrides& all, const std::string& path) {
     for (const auto& [node, overrides] : all) {
-      const auto table = known.find(node);
       for (const auto& [key, value] : overrides) {
-        const std::string where = path + "." + node + "." + key;
-        if (table == known.end() || table->second.count(key) == 0) {
-          throw std::invalid_argument(s.file + ": " + where +
-                                      ": not supported by the closed loop (it maps only the core "
-                                      "parameters listed in closed_loop/scenario_config.cpp)");
+        const std::string where = s.file + ": " + path + "." + node + "." + key;
+        if (!applyOverride(c, node, key, value, where)) {
+          throw std::invalid_argument(where +
+                                      ": not supported by the closed loop (it maps the parameters "
+                                      "of the planner, perception and track controller schemas)");
         }
-        table->second.at(key)(c, where, value);
       }
     }
   };

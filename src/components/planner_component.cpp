@@ -4,7 +4,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "orchard_nav/planner/parameter_schema.hpp"
 #include "orchard_nav/planner/trajectory_output.hpp"
+#include "orchard_nav/ros/schema_parameters.hpp"
 #include "orchard_nav/ros/time.hpp"
 #include "planner_conversions.hpp"
 #include "text_format.hpp"
@@ -18,8 +20,12 @@ using std::chrono::milliseconds;
 using text_format::fixed;
 
 constexpr milliseconds kStatusPeriod{10000};
-/// A cloud triggers a cycle unless the previous one is more recent than this many periods
-/// (so cloud-triggered and timer cycles together stay below 2 x rate_hz).
+/// A cloud triggers a cycle unless the previous cloud-triggered one is more recent than this
+/// many periods, and the timer's cycle is skipped when any cycle is (so the two together stay
+/// below 2 x rate_hz). A new cloud is planned on at once even right after a timer cycle: with
+/// the LiDAR and the timer at the same rate (phase-locked on sim time) it would otherwise wait a
+/// whole period for the next timer cycle (measured: /obstacle_points -> /local_plan p50 92 ms,
+/// docs/reliability.md).
 constexpr double kMinCycleFraction = 0.5;
 
 }  // namespace
@@ -72,20 +78,24 @@ void PlannerComponent::createEndpoints() {
       "obstacle_points", ros::Qos::bestEffortLatest(),
       [this](const std::shared_ptr<const sensor_msgs::msg::PointCloud2>& m) { onCloud(*m); });
   e.plan = node_.createAnyDurabilitySubscription<nav_msgs::msg::Path>(
-      "plan", 1, [this](const std::shared_ptr<const nav_msgs::msg::Path>& m) { onPlan(*m); });
+      "plan", ros::kMissionTopicDepth,
+      [this](const std::shared_ptr<const nav_msgs::msg::Path>& m) { onPlan(*m); });
   e.waypoints = node_.createAnyDurabilitySubscription<geometry_msgs::msg::PoseArray>(
-      "waypoints", 1, [this](const std::shared_ptr<const geometry_msgs::msg::PoseArray>& m) {
+      "waypoints", ros::kMissionTopicDepth,
+      [this](const std::shared_ptr<const geometry_msgs::msg::PoseArray>& m) {
         waypoints_.setPoses(m);
         tryFormWaypointPath();
       });
   e.waypoint_speeds = node_.createAnyDurabilitySubscription<std_msgs::msg::Float32MultiArray>(
-      "waypoint_speeds", 1,
+      "waypoint_speeds", ros::kMissionTopicDepth,
       [this](const std::shared_ptr<const std_msgs::msg::Float32MultiArray>& m) {
         waypoints_.setSpeeds(m);
         tryFormWaypointPath();
       });
   const auto period = ros::durationFromSeconds(1.0 / settings_.rate_hz);
-  e.timer = node_.createTimer(period, [this] { planCycle(); });
+  e.timer = node_.createTimer(period, [this] {
+    if (!last_cycle_ || now() - *last_cycle_ >= kMinCycleFraction / settings_.rate_hz) planCycle();
+  });
   e.watchdog = node_.createTimer(PlannerNodeSettings::kWatchdogPeriod, [this] { onWatchdog(); });
 }
 
@@ -139,7 +149,10 @@ void PlannerComponent::onCloud(const sensor_msgs::msg::PointCloud2& msg) {
   last_sensor_origin_ = origin;
   const double t = now();
   cloud_received_ = t;
-  if (!last_cycle_ || t - *last_cycle_ >= kMinCycleFraction / settings_.rate_hz) planCycle();
+  if (!last_cloud_cycle_ || t - *last_cloud_cycle_ >= kMinCycleFraction / settings_.rate_hz) {
+    last_cloud_cycle_ = t;
+    planCycle();
+  }
 }
 
 void PlannerComponent::onPlan(const nav_msgs::msg::Path& msg) {
@@ -281,165 +294,36 @@ void PlannerComponent::publish(const std::vector<planner::TrajectorySample>& sam
   }
 }
 
-}  // namespace orchard_nav::components
-
-namespace orchard_nav::components {
+const parameters::Schema<PlannerNodeSettings>& plannerSettingsSchema() {
+  using namespace orchard_nav::parameters;
+  using S = PlannerNodeSettings;
+  constexpr auto kRo = Mutability::kReadOnly;
+  static const Schema<S> kSchema{
+      "planner",
+      {
+          field<&S::rate_hz>("rate_hz", "Hz", openClosed(0, 100), kRo,
+                             "planning and publishing rate"),
+          field<&S::odom_timeout>("odom_timeout", "s", closed(0.001, 60), kRo,
+                                  "odometry older than this: no plan is published"),
+          field<&S::cloud_timeout>("cloud_timeout", "s", closed(0.001, 60), kRo,
+                                   "obstacle cloud older than this: a stopping plan is published"),
+          field<&S::max_cloud_points>(
+              "max_cloud_points", "", closed(1, 1e9), kRo,
+              "larger /obstacle_points clouds (width x height) are rejected"),
+          field<&S::max_path_poses>("max_path_poses", "", closed(1, 1e9), kRo,
+                                    "longer /plan or /waypoints are rejected"),
+      }};
+  return kSchema;
+}
 
 void PlannerComponent::declareParameters() {
   auto& p = node_.parameters();
-  const planner::Parameters d;  // the core's defaults
-  planner::Parameters& c = params_;
-  const auto real = [&p](const char* name, double value, const char* description, double lo,
-                         double hi) { return p.declare<double>(name, value, description, lo, hi); };
-  const auto integer = [&p](const char* name, int value, const char* description, double lo,
-                            double hi) {
-    return static_cast<int>(
-        p.declare<std::int64_t>(name, static_cast<std::int64_t>(value), description, lo, hi));
-  };
-  // Open lower bounds (> 0) are declared as >= 0 here and refused by validate() below.
-  c.robot_length = real("robot_length", d.robot_length, "L, robot length [m], > 0", 0.0, 100.0);
-  c.robot_width = real("robot_width", d.robot_width, "W, robot width [m], > 0", 0.0, 100.0);
-  c.safety_buffer = real("safety_buffer", d.safety_buffer,
-                         "delta, added to the circumscribed radius: d_safe [m], >= 0", 0.0, 100.0);
-  c.spline_degree =
-      integer("spline_degree", d.spline_degree, "P_b, degree of the uniform B-spline", 2, 5);
-  c.knot_interval = real("knot_interval", d.knot_interval,
-                         "Delta t, uniform knot interval [s], (0, 5]", 0.0, 5.0);
-  c.horizon =
-      real("horizon", d.horizon, "length of task path planned over [m], (0, 100]", 0.0, 100.0);
-  c.nominal_speed = real("nominal_speed", d.nominal_speed,
-                         "speed where the task path gives none [m/s], (0, max_speed]", 0.0, 100.0);
-  c.lambda_smoothness = real("lambda_smoothness", d.lambda_smoothness,
-                             "lambda_s, weight of J_s = sum ||A_i||^2, > 0", 0.0, 1e9);
-  c.lambda_collision = real("lambda_collision", d.lambda_collision,
-                            "lambda_c, weight of J_c = sum d_i^3, > 0", 0.0, 1e9);
-  c.lambda_feasibility = real("lambda_feasibility", d.lambda_feasibility,
-                              "lambda_k, weight of the feasibility term J_k, >= 0", 0.0, 1e9);
-  c.lambda_velocity = real("lambda_velocity", d.lambda_velocity,
-                           "lambda_v, weight of the velocity penalties in J_k, >= 0", 0.0, 1e9);
-  c.lambda_acceleration =
-      real("lambda_acceleration", d.lambda_acceleration,
-           "lambda_a, weight of the acceleration penalties in J_k, >= 0", 0.0, 1e9);
-  c.lambda_curvature =
-      real("lambda_curvature", d.lambda_curvature,
-           "extension: weight of the control-polygon curvature penalty, 0 off, >= 0", 0.0, 1e9);
-  c.lambda_path =
-      real("lambda_path", d.lambda_path,
-           "extension: pull of free control points to the task path, 0 = paper, >= 0", 0.0, 1e9);
-  c.lambda_clearance = real(
-      "lambda_clearance", d.lambda_clearance,
-      "extension: one-sided penalty on the curve within d_safe + clearance_margin, 0 = paper, >= 0",
-      0.0, 1e9);
-  c.curvature_max = real("curvature_max", d.curvature_max,
-                         "kappa_max of the curvature extension [1/m], > 0", 0.0, 1e6);
-  c.max_speed = real("max_speed", d.max_speed, "v_max, soft speed limit [m/s], > 0", 0.0, 100.0);
-  c.max_acceleration =
-      real("max_acceleration", d.max_acceleration,
-           "a_max, soft acceleration limit and braking of stops [m/s^2], > 0", 0.0, 100.0);
-  c.astar_resolution = real("astar_resolution", d.astar_resolution,
-                            "cell size of the OctoMap occupancy and the A* grid [m]", 0.02, 1.0);
-  c.clearance_margin =
-      real("clearance_margin", d.clearance_margin,
-           "optimiser's clearance buffer over d_safe for the collision set and A* [m]", 0.0, 1.0);
-  c.window_margin =
-      real("window_margin", d.window_margin,
-           "margin around the initial trajectory for obstacles and A* [m]", 0.5, 50.0);
-  c.max_iterations =
-      integer("max_iterations", d.max_iterations, "iteration cap per L-BFGS solve", 1, 100000);
-  c.max_solve_time =
-      real("max_solve_time", d.max_solve_time,
-           "wall-time cap of one cycle's optimisation, retries included [s], (0, 10]", 0.0, 10.0);
-  c.gradient_tolerance = real("gradient_tolerance", d.gradient_tolerance,
-                              "stop when ||grad J|| <= this * max(1, ||x||), (0, 1)", 0.0, 1.0);
-  c.relative_cost_tolerance = real(
-      "relative_cost_tolerance", d.relative_cost_tolerance,
-      "stop when the cost fell by less than this fraction over 3 iterations, [0, 1)", 0.0, 1.0);
-  c.max_retries = integer("max_retries", d.max_retries,
-                          "extra optimisations when the dense post-check finds a collision", 0, 10);
-  c.retry_collision_gain = real("retry_collision_gain", d.retry_collision_gain,
-                                "factor on lambda_c at each retry", 1.0, 100.0);
-  c.check_min_step =
-      real("check_min_step", d.check_min_step,
-           "smallest step of the dense post-check along the curve [m], (0, 0.5]", 0.0, 0.5);
-  c.hot_start = p.declare<bool>("hot_start", d.hot_start,
-                                "start from the previous cycle's solution shifted to now");
-  // Extensions beyond the paper: false gives the paper's form (params/paper_pure.yaml).
-  auto extension = [&](const char* name, bool value, const char* what) {
-    return p.declare<bool>(name, value, std::string("extension, false = paper: ") + what);
-  };
-  c.rejoin_blend = extension("rejoin_blend", d.rejoin_blend,
-                             "Phi_0 blends from the robot's offset into the task path");
-  c.rejoin_length_per_offset =
-      real("rejoin_length_per_offset", d.rejoin_length_per_offset,
-           "rejoin blend length per metre of offset from the path (the return leg)", 0.5, 20.0);
-  c.free_start_acceleration = extension("free_start_acceleration", d.free_start_acceleration,
-                                        "the start acceleration is optimised");
-  c.start_from_previous_plan =
-      extension("start_from_previous_plan", d.start_from_previous_plan,
-                "start speed and normal acceleration from the previous plan");
-  c.start_speed_recovery = extension("start_speed_recovery", d.start_speed_recovery,
-                                     "start tangential acceleration towards the path speed");
-  c.retry_push_anchors = extension("retry_push_anchors", d.retry_push_anchors,
-                                   "retries push anchors away along the distance gradient");
-  c.astar_two_tier = extension("astar_two_tier", d.astar_two_tier,
-                               "A* may enter clearance_margin at a cost in narrow gaps");
-  c.astar_side_hysteresis = extension("astar_side_hysteresis", d.astar_side_hysteresis,
-                                      "A* prefers the previous cycle's detour side");
-  c.brake_before_collision =
-      extension("brake_before_collision", d.brake_before_collision,
-                "a collision far ahead brakes before it (collision_ahead) instead of stopping");
-  c.hot_start_max_deviation = real(
-      "hot_start_max_deviation", d.hot_start_max_deviation,
-      "reuse the previous solution only if it passes this close to the robot [m], > 0", 0.0, 100.0);
-  c.output_spacing = real("output_spacing", d.output_spacing,
-                          "arc-length spacing of the /local_plan poses [m]", 0.01, 2.0);
-  c.map_window_radius =
-      real("map_window_radius", d.map_window_radius,
-           "half side of the fused map's square window [m], >= horizon + window_margin + 1", 1.0,
-           1000.0);
-  c.map_prob_hit =
-      real("map_prob_hit", d.map_prob_hit, "fused map P(occupied | hit), (0.5, 1)", 0.5, 1.0);
-  c.map_prob_miss = real("map_prob_miss", d.map_prob_miss,
-                         "fused map P(occupied | ray through), (0, 0.5)", 0.0, 0.5);
-  c.map_clamp_min = real("map_clamp_min", d.map_clamp_min,
-                         "fused map lower probability clamp, (0, 0.5)", 0.0, 0.5);
-  c.map_clamp_max = real("map_clamp_max", d.map_clamp_max,
-                         "fused map upper probability clamp, (0.5, 1)", 0.5, 1.0);
-  c.map_point_spacing =
-      real("map_point_spacing", d.map_point_spacing,
-           "sub-grid of the points kept per map cell [m], (0, astar_resolution]", 0.0, 1.0);
-  c.map_miss_height_tolerance =
-      real("map_miss_height_tolerance", d.map_miss_height_tolerance,
-           "a ray clears a cell only within its hit heights +- this [m], >= 0", 0.0, 10.0);
-  c.sensor_x = real("sensor_x", d.sensor_x, "sensor origin in base_link, x [m]", -100.0, 100.0);
-  c.sensor_y = real("sensor_y", d.sensor_y, "sensor origin in base_link, y [m]", -100.0, 100.0);
-  c.sensor_z = real("sensor_z", d.sensor_z, "sensor origin in base_link, z [m]", -100.0, 100.0);
-  c.max_obstacle_points = integer("max_obstacle_points", d.max_obstacle_points,
-                                  "most obstacle points the planner accepts per cycle", 1, 1e9);
-  c.max_path_points = integer("max_path_points", d.max_path_points,
-                              "most task-path points the planner accepts per cycle", 2, 1e9);
-
-  auto& s = settings_;
-  s.rate_hz = real("rate_hz", s.rate_hz, "planning and publishing rate [Hz], (0, 100]", 0.0, 100.0);
-  s.odom_timeout = real("odom_timeout", s.odom_timeout,
-                        "odometry older than this: no plan is published [s]", 0.001, 60.0);
-  s.cloud_timeout =
-      real("cloud_timeout", s.cloud_timeout,
-           "obstacle cloud older than this: a stopping plan is published [s]", 0.001, 60.0);
-  s.max_cloud_points = static_cast<std::size_t>(p.declare<std::int64_t>(
-      "max_cloud_points", static_cast<std::int64_t>(s.max_cloud_points),
-      "larger /obstacle_points clouds (width x height) are rejected", 1.0, 1e9));
-  s.max_path_poses = static_cast<std::size_t>(
-      p.declare<std::int64_t>("max_path_poses", static_cast<std::int64_t>(s.max_path_poses),
-                              "longer /plan or /waypoints are rejected", 1.0, 1e9));
-  if (!(s.rate_hz > 0.0)) {
-    throw ros::ParameterError(node_.fullyQualifiedName() +
-                              ": parameter 'rate_hz' must be > 0 (got " +
-                              std::to_string(s.rate_hz) + ")");
-  }
+  ros::declareSchema(p, planner::parameterSchema(), params_);
+  ros::declareSchema(p, plannerSettingsSchema(), settings_);
   try {
-    params_.validate();  // the core's messages name the field, which is the parameter's name
-  } catch (const std::invalid_argument& e) {
+    params_.validate();  // open bounds and cross-field rules of the schema
+    plannerSettingsSchema().validate(settings_);
+  } catch (const parameters::ParameterValueError& e) {
     throw ros::ParameterError(node_.fullyQualifiedName() + ": " + e.what());
   }
 }

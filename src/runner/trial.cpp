@@ -7,12 +7,16 @@
 #include <memory>
 #include <stdexcept>
 
+#include "orchard_nav/ros/discovery.hpp"
 #include "orchard_nav/ros/node.hpp"
 #include "orchard_nav/ros/time.hpp"
 #include "orchard_nav/runner/child_process.hpp"
 #include "orchard_nav/runner/topic_recorder.hpp"
 
 namespace orchard_nav::runner {
+
+std::string enclaveOf(const NodeLaunch& launch) { return "/orchard_nav/" + launch.name; }
+
 namespace {
 
 geometry_msgs::msg::Pose toPose(const Pose2D& p) {
@@ -51,15 +55,30 @@ sensor_msgs::msg::PointCloud2 makeCloud(const std::vector<CloudPoint>& points) {
   return cloud;
 }
 
-std::vector<std::string> commandLine(const std::string& bin_dir, const NodeLaunch& launch) {
-  std::vector<std::string> argv{bin_dir + "/" + launch.executable, "--ros-args"};
+std::vector<std::string> commandLine(const TrialConfig& config, const NodeLaunch& launch) {
+  std::vector<std::string> argv{config.bin_dir + "/" + launch.executable, "--ros-args"};
   if (!launch.params_file.empty()) {
     argv.insert(argv.end(), {"--params-file", launch.params_file});
   }
   for (const auto& [key, value] : launch.parameters) {
     argv.insert(argv.end(), {"-p", key + ":=" + value});
   }
+  if (!config.keystore.empty()) argv.insert(argv.end(), {"--enclave", enclaveOf(launch)});
   return argv;
+}
+
+// The nodes' environment: the domain and, with a keystore, SROS2's variables in Enforce mode
+// (a node without valid credentials exits instead of joining unsecured). An enclave override
+// inherited from the shell is cleared (empty is unset for rcl): it would put every node in
+// one enclave.
+std::vector<std::string> nodeEnvironment(const TrialConfig& config) {
+  std::vector<std::string> env = {"ROS_DOMAIN_ID=" + std::to_string(config.domain_id)};
+  if (!config.keystore.empty()) {
+    env.insert(env.end(),
+               {"ROS_SECURITY_ENABLE=true", "ROS_SECURITY_STRATEGY=Enforce",
+                "ROS_SECURITY_KEYSTORE=" + config.keystore, "ROS_SECURITY_ENCLAVE_OVERRIDE="});
+  }
+  return env;
 }
 
 void recordEveryTopic(TopicRecorder& recorder, int lidar_every) {
@@ -82,6 +101,21 @@ void recordEveryTopic(TopicRecorder& recorder, int lidar_every) {
   recorder.record<std_msgs::msg::Float32MultiArray>("/waypoint_speeds", Qos::latched());
 }
 
+// A trial is a closed world of processes on this host (the runner and the nodes it starts), so
+// ROS_AUTOMATIC_DISCOVERY_RANGE=OFF, under which no two processes meet, becomes LOCALHOST for
+// all of them; every other setting of the shell (LOCALHOST, SUBNET, static peers, a discovery
+// server) is kept, so that rviz2 or ros2 bag on the same terms can watch the trial.
+ros::DiscoverySettings trialDiscovery() {
+  ros::DiscoverySettings settings = ros::readDiscoverySettings();
+  if (settings.range == ros::DiscoveryRange::kOff) {
+    settings.range = ros::DiscoveryRange::kLocalhost;
+    settings.warnings.push_back(
+        "ROS_AUTOMATIC_DISCOVERY_RANGE=OFF would keep the trial's nodes (one process each) "
+        "apart: the trial runs with LOCALHOST");
+  }
+  return settings;
+}
+
 }  // namespace
 
 TrialResult runTrial(const TrialConfig& config, const ProgressCallback& progress) {
@@ -92,11 +126,22 @@ TrialResult runTrial(const TrialConfig& config, const ProgressCallback& progress
     throw std::invalid_argument("runTrial: waypoint mission needs one speed per pose");
   }
   TrialResult result;
-  const std::vector<std::string> env = {"ROS_DOMAIN_ID=" + std::to_string(config.domain_id)};
+  const ros::DiscoverySettings discovery = trialDiscovery();
+  std::vector<std::string> env = ros::discoveryEnvironment(discovery);
+  const std::vector<std::string> node_env = nodeEnvironment(config);
+  env.insert(env.end(), node_env.begin(), node_env.end());
 
   // Our own participant first, so that latched samples and the recorder are in place before
   // the nodes join (nothing is lost to discovery).
-  ros::Context context(ros::ContextOptions{config.domain_id, false, 8u << 20});
+  ros::Context context(ros::ContextOptions{config.domain_id, false, 8u << 20,
+                                           config.keystore.empty() ? "" : kRunnerEnclave,
+                                           discovery});
+  if (!config.keystore.empty() && !context.secured()) {
+    throw std::runtime_error(
+        "a keystore is given but this process's participant is not secured: set "
+        "ROS_SECURITY_ENABLE=true, ROS_SECURITY_STRATEGY=Enforce and ROS_SECURITY_KEYSTORE in its "
+        "environment (orchard_nav run --keystore does)");
+  }
   ros::RosArgs args;
   args.params.push_back({"", "use_sim_time", "true"});
   ros::Node node(context, ros::NodeOptions{"orchard_nav_runner", "/", args});
@@ -110,7 +155,7 @@ TrialResult runTrial(const TrialConfig& config, const ProgressCallback& progress
 
   std::shared_ptr<const nav_msgs::msg::Odometry> latest;
   auto truth = node.createSubscription<nav_msgs::msg::Odometry>(
-      "/sim/ground_truth", ros::Qos::defaults(),
+      "/sim/ground_truth", ros::Qos::defaults(500),
       [&](const std::shared_ptr<const nav_msgs::msg::Odometry>& msg) {
         // A stamp that is not a normalised ROS time is not a sample of the trajectory.
         if (!ros::isNormalised(msg->header().stamp())) return;
@@ -126,12 +171,19 @@ TrialResult runTrial(const TrialConfig& config, const ProgressCallback& progress
   auto collision = node.createSubscription<geometry_msgs::msg::PoseStamped>(
       "/sim/collision", ros::Qos::latched(), [&](const auto&) { result.collided = true; });
 
+  // The mission goes out only once the first ground-truth sample is in: the controller drives
+  // as soon as it has a mission, and the sim's writer may match the controller's reader before
+  // ours, so a mission published at once let the robot leave before the trajectory's first
+  // sample (measured: the first recorded sample at x = 0.93 m, t = 2.0 s, which the closest
+  // approach to the first waypoints then counted as error).
   std::shared_ptr<ros::Publisher<nav_msgs::msg::Path>> plan_pub;
   std::shared_ptr<ros::Publisher<geometry_msgs::msg::PoseArray>> waypoints_pub;
   std::shared_ptr<ros::Publisher<std_msgs::msg::Float32MultiArray>> speeds_pub;
+  nav_msgs::msg::Path path;
+  geometry_msgs::msg::PoseArray poses;
+  std_msgs::msg::Float32MultiArray speeds;
   if (config.mission.kind == TrialMission::Kind::kPlan) {
     plan_pub = node.createPublisher<nav_msgs::msg::Path>("/plan", ros::Qos::latched());
-    nav_msgs::msg::Path path;
     path.header().frame_id("odom");
     for (const auto& p : config.mission.poses) {
       geometry_msgs::msg::PoseStamped stamped;
@@ -139,22 +191,24 @@ TrialResult runTrial(const TrialConfig& config, const ProgressCallback& progress
       stamped.pose(toPose(p));
       path.poses().push_back(stamped);
     }
-    plan_pub->publish(path);
   } else {
     waypoints_pub =
         node.createPublisher<geometry_msgs::msg::PoseArray>("/waypoints", ros::Qos::latched());
     speeds_pub = node.createPublisher<std_msgs::msg::Float32MultiArray>("/waypoint_speeds",
                                                                         ros::Qos::latched());
-    geometry_msgs::msg::PoseArray poses;
     poses.header().frame_id("odom");
-    std_msgs::msg::Float32MultiArray speeds;
     for (std::size_t i = 0; i < config.mission.poses.size(); ++i) {
       poses.poses().push_back(toPose(config.mission.poses[i]));
       speeds.data().push_back(static_cast<float>(config.mission.speeds[i]));
     }
-    waypoints_pub->publish(poses);
-    speeds_pub->publish(speeds);
   }
+  bool mission_sent = false;
+  const auto sendMission = [&] {
+    if (plan_pub) plan_pub->publish(path);
+    if (waypoints_pub) waypoints_pub->publish(poses);
+    if (speeds_pub) speeds_pub->publish(speeds);
+    mission_sent = true;
+  };
 
   std::shared_ptr<ros::Publisher<sensor_msgs::msg::PointCloud2>> cloud_pub;
   std::unique_ptr<ros::Timer> cloud_timer;
@@ -175,7 +229,7 @@ TrialResult runTrial(const TrialConfig& config, const ProgressCallback& progress
   std::vector<std::unique_ptr<ChildProcess>> children;
   for (const auto& launch : config.nodes) {
     children.push_back(
-        std::make_unique<ChildProcess>(commandLine(config.bin_dir, launch), env, log(launch.name)));
+        std::make_unique<ChildProcess>(commandLine(config, launch), env, log(launch.name)));
   }
 
   const Pose2D& goal = config.mission.poses.back();
@@ -207,6 +261,7 @@ TrialResult runTrial(const TrialConfig& config, const ProgressCallback& progress
       }
       return false;
     }
+    if (!mission_sent) sendMission();
     const double t = ros::toSeconds(latest->header().stamp());
     if (start_time < 0) start_time = t;
     result.duration = t - start_time;

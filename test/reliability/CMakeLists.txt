@@ -43,13 +43,27 @@ foreach(part IN LISTS reliability_parts)
   include(${part})
 endforeach()
 
-# The soak program's statistics (src/reliability/soak_stats.cpp), without DDS.
+# The soak programs' statistics and loop geometry (src/reliability/soak_stats.cpp,
+# closed_loop.cpp), without DDS.
 if(EXISTS ${PROJECT_SOURCE_DIR}/src/reliability/soak_stats.cpp)
-  add_executable(test_reliability_soak_stats soak_stats_test.cpp
-                 ${PROJECT_SOURCE_DIR}/src/reliability/soak_stats.cpp)
+  add_executable(test_reliability_soak_stats soak_stats_test.cpp closed_loop_test.cpp
+                 ${PROJECT_SOURCE_DIR}/src/reliability/soak_stats.cpp
+                 ${PROJECT_SOURCE_DIR}/src/reliability/closed_loop.cpp)
   target_include_directories(test_reliability_soak_stats PRIVATE
     ${PROJECT_SOURCE_DIR}/src/reliability)
   target_link_libraries(test_reliability_soak_stats PRIVATE orchard_nav_warnings GTest::gtest_main)
   gtest_discover_tests(test_reliability_soak_stats DISCOVERY_TIMEOUT 120
                        PROPERTIES LABELS reliability)
+endif()
+
+# Live tuning in the closed loop: a lower speed limit set on the running controller and planner.
+if(reliability_have_nodes)
+  add_executable(test_reliability_live_tuning live_tuning_test.cpp)
+  reliability_node_paths(test_reliability_live_tuning)
+  target_include_directories(test_reliability_live_tuning PRIVATE
+    ${PROJECT_SOURCE_DIR}/test/components)
+  target_link_libraries(test_reliability_live_tuning
+    PRIVATE orchard_nav_ros orchard_nav_warnings GTest::gtest_main)
+  gtest_discover_tests(test_reliability_live_tuning DISCOVERY_TIMEOUT 120
+                       PROPERTIES TIMEOUT 150 LABELS "reliability;dds" RUN_SERIAL TRUE)
 endif()

@@ -22,6 +22,7 @@ struct RunOptions {
   std::string command_line;  ///< how the run was started, quoted in the report
   int domain_id = 0;
   int trials_override = 0;  ///< > 0 replaces the scenario's trial count (--trials)
+  std::string keystore;     ///< TrialConfig::keystore of every trial (--keystore); empty: none
   const std::atomic<bool>* stop_requested = nullptr;
   /// A trial's progress: trial k (1-based) of n, its label, and the trial's status line.
   std::function<void(int k, int n, const std::string& label, const std::string& status)> progress;
@@ -39,6 +40,7 @@ struct TrialRecord {
   evaluation::AvoidanceTrialEvaluation avoidance;  ///< orchard_avoidance
   evaluation::WaypointTrialEvaluation waypoints;   ///< waypoint_patterns
   std::string pattern, controller;
+  std::string condition;  ///< PatternCondition::name
   double spacing = 0.0;
   std::string variant;  ///< orchard_avoidance: the ScenarioVariant's name, empty without variants
   bool checked = true;  ///< whether the done criteria apply (ScenarioVariant::checked)
