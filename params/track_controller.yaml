@@ -18,9 +18,11 @@ track_controller:
     pause_duration: 2.0            # time at rest at a zero-speed waypoint [s], [0, 3600]
     lookahead_distance: 1.0        # Pure Pursuit lookahead L, pure_pursuit mode only [m], (0, 100]
     mode: clipped_p2p              # steering law for /waypoints missions: clipped_p2p | unclipped_p2p | pure_pursuit
-    local_plan_mode: pure_pursuit  # steering law for /local_plan (P2P on a 0.1 m dense plan commands ~half its curvature): same choices
+    aim_distance: 0.0              # P2P modes: aim at the path point this far ahead, 0 = at the next waypoint (paper) [m], 0 or [0.05, 100]
+    local_plan_mode: pure_pursuit  # steering law for /local_plan (the P2P laws command half the plan's curvature: docs/planner_extensions.md): same choices
     local_plan_lookahead: 0.8      # Pure Pursuit lookahead L for /local_plan [m], (0, 100]
-    local_plan_spacing: 0.5        # P2P modes on /local_plan: waypoints this far apart along the plan (paper's rule n = max(ceil(l/s) - 1, 0)), 0 = every pose [m], 0 or [0.05, 100]
+    local_plan_aim_distance: 0.4   # P2P modes on /local_plan: aim at the plan point this far ahead of the robot, 0 = drive to waypoints taken from the plan [m], 0 or [0.05, 100]
+    local_plan_spacing: 0.5        # P2P modes on /local_plan with local_plan_aim_distance 0: waypoints this far apart along the plan (paper's rule n = max(ceil(l/s) - 1, 0)), 0 = every pose [m], 0 or [0.05, 100]
     control_on_plan: true          # also run a control cycle (publish /cmd_vel) when a new /local_plan arrives, so the command reacts at once
     resample_spacing: 0.0          # densify every mission to this waypoint spacing, 0 off [m], 0 or [0.01, 100]
     autostart: true                # drive a new trajectory at once; false: wait for ~/start

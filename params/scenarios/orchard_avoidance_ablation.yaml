@@ -7,7 +7,8 @@
 # The table "Variants side by side" of DIR/report.md is the ablation. Only the default row is
 # checked against the done criteria. Every row but the last two follows /local_plan with Pure
 # Pursuit (the main job's tracker), so they differ only in the planner (and control_on_plan);
-# the last two follow it with the controller paper's clipped P2P law (local_plan_spacing).
+# the last two follow it with the controller paper's clipped P2P law (aimed along the plan, and
+# driven to waypoints taken from it).
 kind: orchard_avoidance        # orchard_avoidance | waypoint_patterns
 name: orchard_avoidance_ablation
 trials: 2                      # per variant
@@ -166,12 +167,12 @@ variants:                      # docs/scenarios.md; each runs every trial
     nodes:
       track_controller: {control_on_plan: false}
   - name: clipped_p2p           # the default planner, /local_plan followed by the paper's clipped P2P law
+    checked: false              # aimed at the plan point 0.4 m ahead (local_plan_aim_distance)
+    nodes:
+      track_controller: {local_plan_mode: clipped_p2p}
+  - name: clipped_p2p_waypoints # the same law driven to waypoints every 0.5 m along each plan
     checked: false
     nodes:
-      track_controller: {local_plan_mode: clipped_p2p, local_plan_spacing: 0.5}
-  - name: clipped_p2p_no_blending
-    checked: false
-    nodes:
-      track_controller: {local_plan_mode: clipped_p2p, local_plan_spacing: 0.5, tangent_blending_radius: 0.0}
+      track_controller: {local_plan_mode: clipped_p2p, local_plan_aim_distance: 0.0, local_plan_spacing: 0.5, tangent_blending_radius: 0.0}
 recording:
   lidar_every: 10              # record /ouster/points at 1 Hz (3 MB per scan); all else in full

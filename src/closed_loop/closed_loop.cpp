@@ -106,10 +106,12 @@ ClosedLoopResult runClosedLoop(const ClosedLoopConfig& config, const ProgressCal
     for (const auto& s : r.samples) timed.push_back({Pose2D{s.x, s.y, s.theta}, s.t});
     if (timed.empty()) return;
     controller::Mission mission = controller::missionFromTimedPath(timed);
-    if (config.controller.mode != controller::Mode::kPurePursuit && config.local_plan_spacing > 0.0)
+    if (config.controller.mode != controller::Mode::kPurePursuit &&
+        config.controller.aim_distance == 0.0 && config.local_plan_spacing > 0.0) {
       mission = controller::waypointsAlongArcLength(mission, config.local_plan_spacing,
                                                     controller.drivenWaypoint(),
                                                     config.controller.reach_radius);
+    }
     controller.replaceMission(mission, odom->pose, now);
     if (!config.control_on_plan) return;
     // As the node with control_on_plan: a new plan is acted on at once.

@@ -49,9 +49,9 @@ const parameters::Schema<ClosedLoopConfig>& planFollowingSchema() {
 
 /// One `nodes.<node>.<key>: text` override, by the ROS parameter name of the node's schema.
 /// The closed loop steers along the planner's trajectory, so the track controller's
-/// local_plan_mode / local_plan_lookahead (node parameters, not in the core's schema) set the
-/// core's mode / lookahead_distance, and local_plan_spacing / control_on_plan the closed loop's
-/// own (planFollowingSchema()).
+/// local_plan_mode / local_plan_lookahead / local_plan_aim_distance (node parameters, not in the
+/// core's schema) set the core's mode / lookahead_distance / aim_distance, and local_plan_spacing /
+/// control_on_plan the closed loop's own (planFollowingSchema()).
 bool applyOverride(ClosedLoopConfig& c, const std::string& node, const std::string& key,
                    const std::string& text, const std::string& where) {
   if (node == "planner")
@@ -64,6 +64,9 @@ bool applyOverride(ClosedLoopConfig& c, const std::string& node, const std::stri
     if (key == "local_plan_mode") return setFromText(schema, c.controller, "mode", text, where);
     if (key == "local_plan_lookahead") {
       return setFromText(schema, c.controller, "lookahead_distance", text, where);
+    }
+    if (key == "local_plan_aim_distance") {
+      return setFromText(schema, c.controller, "aim_distance", text, where);
     }
     if (setFromText(planFollowingSchema(), c, key, text, where)) return true;
     return setFromText(schema, c.controller, key, text, where);
@@ -95,6 +98,7 @@ ClosedLoopConfig configFromScenario(const runner::Scenario& s, int trial,
   // (track_controller local_plan_mode / local_plan_lookahead defaults).
   c.controller.mode = controller::Mode::kPurePursuit;
   c.controller.lookahead_distance = 0.8;
+  c.controller.aim_distance = 0.4;  // local_plan_aim_distance
   // As params/perception.yaml: the simulator's sensor frame and mounting (the core's defaults
   // are those of a generic robot).
   c.perception.sensor_frame = c.sim.lidar.frame_id;

@@ -129,7 +129,7 @@ void TrackControllerComponent::onLocalPlan(const nav_msgs::msg::Path& msg) {
   try {
     auto mission = conv::missionFromPath(msg, settings_.max_waypoints);
     if (settings_.local_plan_mode != controller::Mode::kPurePursuit &&
-        settings_.local_plan_spacing > 0.0) {
+        settings_.local_plan_aim_distance == 0.0 && settings_.local_plan_spacing > 0.0) {
       // The waypoint being driven to stays one of the next plan's (waypointsAlongArcLength).
       const std::optional<controller::Vec2> keep =
           source_ == Source::kLocalPlan ? controller_->drivenWaypoint() : std::nullopt;
@@ -202,9 +202,10 @@ void TrackControllerComponent::followMission(const controller::Mission& mission,
   const bool local = source == Source::kLocalPlan;
   const bool continue_plan = local && source_ == Source::kLocalPlan;
   if (local) {
-    controller_->setSteering(settings_.local_plan_mode, settings_.local_plan_lookahead);
+    controller_->setSteering(settings_.local_plan_mode, settings_.local_plan_lookahead,
+                             settings_.local_plan_aim_distance);
   } else {
-    controller_->setSteering(params_.mode, params_.lookahead_distance);
+    controller_->setSteering(params_.mode, params_.lookahead_distance, params_.aim_distance);
   }
   const auto report = continue_plan ? controller_->replaceMission(mission, *pose_, now())
                                     : controller_->setMission(mission, *pose_, now());

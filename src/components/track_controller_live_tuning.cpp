@@ -37,7 +37,8 @@ std::string TrackControllerComponent::applyParameterChanges(const ros::Parameter
   settings_ = next_settings;
   // setParameters took the /waypoints steering law; a followed /local_plan keeps its own.
   if (source_ == Source::kLocalPlan) {
-    controller_->setSteering(settings_.local_plan_mode, settings_.local_plan_lookahead);
+    controller_->setSteering(settings_.local_plan_mode, settings_.local_plan_lookahead,
+                             settings_.local_plan_aim_distance);
   }
   return "";
 }

@@ -17,6 +17,9 @@ const parameters::Schema<TrackControllerSettings>& trackControllerSettingsSchema
                                                      "steering law for /local_plan"),
           field<&S::local_plan_lookahead>("local_plan_lookahead", "m", openClosed(0, 100), kDyn,
                                           "Pure Pursuit lookahead L for /local_plan"),
+          field<&S::local_plan_aim_distance>(
+              "local_plan_aim_distance", "m", zeroOr(closed(0.05, 100)), kDyn,
+              "P2P modes on /local_plan: aim at the plan point this far ahead, 0 = at waypoints"),
           field<&S::local_plan_spacing>(
               "local_plan_spacing", "m", zeroOr(closed(0.05, 100)), kRo,
               "P2P modes on /local_plan: waypoints this far apart along the plan, 0 = every pose"),

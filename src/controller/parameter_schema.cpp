@@ -44,6 +44,9 @@ const parameters::Schema<Parameters>& parameterSchema() {
                                     "time at rest at a zero-speed waypoint"),
           field<&P::lookahead_distance>("lookahead_distance", "m", openClosed(0, 100), kDyn,
                                         "Pure Pursuit lookahead L (pure_pursuit mode only)"),
+          field<&P::aim_distance>(
+              "aim_distance", "m", zeroOr(closed(0.05, 100)), kDyn,
+              "P2P laws aim at the path point this far ahead, 0 = at the waypoint (paper)"),
           modeField<&P::mode>("mode", kRo, "steering law of /waypoints missions"),
           field<&P::resample_spacing>("resample_spacing", "m", zeroOr(closed(0.01, 100)), kRo,
                                       "densify missions to this waypoint spacing, 0 = off"),

@@ -78,10 +78,11 @@ FeasibilityReport TrackController::replaceMission(const Mission& mission,
                           params_.reach_radius, params_.max_speed);
 }
 
-void TrackController::setSteering(Mode mode, double lookahead_distance) {
+void TrackController::setSteering(Mode mode, double lookahead_distance, double aim_distance) {
   Parameters changed = params_;
   changed.mode = mode;
   changed.lookahead_distance = lookahead_distance;
+  changed.aim_distance = aim_distance;
   changed.validate();
   params_ = changed;
 }
@@ -218,7 +219,7 @@ bool TrackController::advance(const Pose2D& pose, double now) {
     return false;
   };
 
-  if (params_.mode != Mode::kPurePursuit) {
+  if (!params_.aimsAlongPath()) {
     while (dist(route.position(target_), pose) < params_.reach_radius) {
       if (route.isStop(target_)) return arrive(target_);
       ++target_;
@@ -226,9 +227,10 @@ bool TrackController::advance(const Pose2D& pose, double now) {
     return true;
   }
 
-  // Pure Pursuit: progress is the projection of the robot on the path up to the next stop.
+  // Aiming along the path: progress is the projection of the robot on the path up to the next
+  // stop.
   const std::size_t stop = route.nextStop(target_);
-  const double window = progress_.arc + 2.0 * params_.lookahead_distance + params_.reach_radius;
+  const double window = progress_.arc + 2.0 * aimLength() + params_.reach_radius;
   const Vec2 here{pose.x, pose.y};
   progress_ = route.project(here, progress_.segment, stop, window);
   const Vec2 w = route.position(stop);
@@ -250,15 +252,19 @@ Command TrackController::drive(const Pose2D& pose) {
   double heading_error = 0.0;
   double kappa = 0.0;
   double remaining = 0.0;  // path length to the next stop [m]
-  if (params_.mode == Mode::kPurePursuit) {
+  if (params_.aimsAlongPath()) {
     const std::size_t stop = route.nextStop(target_);
-    const Vec2 goal =
-        route.lookaheadPoint(progress_, stop, {pose.x, pose.y}, params_.lookahead_distance);
+    const Vec2 goal = route.lookaheadPoint(progress_, stop, {pose.x, pose.y}, aimLength());
     heading_error = headingError(pose, goal.x, goal.y);
-    const double alpha = std::abs(heading_error) <= M_PI / 2.0
-                             ? heading_error
-                             : std::copysign(M_PI / 2.0, heading_error);
-    kappa = purePursuitCurvature(alpha, params_.lookahead_distance);
+    if (params_.mode == Mode::kPurePursuit) {
+      const double alpha = std::abs(heading_error) <= M_PI / 2.0
+                               ? heading_error
+                               : std::copysign(M_PI / 2.0, heading_error);
+      kappa = purePursuitCurvature(alpha, params_.lookahead_distance);
+    } else {
+      kappa = p2pCurvature(heading_error, dist(goal, pose), params_.distance_regularizer);
+      if (params_.mode == Mode::kClippedP2P) kappa = clipCurvature(kappa, params_.maxCurvature());
+    }
     remaining = std::max(route.arcLength(stop) - progress_.arc, 0.0);
   } else {
     Vec2 aim = target;

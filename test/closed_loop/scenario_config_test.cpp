@@ -45,6 +45,11 @@ TEST(ScenarioConfig, OverridesSetTheRowsOfEachNodesSchema) {
   EXPECT_EQ(c.controller.mode, controller::Mode::kClippedP2P);
   EXPECT_DOUBLE_EQ(c.controller.lookahead_distance, 0.6);
   EXPECT_DOUBLE_EQ(c.controller.reach_radius, 0.2);
+  // The node's /local_plan aim distance (default 0.4 m) is the core's aim_distance.
+  EXPECT_DOUBLE_EQ(configWith("  track_controller: {}\n").controller.aim_distance, 0.4);
+  EXPECT_DOUBLE_EQ(
+      configWith("  track_controller: {local_plan_aim_distance: 0}\n").controller.aim_distance,
+      0.0);
 }
 
 TEST(ScenarioConfig, PlanFollowingSettingsAndExtensionFlagsAreOverridden) {

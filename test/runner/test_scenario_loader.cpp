@@ -41,6 +41,16 @@ TEST(ScenarioLoader, ShippedAvoidanceFileMatchesThePaperSetup) {
   EXPECT_DOUBLE_EQ(s.row_half_width, 2.25);  // half the row spacing
   ASSERT_EQ(s.world.boxes.size(), 1u);
   EXPECT_DOUBLE_EQ(s.world.boxes[0].y, 0.0);  // on the path
+  // Table 1 for both trackers of /local_plan: Pure Pursuit checked, the clipped P2P law reported.
+  ASSERT_EQ(s.variants.size(), 2u);
+  EXPECT_EQ(s.variants[0].name, "pure_pursuit");
+  EXPECT_TRUE(s.variants[0].checked);
+  EXPECT_EQ(s.variants[1].name, "clipped_p2p");
+  EXPECT_FALSE(s.variants[1].checked);
+  const auto& p2p = s.variants[1].node_parameters.at("track_controller");
+  ASSERT_EQ(p2p.size(), 1u);
+  EXPECT_EQ(p2p[0].first, "local_plan_mode");
+  EXPECT_EQ(p2p[0].second, "clipped_p2p");
 }
 
 TEST(ScenarioLoader, ShippedPatternsAndSmokeFilesLoad) {

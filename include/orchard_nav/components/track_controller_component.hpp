@@ -70,9 +70,14 @@ struct TrackControllerSettings {
   /// where it commands about half the plan's curvature (docs/scenarios.md).
   controller::Mode local_plan_mode = controller::Mode::kPurePursuit;
   double local_plan_lookahead = 0.8;  ///< [m] Pure Pursuit L for /local_plan, (0, 100]
-  /// [m] P2P modes on /local_plan: the plan is thinned to waypoints this far apart along its arc
-  /// length (controller::waypointsAlongArcLength, the paper's rule n = max(ceil(l / s) - 1, 0));
-  /// 0 drives the dense plan's poses as waypoints. 0 or [0.05, 100].
+  /// [m] P2P modes on /local_plan: the law aims at the plan's point this far ahead of the robot
+  /// (controller::Parameters::aim_distance); 0 drives to waypoints taken from the plan
+  /// (local_plan_spacing). 0 or [0.05, 100].
+  double local_plan_aim_distance = 0.4;
+  /// [m] P2P modes on /local_plan with local_plan_aim_distance 0: the plan is thinned to
+  /// waypoints this far apart along its arc length (controller::waypointsAlongArcLength, the
+  /// paper's rule n = max(ceil(l / s) - 1, 0)); 0 drives the dense plan's poses as waypoints.
+  /// 0 or [0.05, 100].
   double local_plan_spacing = 0.5;
   /// Also run a control cycle when a /local_plan arrives (so /cmd_vel reacts to a new plan at
   /// once, not up to 1 / rate_hz later); /cmd_vel then comes at rate_hz plus the plan rate.

@@ -88,6 +88,18 @@ struct Parameters {
   /// only in pure_pursuit mode.
   double lookahead_distance = 1.0;
 
+  /// P2P aim distance L_a [m], default 0 (the paper's: the law aims at the next waypoint),
+  /// range 0 or [0.05, 100]. Not in the paper. When > 0 the P2P laws aim at the point at
+  /// distance L_a on the path ahead of the robot's projection (the Pure Pursuit goal point),
+  /// kappa = clip(dtheta / max(L_a, eps), +-kappa_max), and progress along the path is the
+  /// projection, as in Pure Pursuit. On an arc of curvature k the goal point lies at
+  /// dtheta = k L_a / 2, so the law commands k / 2 at any L_a (Pure Pursuit's 2 sin(dtheta) / L
+  /// is k); on a lateral offset e its gain is e / L_a^2, Pure Pursuit's 2 e / L^2 at
+  /// L = sqrt(2) L_a; the missing k / 2 is made up by an offset of about k L_a^2 / 2.
+  /// For following a dense, continuously replanned trajectory (/local_plan), where a waypoint
+  /// 0.1 m ahead leaves dtheta to tracking noise (docs/planner_extensions.md).
+  double aim_distance = 0.0;
+
   /// Steering law, default clipped_p2p.
   Mode mode = Mode::kClippedP2P;
 
@@ -98,6 +110,10 @@ struct Parameters {
   /// Whether a mission drives as soon as it is set (default true, docs/design.md section 5). When
   /// false a mission waits in Stopped until start().
   bool autostart = true;
+
+  /// Whether the law aims along the path (Pure Pursuit, or P2P with aim_distance > 0) rather
+  /// than at the next waypoint.
+  bool aimsAlongPath() const { return mode == Mode::kPurePursuit || aim_distance > 0.0; }
 
   /// kappa_max = 1 / R_min [rad/m].
   double maxCurvature() const { return 1.0 / min_turning_radius; }

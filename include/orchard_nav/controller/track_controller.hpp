@@ -84,12 +84,13 @@ class TrackController {
   /// @throws std::invalid_argument if current_pose or now is not finite.
   FeasibilityReport replaceMission(const Mission& mission, const Pose2D& current_pose, double now);
 
-  /// Changes the steering law and the Pure Pursuit lookahead L, from the next update() on (the
-  /// node follows /local_plan with Pure Pursuit and /waypoints with the paper's P2P law). The
-  /// route projection Pure Pursuit uses is kept up to date in every mode, so a switch mid-mission
-  /// is safe. @throws std::invalid_argument (nothing changes) if lookahead_distance is not in
-  /// (0, 100].
-  void setSteering(Mode mode, double lookahead_distance);
+  /// Changes the steering law, the Pure Pursuit lookahead L and the P2P aim distance
+  /// (Parameters::aim_distance, 0 = at the waypoint), from the next update() on (the node follows
+  /// /local_plan and /waypoints with laws of their own). The route projection Pure Pursuit uses
+  /// is kept up to date in every mode, so a switch mid-mission is safe.
+  /// @throws std::invalid_argument (nothing changes) if lookahead_distance is not in (0, 100] or
+  /// aim_distance not 0 or in [0.05, 100].
+  void setSteering(Mode mode, double lookahead_distance, double aim_distance = 0.0);
 
   /// Replaces every parameter from the next update() on (live tuning between two cycles); the
   /// mission, its resampling, the FSM state and any running pause are kept. A lower max_speed
@@ -143,6 +144,10 @@ class TrackController {
   bool advance(const Pose2D& pose, double now);
   Command drive(const Pose2D& pose);
   Command idleCommand() const;
+  // The distance of the goal point on the path when aiming along it (Parameters::aimsAlongPath).
+  double aimLength() const {
+    return params_.mode == Mode::kPurePursuit ? params_.lookahead_distance : params_.aim_distance;
+  }
 
   Parameters params_;
   std::optional<Route> route_;
@@ -151,7 +156,7 @@ class TrackController {
   std::size_t target_ = 0;
   std::size_t pause_index_ = 0;
   double pause_start_ = 0.0;
-  PolylineProjection progress_;  // Pure Pursuit: last projection of the robot on the route
+  PolylineProjection progress_;  // aiming along the path: last projection of the robot on it
   std::vector<Request> pending_;
 };
 
