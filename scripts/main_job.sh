@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Installs the dependencies, builds, and runs the main job on its embedded default
 # (README's first command): the Smooth-Planner field experiment, params/scenarios/
-# orchard_avoidance.yaml (10 trials, every node a separate process over Fast DDS), which prints
-# Table 1 beside Smooth-Planner's values and writes out/orchard_avoidance/report.md. About 6 minutes.
+# orchard_avoidance.yaml (10 trials per tracker of the plan, every node a separate process over
+# Fast DDS), which prints Table 1 beside Smooth-Planner's values and writes
+# out/orchard_avoidance/report.md. About 12 minutes.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # Only what the main job needs is installed and built (install_deps.sh and build.sh
