@@ -13,9 +13,9 @@ out=${3:-ablation}
 scenario=params/scenarios/orchard_avoidance_ablation.yaml
 tool=$build/src/closed_loop/orchard_nav_closed_loop
 mkdir -p "$out"
-for variant in $(sed -n 's/^  - name: \([a-z0-9_]*\).*/\1/p' "$scenario"); do
+sed -n 's/^  - name: \([a-z0-9_]*\).*/\1/p' "$scenario" | while read -r variant; do
   # A row that fails the done criteria is a result here, not an error.
-  "$tool" "$scenario" --variant "$variant" --trials "$trials" >"$out/$variant.log" 2>&1 || true
+  "$tool" "$scenario" --variant "$variant" --trials "$trials" >"$out/$variant.log" 2>&1 </dev/null || true
   echo "== $variant"
   grep '^trial' "$out/$variant.log"
 done

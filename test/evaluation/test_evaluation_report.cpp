@@ -96,7 +96,12 @@ TEST(MarkdownTables, AvoidanceSummaryBesideThePaper) {
       << t;
   EXPECT_NE(t.find("| Min. safety margin (m) | 0.950 ± 0.141 | 0.90 ± 0.07 |"), std::string::npos)
       << t;
-  EXPECT_NE(t.find("| Avoidance duration (s) | 9.000 (1 n/a) | 9.65 ± 0.15 |"), std::string::npos)
+  EXPECT_NE(t.find("| Avoidance duration, full excursion (s) | 9.000 (1 n/a) | 9.65 ± 0.15 |"),
+            std::string::npos)
+      << t;
+  // Neither trial has stations (no obstacle cleared): the paper's span is n/a in both.
+  EXPECT_NE(t.find("| Avoidance duration, paper's span (s) | n/a (2 n/a) | 9.65 ± 0.15 |"),
+            std::string::npos)
       << t;
   EXPECT_NE(t.find("N = 2"), std::string::npos);
   const std::string trials = avoidanceTrialsTable({a, b});
