@@ -1,5 +1,6 @@
 #include "orchard_nav/closed_loop/scenario_config.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -27,10 +28,30 @@ bool setFromText(const parameters::Schema<Struct>& schema, Struct& values, const
   return true;
 }
 
+/// The track controller node's /local_plan settings that the closed loop acts out itself
+/// (components::trackControllerSettingsSchema() holds the node's rows, with the same names and
+/// ranges; the closed loop does not link the DDS node).
+const parameters::Schema<ClosedLoopConfig>& planFollowingSchema() {
+  using namespace orchard_nav::parameters;
+  using C = ClosedLoopConfig;
+  constexpr auto kRo = Mutability::kReadOnly;
+  static const Schema<C> kSchema{
+      "track_controller",
+      {
+          field<&C::local_plan_spacing>(
+              "local_plan_spacing", "m", zeroOr(closed(0.05, 100)), kRo,
+              "P2P modes on /local_plan: waypoints this far apart along the plan, 0 = every pose"),
+          field<&C::control_on_plan>("control_on_plan", "", finite(), kRo,
+                                     "act on a new /local_plan at once"),
+      }};
+  return kSchema;
+}
+
 /// One `nodes.<node>.<key>: text` override, by the ROS parameter name of the node's schema.
 /// The closed loop steers along the planner's trajectory, so the track controller's
-/// local_plan_mode / local_plan_lookahead (node parameters, not in the core's schema) set the
-/// core's mode / lookahead_distance.
+/// local_plan_mode / local_plan_lookahead / local_plan_aim_distance (node parameters, not in the
+/// core's schema) set the core's mode / lookahead_distance / aim_distance, and local_plan_spacing /
+/// control_on_plan the closed loop's own (planFollowingSchema()).
 bool applyOverride(ClosedLoopConfig& c, const std::string& node, const std::string& key,
                    const std::string& text, const std::string& where) {
   if (node == "planner")
@@ -44,6 +65,10 @@ bool applyOverride(ClosedLoopConfig& c, const std::string& node, const std::stri
     if (key == "local_plan_lookahead") {
       return setFromText(schema, c.controller, "lookahead_distance", text, where);
     }
+    if (key == "local_plan_aim_distance") {
+      return setFromText(schema, c.controller, "aim_distance", text, where);
+    }
+    if (setFromText(planFollowingSchema(), c, key, text, where)) return true;
     return setFromText(schema, c.controller, key, text, where);
   }
   return false;
@@ -51,7 +76,8 @@ bool applyOverride(ClosedLoopConfig& c, const std::string& node, const std::stri
 
 }  // namespace
 
-ClosedLoopConfig configFromScenario(const runner::Scenario& s, int trial) {
+ClosedLoopConfig configFromScenario(const runner::Scenario& s, int trial,
+                                    const std::string& variant) {
   if (s.kind != runner::ScenarioKind::kOrchardAvoidance) {
     throw std::invalid_argument(s.file + ": the closed loop runs orchard_avoidance scenarios only");
   }
@@ -72,6 +98,7 @@ ClosedLoopConfig configFromScenario(const runner::Scenario& s, int trial) {
   // (track_controller local_plan_mode / local_plan_lookahead defaults).
   c.controller.mode = controller::Mode::kPurePursuit;
   c.controller.lookahead_distance = 0.8;
+  c.controller.aim_distance = 0.4;  // local_plan_aim_distance
   // As params/perception.yaml: the simulator's sensor frame and mounting (the core's defaults
   // are those of a generic robot).
   c.perception.sensor_frame = c.sim.lidar.frame_id;
@@ -91,15 +118,27 @@ ClosedLoopConfig configFromScenario(const runner::Scenario& s, int trial) {
   }
   c.timeout = s.timeout;
   c.goal_tolerance = s.goal_tolerance;
-  for (const auto& [node, overrides] : s.node_parameters) {
-    for (const auto& [key, value] : overrides) {
-      const std::string where = s.file + ": nodes." + node + "." + key;
-      if (!applyOverride(c, node, key, value, where)) {
-        throw std::invalid_argument(where +
-                                    ": not supported by the closed loop (it maps the parameters "
-                                    "of the planner, perception and track controller schemas)");
+  auto apply = [&](const runner::NodeOverrides& all, const std::string& path) {
+    for (const auto& [node, overrides] : all) {
+      for (const auto& [key, value] : overrides) {
+        const std::string where = s.file + ": " + path + "." + node + "." + key;
+        if (!applyOverride(c, node, key, value, where)) {
+          throw std::invalid_argument(where +
+                                      ": not supported by the closed loop (it maps the parameters "
+                                      "of the planner, perception and track controller schemas)");
+        }
       }
     }
+  };
+  apply(s.node_parameters, "nodes");
+  if (!variant.empty()) {
+    const auto it =
+        std::find_if(s.variants.begin(), s.variants.end(),
+                     [&](const runner::ScenarioVariant& v) { return v.name == variant; });
+    if (it == s.variants.end()) {
+      throw std::invalid_argument(s.file + ": no variant named '" + variant + "'");
+    }
+    apply(it->node_parameters, "variants." + variant + ".nodes");
   }
   c.validate();
   return c;

@@ -3,6 +3,7 @@ add_library(orchard_nav_controller STATIC
   parameter_schema.cpp
   parameters.cpp
   mission.cpp
+  plan_waypoints.cpp
   feasibility.cpp
   route.cpp
   track_controller.cpp

@@ -103,6 +103,36 @@ const parameters::Schema<Parameters>& parameterSchema() {
                               "sensor origin in base_link, y"),
           field<&P::sensor_z>("sensor_z", "m", closed(-100, 100), kRo,
                               "sensor origin in base_link, z"),
+          // Extensions beyond the paper: false gives the paper's form (params/paper_pure.yaml).
+          field<&P::rejoin_blend>("rejoin_blend", "", finite(), kRo,
+                                  "extension, false = paper: Phi_0 blends from the robot's offset "
+                                  "into the task path"),
+          field<&P::rejoin_length_per_offset>(
+              "rejoin_length_per_offset", "", closed(0.5, 20), kRo,
+              "rejoin blend length per metre of offset from the path (the return leg)"),
+          field<&P::free_start_acceleration>(
+              "free_start_acceleration", "", finite(), kRo,
+              "extension, false = paper: the start acceleration is optimised"),
+          field<&P::start_from_previous_plan>(
+              "start_from_previous_plan", "", finite(), kRo,
+              "extension, false = paper: start speed and normal acceleration from the previous "
+              "plan"),
+          field<&P::start_speed_recovery>(
+              "start_speed_recovery", "", finite(), kRo,
+              "extension, false = paper: start tangential acceleration towards the path speed"),
+          field<&P::retry_push_anchors>(
+              "retry_push_anchors", "", finite(), kRo,
+              "extension, false = paper: retries push anchors away along the distance gradient"),
+          field<&P::astar_two_tier>(
+              "astar_two_tier", "", finite(), kRo,
+              "extension, false = paper: A* may enter clearance_margin at a cost in narrow gaps"),
+          field<&P::astar_side_hysteresis>(
+              "astar_side_hysteresis", "", finite(), kRo,
+              "extension, false = paper: A* prefers the previous cycle's detour side"),
+          field<&P::brake_before_collision>(
+              "brake_before_collision", "", finite(), kRo,
+              "extension, false = paper: a collision far ahead brakes before it "
+              "(collision_ahead) instead of stopping"),
           field<&P::max_obstacle_points>("max_obstacle_points", "", closed(1, 1e9), kRo,
                                          "most obstacle points the planner accepts per cycle"),
           field<&P::max_path_points>("max_path_points", "", closed(2, 1e9), kRo,

@@ -45,6 +45,30 @@ TEST(ScenarioConfig, OverridesSetTheRowsOfEachNodesSchema) {
   EXPECT_EQ(c.controller.mode, controller::Mode::kClippedP2P);
   EXPECT_DOUBLE_EQ(c.controller.lookahead_distance, 0.6);
   EXPECT_DOUBLE_EQ(c.controller.reach_radius, 0.2);
+  // The node's /local_plan aim distance (default 0.4 m) is the core's aim_distance.
+  EXPECT_DOUBLE_EQ(configWith("  track_controller: {}\n").controller.aim_distance, 0.4);
+  EXPECT_DOUBLE_EQ(
+      configWith("  track_controller: {local_plan_aim_distance: 0}\n").controller.aim_distance,
+      0.0);
+}
+
+TEST(ScenarioConfig, PlanFollowingSettingsAndExtensionFlagsAreOverridden) {
+  const ClosedLoopConfig c = configWith(
+      "  planner: {rejoin_blend: false, rejoin_length_per_offset: 1.5, astar_two_tier: false}\n"
+      "  track_controller: {local_plan_spacing: 0.8, control_on_plan: false}\n");
+  EXPECT_FALSE(c.planner.rejoin_blend);
+  EXPECT_DOUBLE_EQ(c.planner.rejoin_length_per_offset, 1.5);
+  EXPECT_FALSE(c.planner.astar_two_tier);
+  EXPECT_TRUE(c.planner.retry_push_anchors);  // untouched: the default
+  EXPECT_DOUBLE_EQ(c.local_plan_spacing, 0.8);
+  EXPECT_FALSE(c.control_on_plan);
+  EXPECT_DOUBLE_EQ(configWith("  track_controller: {local_plan_spacing: 0}\n").local_plan_spacing,
+                   0.0);
+  const std::string spacing = errorOf("  track_controller: {local_plan_spacing: 0.01}\n");
+  EXPECT_NE(spacing.find("nodes.track_controller.local_plan_spacing"), std::string::npos)
+      << spacing;
+  const std::string flag = errorOf("  track_controller: {control_on_plan: maybe}\n");
+  EXPECT_NE(flag.find("nodes.track_controller.control_on_plan"), std::string::npos) << flag;
 }
 
 TEST(ScenarioConfig, BadOverridesNameTheKeyAndTheExpectation) {

@@ -2,6 +2,8 @@
 // out-of-range value is an error naming the file and the key.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <map>
 #include <stdexcept>
 #include <string>
 
@@ -10,6 +12,7 @@
 using orchard_nav::runner::loadScenario;
 using orchard_nav::runner::ObstacleSource;
 using orchard_nav::runner::parseScenario;
+using orchard_nav::runner::Scenario;
 using orchard_nav::runner::ScenarioKind;
 
 namespace {
@@ -38,6 +41,16 @@ TEST(ScenarioLoader, ShippedAvoidanceFileMatchesThePaperSetup) {
   EXPECT_DOUBLE_EQ(s.row_half_width, 2.25);  // half the row spacing
   ASSERT_EQ(s.world.boxes.size(), 1u);
   EXPECT_DOUBLE_EQ(s.world.boxes[0].y, 0.0);  // on the path
+  // Table 1 for both trackers of /local_plan: Pure Pursuit checked, the clipped P2P law reported.
+  ASSERT_EQ(s.variants.size(), 2u);
+  EXPECT_EQ(s.variants[0].name, "pure_pursuit");
+  EXPECT_TRUE(s.variants[0].checked);
+  EXPECT_EQ(s.variants[1].name, "clipped_p2p");
+  EXPECT_FALSE(s.variants[1].checked);
+  const auto& p2p = s.variants[1].node_parameters.at("track_controller");
+  ASSERT_EQ(p2p.size(), 1u);
+  EXPECT_EQ(p2p[0].first, "local_plan_mode");
+  EXPECT_EQ(p2p[0].second, "clipped_p2p");
 }
 
 TEST(ScenarioLoader, ShippedPatternsAndSmokeFilesLoad) {
@@ -54,6 +67,34 @@ TEST(ScenarioLoader, ShippedPatternsAndSmokeFilesLoad) {
   EXPECT_DOUBLE_EQ(p.matrix.conditions[2].min_turning_radius, 0.40);
   const auto c = loadScenario(std::string(ORCHARD_NAV_SCENARIO_DIR) + "/ci_smoke.yaml");
   EXPECT_EQ(c.trials, 1);
+}
+
+TEST(ScenarioLoader, ShippedAblationTurnsEveryExtensionOffInItsPaperPureRow) {
+  const auto a =
+      loadScenario(std::string(ORCHARD_NAV_SCENARIO_DIR) + "/orchard_avoidance_ablation.yaml");
+  ASSERT_FALSE(a.variants.empty());
+  const auto& pure = a.variants.front();
+  EXPECT_EQ(pure.name, "paper_pure");
+  EXPECT_FALSE(pure.checked);
+  std::map<std::string, std::string> planner(pure.node_parameters.at("planner").begin(),
+                                             pure.node_parameters.at("planner").end());
+  for (const char* flag : {"rejoin_blend", "free_start_acceleration", "start_from_previous_plan",
+                           "start_speed_recovery", "retry_push_anchors", "astar_two_tier",
+                           "astar_side_hysteresis", "brake_before_collision"}) {
+    EXPECT_EQ(planner[flag], "false") << flag;
+  }
+  EXPECT_DOUBLE_EQ(std::stod(planner["lambda_path"]), 0.0);
+  EXPECT_DOUBLE_EQ(std::stod(planner["clearance_margin"]), 0.0);
+  EXPECT_EQ(pure.node_parameters.at("track_controller")[0],
+            std::make_pair(std::string("control_on_plan"), std::string("false")));
+  // The default row overrides nothing and is the only one checked.
+  const auto last = std::find_if(a.variants.begin(), a.variants.end(),
+                                 [](const auto& v) { return v.name == "default"; });
+  ASSERT_NE(last, a.variants.end());
+  EXPECT_TRUE(last->node_parameters.empty());
+  EXPECT_EQ(
+      std::count_if(a.variants.begin(), a.variants.end(), [](const auto& v) { return v.checked; }),
+      1);
 }
 
 TEST(ScenarioLoader, GoodInlineFileKeepsEveryValue) {
@@ -85,6 +126,44 @@ nodes: {planner: {horizon: 6.0, lambda_path: [1, 2]}}
   EXPECT_EQ(s.node_parameters.at("planner")[0].first, "horizon");
   EXPECT_EQ(s.node_parameters.at("planner")[0].second, "6.0");
   EXPECT_EQ(s.node_parameters.at("planner")[1].second, "[1, 2]");
+}
+
+TEST(ScenarioLoader, VariantsCarryTheirOwnOverridesAndChecks) {
+  const Scenario s = parseScenario(R"(kind: orchard_avoidance
+nodes: {planner: {horizon: 6.0}}
+variants:
+  - {name: clipped_p2p, nodes: {track_controller: {local_plan_mode: clipped_p2p}}}
+  - {name: paper_pure, checked: false, nodes: {planner: {rejoin_blend: false}}}
+  - {name: default}
+)",
+                                   "s.yaml");
+  ASSERT_EQ(s.variants.size(), 3u);
+  EXPECT_EQ(s.variants[0].name, "clipped_p2p");
+  EXPECT_TRUE(s.variants[0].checked);
+  EXPECT_EQ(s.variants[0].node_parameters.at("track_controller")[0].second, "clipped_p2p");
+  EXPECT_FALSE(s.variants[1].checked);
+  EXPECT_EQ(s.variants[1].node_parameters.at("planner")[0].first, "rejoin_blend");
+  EXPECT_TRUE(s.variants[2].node_parameters.empty());
+  EXPECT_EQ(s.node_parameters.at("planner")[0].first, "horizon");  // the shared ones stay
+}
+
+TEST(ScenarioLoader, BadVariantsAreNamed) {
+  EXPECT_NE(errorOf("kind: orchard_avoidance\nvariants: []\n").find("variants"), std::string::npos);
+  EXPECT_NE(errorOf("kind: orchard_avoidance\nvariants: [{name: A b}]\n").find("variants[0].name"),
+            std::string::npos);
+  EXPECT_NE(errorOf("kind: orchard_avoidance\nvariants: [{name: a}, {name: a}]\n").find("twice"),
+            std::string::npos);
+  EXPECT_NE(errorOf("kind: orchard_avoidance\nvariants: [{name: a, checked: 3}]\n")
+                .find("variants[0].checked"),
+            std::string::npos);
+  EXPECT_NE(errorOf("kind: orchard_avoidance\nvariants: [{name: a, nodes: {x: {}}}]\n")
+                .find("variants[0].nodes.x"),
+            std::string::npos);
+  EXPECT_NE(errorOf("kind: orchard_avoidance\nvariants: [{name: a, nodes: {planner: {seed: 1}}}]\n")
+                .find("set by the runner"),
+            std::string::npos);
+  EXPECT_NE(errorOf("kind: waypoint_patterns\nvariants: [{name: a}]\n").find("only for kind"),
+            std::string::npos);
 }
 
 TEST(ScenarioLoader, UnknownKeysAreNamedWithTheFile) {

@@ -42,6 +42,8 @@ struct TrialRecord {
   std::string pattern, controller;
   std::string condition;  ///< PatternCondition::name
   double spacing = 0.0;
+  std::string variant;  ///< orchard_avoidance: the ScenarioVariant's name, empty without variants
+  bool checked = true;  ///< whether the done criteria apply (ScenarioVariant::checked)
   std::vector<evaluation::Point2> waypoint_positions;
 };
 
