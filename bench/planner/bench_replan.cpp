@@ -5,8 +5,8 @@
 // querying the map), of the front-end (everything but L-BFGS) and of the optimisation, all wall
 // time; p50/p99 of the thread's CPU time per replan (wall time minus preemption on a shared
 // machine); p50/p99 of the map update per cloud (fusion, k-d tree, A* occupancy), wall and
-// thread CPU time; mean L-BFGS iterations and evaluations; plan
-// quality (the smallest clearance to the cloud over all plans, the mean of each plan's peak
+// thread CPU time; the cloud's and the map's point counts; mean L-BFGS iterations and evaluations;
+// plan quality (the smallest clearance to the cloud over all plans, the mean of each plan's peak
 // curvature and its length); cold against hot start; growth with horizon length and cloud size.
 //
 //   bench_planner_replan --benchmark_counters_tabular=true
@@ -160,6 +160,7 @@ void runReplan(benchmark::State& state, const Parameters& params, const scenes::
   state.counters["evals"] = evaluations / n;
   state.counters["fail_rate"] = failures / n;
   state.counters["map_pts"] = points / n;
+  state.counters["cloud_pts"] = static_cast<double>(scene.cloud.size());
   state.counters["clear_min"] = min_clearance;
   state.counters["curv_mean"] = plans > 0.0 ? curvature / plans : 0.0;
   state.counters["len_mean"] = plans > 0.0 ? length / plans : 0.0;
@@ -202,12 +203,13 @@ BENCHMARK(BM_ReplanHorizon)
     ->Iterations(1000)
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ReplanStoppingRule)->DenseRange(2, 6)->Iterations(1000)->Unit(benchmark::kMicrosecond);
+// 3..40 points per ring: clouds of 0.96k, 2.6k, 5.1k (the benchmark's), 10k and 12.8k points.
 BENCHMARK(BM_ReplanCloudSize)
+    ->Arg(3)
     ->Arg(8)
     ->Arg(16)
     ->Arg(32)
-    ->Arg(64)
-    ->Arg(128)
+    ->Arg(40)
     ->Iterations(1000)
     ->Unit(benchmark::kMicrosecond);
 

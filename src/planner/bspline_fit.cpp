@@ -92,26 +92,29 @@ UniformBSpline fitUniformBSpline(const std::vector<FitTarget>& targets, int num_
   const double duration = (n - p) * dt;
   Eigen::MatrixXd h = Eigen::MatrixXd::Zero(n_free, n_free);
   Eigen::MatrixXd g = Eigen::MatrixXd::Zero(n_free, 2);
-  Eigen::VectorXd powers(p + 1);
-
-  // Accumulates the normal equations of one residual row sum_k c_k Q_{idx_k} - y.
-  auto addRow = [&](const std::vector<std::pair<int, double>>& coeffs, const Eigen::Vector2d& y,
+  // Accumulates the normal equations of one residual row sum_k c[k] Q_{idx[k]} - y (plain arrays:
+  // this runs for every target and regulariser row of every fit, twice per replan).
+  auto addRow = [&](const int* idx, const double* c, int count, const Eigen::Vector2d& y,
                     double weight) {
     Eigen::Vector2d rhs = y;
-    for (const auto& [idx, c] : coeffs) {
-      if (idx < first_free || idx >= end_free) rhs -= c * q.col(idx);
+    for (int k = 0; k < count; ++k) {
+      if (idx[k] < first_free || idx[k] >= end_free) rhs -= c[k] * q.col(idx[k]);
     }
-    for (const auto& [i, ci] : coeffs) {
+    for (int a = 0; a < count; ++a) {
+      const int i = idx[a];
       if (i < first_free || i >= end_free) continue;
-      g.row(i - first_free) += weight * ci * rhs.transpose();
-      for (const auto& [j, cj] : coeffs) {
-        if (j < first_free || j >= end_free) continue;
-        h(i - first_free, j - first_free) += weight * ci * cj;
+      g.row(i - first_free) += weight * c[a] * rhs.transpose();
+      for (int b = 0; b < count; ++b) {
+        const int jj = idx[b];
+        if (jj < first_free || jj >= end_free) continue;
+        h(i - first_free, jj - first_free) += weight * c[a] * c[b];
       }
     }
   };
 
-  std::vector<std::pair<int, double>> coeffs(p + 1);
+  int idx[8];
+  double coeff[8];
+  double powers[8];
   for (const FitTarget& target : targets) {
     if (!std::isfinite(target.t) || !target.position.allFinite() || target.t < -1e-9 ||
         target.t > duration + 1e-9) {
@@ -120,14 +123,20 @@ UniformBSpline fitUniformBSpline(const std::vector<FitTarget>& targets, int num_
     const double x = std::clamp(target.t, 0.0, duration) / dt;
     const int j = std::clamp(static_cast<int>(std::floor(x)), 0, n - p - 1);
     const double u = std::clamp(x - j, 0.0, 1.0);
-    powers(0) = 1.0;
-    for (int i = 1; i <= p; ++i) powers(i) = powers(i - 1) * u;
-    const Eigen::VectorXd w = basis.transpose() * powers;
-    for (int k = 0; k <= p; ++k) coeffs[k] = {j + k, w(k)};
-    addRow(coeffs, target.position, 1.0);
+    powers[0] = 1.0;
+    for (int i = 1; i <= p; ++i) powers[i] = powers[i - 1] * u;
+    for (int k = 0; k <= p; ++k) {
+      double w = 0.0;
+      for (int i = 0; i <= p; ++i) w += basis(i, k) * powers[i];
+      idx[k] = j + k;
+      coeff[k] = w;
+    }
+    addRow(idx, coeff, p + 1, target.position, 1.0);
   }
+  const double second_difference[3] = {1.0, -2.0, 1.0};
   for (int i = 1; i + 1 < n; ++i) {
-    addRow({{i - 1, 1.0}, {i, -2.0}, {i + 1, 1.0}}, Eigen::Vector2d::Zero(), kRegulariserWeight);
+    const int rows[3] = {i - 1, i, i + 1};
+    addRow(rows, second_difference, 3, Eigen::Vector2d::Zero(), kRegulariserWeight);
   }
   const Eigen::MatrixXd sol = h.ldlt().solve(g);
   q.middleCols(first_free, n_free) = sol.transpose();

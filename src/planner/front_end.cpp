@@ -41,8 +41,8 @@ void FrontEnd::setObstacles(const std::vector<Eigen::Vector2d>* points, const Ei
 }
 
 void FrontEnd::beginCycle(const Eigen::Vector2d& origin) {
-  if (!current_sides_.empty()) previous_sides_ = std::move(current_sides_);
-  current_sides_.clear();
+  if (!current_detours_.empty()) previous_detours_ = std::move(current_detours_);
+  current_detours_.clear();
   origin_ = origin;
   occupancy_.setQueryOffset(origin_);
 }
@@ -56,6 +56,28 @@ const InflatedOccupancy& FrontEnd::occupancy() {
     built_ = true;
   }
   return occupancy_;
+}
+
+std::optional<std::vector<Eigen::Vector2d>> FrontEnd::reusableGuide(
+    const InflatedOccupancy& grid, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+    const Eigen::Vector2d& midpoint) const {
+  const Eigen::Vector2d chord = b - a;
+  const double chord2 = chord.squaredNorm();
+  if (!(chord2 > 0.0)) return std::nullopt;
+  for (const Detour& d : previous_detours_) {
+    if ((d.midpoint - midpoint).norm() >= kReuseDistance || d.path.size() < 3) continue;
+    std::vector<Eigen::Vector2d> guide{a};
+    for (std::size_t i = 1; i + 1 < d.path.size(); ++i) {
+      const Eigen::Vector2d v = d.path[i] - origin_;
+      const double along = (v - a).dot(chord) / chord2;
+      if (along > 0.0 && along < 1.0) guide.push_back(v);
+    }
+    guide.push_back(b);
+    if (guide.size() >= 3 && GridAStar::polylineClear(grid, guide, grid.inflationRadius())) {
+      return guide;
+    }
+  }
+  return std::nullopt;
 }
 
 FrontEndResult FrontEnd::run(const Eigen::Matrix2Xd& q, int fixed_front, int fixed_back,
@@ -108,17 +130,22 @@ FrontEndResult FrontEnd::run(const Eigen::Matrix2Xd& q, int fixed_front, int fix
     // are moved outwards along the control polygon while possible.
     while (a > 0 && grid.blocked(grid.cellOf(q.col(a)))) --a;
     while (b < n - 1 && grid.blocked(grid.cellOf(q.col(b)))) ++b;
-    ++out.searches;
-    // Prefer the side taken last cycle by a detour around the same place (within 2 m).
     const Eigen::Vector2d mid = 0.5 * (q.col(a) + q.col(b)) + origin_;
-    int preferred = 0;
-    for (const auto& [where, side] : previous_sides_) {
-      if ((where - mid).norm() < 2.0) preferred = side;
+    auto path = reusableGuide(grid, q.col(a), q.col(b), mid);
+    if (path) {
+      ++out.reused_guides;
+    } else {
+      ++out.searches;
+      // Prefer the side taken last cycle by a detour around the same place.
+      int preferred = 0;
+      for (const Detour& d : previous_detours_) {
+        if ((d.midpoint - mid).norm() < kReuseDistance) preferred = d.side;
+      }
+      // Two-tier A*: the margin is kept where the row allows, given up (never below d_safe) only
+      // in a gap narrower than 2 (d_safe + margin).
+      path = astar_.search(grid, q.col(a), q.col(b), preferred, safe_distance_);
+      out.expansions += astar_.lastExpansions();
     }
-    // Two-tier A*: the margin is kept where the row allows, given up (never below d_safe) only in
-    // a gap narrower than 2 (d_safe + margin).
-    auto path = astar_.search(grid, q.col(a), q.col(b), preferred, safe_distance_);
-    out.expansions += astar_.lastExpansions();
     if (!path) {
       std::ostringstream os;
       os << "no collision-free guiding path between control points " << a << " and " << b
@@ -131,7 +158,9 @@ FrontEndResult FrontEnd::run(const Eigen::Matrix2Xd& q, int fixed_front, int fix
       const double fraction = static_cast<double>(i - a) / (b - a);
       out.anchors.push_back({i, pointAlongPolyline(*path, fraction)});
     }
-    current_sides_.emplace_back(mid, GridAStar::sideOf(*path));
+    std::vector<Eigen::Vector2d> in_plan_frame = *path;
+    for (auto& v : in_plan_frame) v += origin_;
+    current_detours_.push_back({mid, GridAStar::sideOf(*path), std::move(in_plan_frame)});
     out.guide_paths.push_back(std::move(*path));
     out.runs.emplace_back(a, b);
   }

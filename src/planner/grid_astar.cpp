@@ -26,7 +26,7 @@ struct OpenEntry {
 
 bool GridAStar::lineFree(const InflatedOccupancy& grid, const Eigen::Vector2d& a,
                          const Eigen::Vector2d& b, const Eigen::Vector2i& start_cell,
-                         const Eigen::Vector2i& goal_cell, double bound) const {
+                         const Eigen::Vector2i& goal_cell, double bound) {
   const double len = (b - a).norm();
   const int steps = std::max(1, static_cast<int>(std::ceil(len / (0.25 * grid.resolution()))));
   for (int k = 0; k <= steps; ++k) {
@@ -50,9 +50,22 @@ std::optional<std::vector<Eigen::Vector2d>> GridAStar::search(const InflatedOccu
 
   const int w = grid.width();
   const std::size_t n = static_cast<std::size_t>(w) * grid.height();
-  g_.assign(n, std::numeric_limits<float>::infinity());
-  parent_.assign(n, -1);
-  closed_.assign(n, 0);
+  if (stamp_.size() != n || search_ == std::numeric_limits<std::uint32_t>::max()) {
+    g_.assign(n, 0.0f);
+    parent_.assign(n, -1);
+    closed_.assign(n, 0);
+    stamp_.assign(n, 0);
+    search_ = 0;
+  }
+  ++search_;
+  // First touch of a cell in this search: unvisited.
+  auto touch = [this](int i) {
+    if (stamp_[i] == search_) return;
+    stamp_[i] = search_;
+    g_[i] = std::numeric_limits<float>::infinity();
+    parent_[i] = -1;
+    closed_[i] = 0;
+  };
   auto index = [w](const Eigen::Vector2i& c) { return c.y() * w + c.x(); };
   const double inflation = grid.inflationRadius();
   const bool two_tier = hard_clearance < inflation;
@@ -71,6 +84,7 @@ std::optional<std::vector<Eigen::Vector2d>> GridAStar::search(const InflatedOccu
 
   const Eigen::Vector2d chord = goal - start;
   std::priority_queue<OpenEntry, std::vector<OpenEntry>, std::greater<OpenEntry>> open;
+  touch(index(s));
   g_[index(s)] = 0.0f;
   open.push({octile(s, t), index(s)});
   static const int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
@@ -95,6 +109,7 @@ std::optional<std::vector<Eigen::Vector2d>> GridAStar::search(const InflatedOccu
         continue;
       }
       const int ni = index(nb);
+      touch(ni);
       float step = (k < 4 ? 1.0f : kSqrt2) * marginFactor(nb);
       if (preferred_side != 0) {
         const Eigen::Vector2d c_nb = grid.centreOf(nb) - start;
@@ -140,6 +155,17 @@ std::optional<std::vector<Eigen::Vector2d>> GridAStar::search(const InflatedOccu
     i = j;
   }
   return path;
+}
+
+bool GridAStar::polylineClear(const InflatedOccupancy& grid,
+                              const std::vector<Eigen::Vector2d>& path, double bound) {
+  if (path.size() < 2) return false;
+  const Eigen::Vector2i s = grid.cellOf(path.front());
+  const Eigen::Vector2i t = grid.cellOf(path.back());
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    if (!lineFree(grid, path[i], path[i + 1], s, t, bound)) return false;
+  }
+  return true;
 }
 
 int GridAStar::sideOf(const std::vector<Eigen::Vector2d>& path) {

@@ -22,11 +22,9 @@ double factorial(int n) {
 
 }  // namespace
 
-Eigen::MatrixXd uniformBasisMatrix(int degree) {
-  if (degree < 1 || degree > 7) {
-    throw std::invalid_argument("uniformBasisMatrix: degree must be in [1, 7]");
-  }
-  const int p = degree;
+namespace {
+
+Eigen::MatrixXd computeBasisMatrix(int p) {
   Eigen::MatrixXd m(p + 1, p + 1);
   // Qin (2000): m_ij = C(p, i) / p! * sum_{s=j}^{p} (-1)^(s-j) C(p+1, s-j) (p-s)^(p-i).
   for (int i = 0; i <= p; ++i) {
@@ -40,6 +38,21 @@ Eigen::MatrixXd uniformBasisMatrix(int degree) {
     }
   }
   return m;
+}
+
+}  // namespace
+
+Eigen::MatrixXd uniformBasisMatrix(int degree) {
+  if (degree < 1 || degree > 7) {
+    throw std::invalid_argument("uniformBasisMatrix: degree must be in [1, 7]");
+  }
+  // Computed once per degree (std::pow sums): every spline and every fit of every replan asks.
+  static const std::vector<Eigen::MatrixXd> kByDegree = [] {
+    std::vector<Eigen::MatrixXd> table(8);
+    for (int p = 1; p <= 7; ++p) table[p] = computeBasisMatrix(p);
+    return table;
+  }();
+  return kByDegree[degree];
 }
 
 UniformBSpline::UniformBSpline(Eigen::Matrix2Xd control_points, int degree, double knot_interval)
@@ -76,22 +89,28 @@ Eigen::Vector2d UniformBSpline::derivative(double t, int order) const {
   int j = 0;
   double u = 0.0;
   locate(t, &j, &u);
-  // d^r/du^r u^i = i!/(i-r)! u^(i-r); chain rule du/dt = 1/dt. Fixed-capacity vectors and
-  // incremental powers: this is the inner loop of sampling and of the post-check.
-  using Small = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 8, 1>;
-  Small powers = Small::Zero(degree_ + 1);
+  // d^r/du^r u^i = i!/(i-r)! u^(i-r); chain rule du/dt = 1/dt. Plain arrays and incremental
+  // powers: this is the inner loop of sampling, fitting and the post-check.
+  double powers[8] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   double u_pow = 1.0;
   for (int i = order; i <= degree_; ++i) {
     double falling = 1.0;
     for (int m = 0; m < order; ++m) falling *= (i - m);
-    powers(i) = falling * u_pow;
+    powers[i] = falling * u_pow;
     u_pow *= u;
   }
   double dt_pow = 1.0;
   for (int m = 0; m < order; ++m) dt_pow *= dt_;
-  Eigen::Vector2d out = Eigen::Vector2d::Zero();
-  for (int k = 0; k <= degree_; ++k) out += basis_.col(k).dot(powers) * q_.col(j + k);
-  return out / dt_pow;
+  const double* basis = basis_.data();  // column-major (p + 1) x (p + 1)
+  const double* q = q_.data() + 2 * j;
+  double x = 0.0, y = 0.0;
+  for (int k = 0; k <= degree_; ++k) {
+    double w = 0.0;
+    for (int i = order; i <= degree_; ++i) w += basis[k * (degree_ + 1) + i] * powers[i];
+    x += w * q[2 * k];
+    y += w * q[2 * k + 1];
+  }
+  return Eigen::Vector2d(x, y) / dt_pow;
 }
 
 double UniformBSpline::speedBound() const {
@@ -116,7 +135,9 @@ std::vector<double> UniformBSpline::timesByStep(double step) const {
 std::vector<double> UniformBSpline::timesByArcLength(double spacing) const {
   if (!(spacing > 0.0)) throw std::invalid_argument("timesByArcLength: spacing must be > 0");
   const double total = duration();
-  const double chord = spacing / 8.0;
+  // Chords of half the spacing: the chord-for-arc error is ~chord^3 kappa^2 / 24 (2e-5 m at
+  // kappa = 2 1/m), far below what a tracker resolves.
+  const double chord = spacing / 2.0;
   const int substeps = std::max(4, static_cast<int>(std::ceil(speedBound() * dt_ / chord)));
   const double h = dt_ / substeps;
   const int steps = numSegments() * substeps;

@@ -164,6 +164,63 @@ TEST(FrontEnd, AnchorsEveryCollidingControlPointOnceInOrderOnTau) {
   EXPECT_EQ(r.runs[0], std::make_pair(16, 24));
 }
 
+TEST(FrontEnd, KeepsThePreviousGuideWhileItHoldsAndSearchesAgainWhenItIsBlocked) {
+  const auto scene = scenes::rowWithObstacle(6.0);
+  ObstacleIndex index;
+  index.build(planar(scene.cloud));
+  Eigen::Matrix2Xd q(2, 41);
+  for (int i = 0; i < 41; ++i) q.col(i) = Eigen::Vector2d(0.3 * i, 0.0);
+  const double d_safe = 0.725;
+  FrontEnd fe(d_safe, 0.1, 0.1);
+  fe.setObstacles(&index.points(), {-3.0, -3.0}, {15.0, 3.0});
+  fe.beginCycle();
+  const FrontEndResult first = fe.run(q, 3, 3, index, {});
+  ASSERT_TRUE(first.feasible) << first.reason;
+  ASSERT_EQ(first.searches, 1);
+  ASSERT_EQ(first.guide_paths.size(), 1u);
+
+  // Next cycle in a frame 0.3 m further on, the same control polygon: the guide still holds.
+  fe.beginCycle({0.3, 0.0});
+  index.setQueryOffset({0.3, 0.0});
+  Eigen::Matrix2Xd q_next = q;
+  for (int i = 0; i < 41; ++i) q_next.col(i).x() -= 0.3;
+  const FrontEndResult kept = fe.run(q_next, 3, 3, index, {});
+  ASSERT_TRUE(kept.feasible) << kept.reason;
+  EXPECT_EQ(kept.searches, 0);
+  EXPECT_EQ(kept.reused_guides, 1);
+  EXPECT_EQ(kept.expansions, 0);
+  ASSERT_EQ(kept.anchors.size(), first.anchors.size());
+  for (const auto& a : kept.anchors) {
+    EXPECT_GE(index.nearestDistance(a.anchor), d_safe);
+  }
+  // Same side of the obstacle, through the same interior vertices (planning frame).
+  const auto& old_path = first.guide_paths[0];
+  const auto& new_path = kept.guide_paths[0];
+  ASSERT_EQ(new_path.size(), old_path.size());
+  for (std::size_t i = 1; i + 1 < old_path.size(); ++i) {
+    EXPECT_LT((new_path[i] + Eigen::Vector2d(0.3, 0.0) - old_path[i]).norm(), 1e-12);
+  }
+
+  // An obstacle appears on the kept guide's farthest vertex: A* searches again, around both.
+  Eigen::Vector2d far = old_path[1];
+  for (const auto& v : old_path) {
+    if (std::abs(v.y()) > std::abs(far.y())) far = v;
+  }
+  auto cloud = scene.cloud;
+  scenes::appendCylinder(cloud, far.x(), far.y(), 0.1);
+  ObstacleIndex blocked;
+  blocked.build(planar(cloud));
+  fe.setObstacles(&blocked.points(), {-3.0, -3.0}, {15.0, 3.0});
+  fe.beginCycle({0.3, 0.0});
+  blocked.setQueryOffset({0.3, 0.0});
+  const FrontEndResult searched = fe.run(q_next, 3, 3, blocked, {});
+  ASSERT_TRUE(searched.feasible) << searched.reason;
+  EXPECT_EQ(searched.reused_guides, 0);
+  EXPECT_EQ(searched.searches, 1);
+  EXPECT_GT(searched.expansions, 0);
+  for (const auto& a : searched.anchors) EXPECT_GE(blocked.nearestDistance(a.anchor), d_safe);
+}
+
 TEST(FrontEnd, BlockedRowIsInfeasibleWithAReason) {
   const auto pts = planar(scenes::blockedRow(6.0).cloud);
   ObstacleIndex index;

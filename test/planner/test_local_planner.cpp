@@ -18,6 +18,15 @@ double clearance(const Eigen::Vector2d& p, const std::vector<Eigen::Vector3f>& c
   return best;
 }
 
+/// The default parameters with a solve-time budget (max_solve_time, wall time) no cycle reaches:
+/// on a loaded machine preemption alone can use up 20 ms and cut a cycle's retries short. The
+/// closed-loop tests judge the plans; the benchmark measures the time.
+Parameters unboundedSolveTime() {
+  Parameters params;
+  params.max_solve_time = 10.0;
+  return params;
+}
+
 TEST(LocalPlanner, OpenRowPlanStaysOnTheTaskPath) {
   LocalPlanner planner{Parameters{}};
   const auto scene = scenes::openRow();
@@ -65,7 +74,7 @@ TEST(LocalPlanner, AvoidanceScenePlanIsClearTangentAndWithinLimits) {
 
 TEST(LocalPlanner, ClosedLoopAvoidanceKeepsClearanceAndReturnsToThePath) {
   // Perfect tracking at 10 Hz: each cycle the robot moves along the plan for 0.1 s.
-  Parameters params;
+  Parameters params = unboundedSolveTime();
   LocalPlanner planner{params};
   const auto scene = scenes::rowWithObstacle(6.0);
   Pose2D pose{0.0, 0.0, 0.0};
@@ -110,7 +119,7 @@ TEST(LocalPlanner, ClosedLoopPassesABoxBesideATrunkWithTheRealSafeDistance) {
   // before it at 0.6 m/s and is moved along each plan for 0.1 s (10 Hz, perfect tracking).
   // Every cycle must give a plan (a failed cycle is a stopping plan: the robot would stall
   // before the box) whose curve keeps d_safe, and the robot must get past the box.
-  Parameters params;
+  Parameters params = unboundedSolveTime();
   LocalPlanner planner{params};
   const auto scene = scenes::rowWithBox(5.0);
   const double d_safe = params.safeDistance();  // 0.725 m

@@ -14,6 +14,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,13 +43,18 @@ struct FrontEndResult {
   std::vector<std::vector<Eigen::Vector2d>> guide_paths;
   /// ... and the (a, b) index pair of each.
   std::vector<std::pair<int, int>> runs;
-  /// Number of A* searches and nodes they expanded.
+  /// Number of A* searches and nodes they expanded, and of runs that kept the previous cycle's
+  /// guiding path instead (no search).
   int searches = 0;
   int expansions = 0;
+  int reused_guides = 0;
 };
 
 class FrontEnd {
  public:
+  /// A previous detour serves a run whose midpoint lies within this distance of its own [m].
+  static constexpr double kReuseDistance = 2.0;
+
   /// @pre safe_distance > 0, resolution in [0.01, 10], clearance_margin >= 0.
   ///      The collision set and the occupancy's inflation use safe_distance + clearance_margin;
   ///      A* never goes below safe_distance (Parameters::clearance_margin).
@@ -60,10 +66,16 @@ class FrontEnd {
   void setObstacles(const std::vector<Eigen::Vector2d>* points, const Eigen::Vector2d& lo,
                     const Eigen::Vector2d& hi);
   /// Starts a cycle working in a frame translated by `origin` from the planning frame (the
-  /// control points given to run(), the A* paths and the anchors are in that frame). The detour
-  /// sides found in the previous cycle are kept as A* preferences (hysteresis).
+  /// control points given to run(), the A* paths and the anchors are in that frame). The detours
+  /// found in the previous cycle are kept: their sides as A* preferences (hysteresis), their
+  /// guiding paths for reuse (run()).
   void beginCycle(const Eigen::Vector2d& origin = Eigen::Vector2d::Zero());
-  /// Collision set and anchors for control points q.
+  /// Collision set and anchors for control points q. A run whose previous-cycle detour (midpoint
+  /// within kReuseDistance) still holds keeps it instead of a new A* search (EGO-Planner likewise
+  /// searches only when the trajectory collides): the guide is Q_a, the previous guide's vertices
+  /// that project strictly between Q_a and Q_b, Q_b, accepted when it has a vertex besides Q_a
+  /// and Q_b and every segment keeps the full inflation (d_safe + margin) on the current
+  /// occupancy; else A* runs as usual.
   /// @param fixed_front, fixed_back  numbers of fixed points at each end; they cannot move, so they
   ///        are never part of the collision set (the dense post-check judges the curve itself).
   /// @param anchored  per index, whether it already has an anchor (retries); may be empty.
@@ -87,8 +99,19 @@ class FrontEnd {
   Eigen::Vector2d hi_ = Eigen::Vector2d::Ones();
   bool built_ = false;
   Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();
-  /// Detours of the previous and the current cycle: midpoint of the run (planning frame), side.
-  std::vector<std::pair<Eigen::Vector2d, int>> previous_sides_, current_sides_;
+  /// A detour found in a cycle, in the planning frame: midpoint of its run, side, guiding path.
+  struct Detour {
+    Eigen::Vector2d midpoint;
+    int side;
+    std::vector<Eigen::Vector2d> path;
+  };
+  /// The previous cycle's guide for the run from a to b (cycle frame) if it still holds.
+  std::optional<std::vector<Eigen::Vector2d>> reusableGuide(const InflatedOccupancy& grid,
+                                                            const Eigen::Vector2d& a,
+                                                            const Eigen::Vector2d& b,
+                                                            const Eigen::Vector2d& midpoint) const;
+
+  std::vector<Detour> previous_detours_, current_detours_;
   InflatedOccupancy occupancy_;
   GridAStar astar_;
 };

@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -47,18 +48,28 @@ class GridAStar {
   /// product at the point farthest from the chord (0 for a straight path).
   static int sideOf(const std::vector<Eigen::Vector2d>& path);
 
+  /// Whether every segment of `path` keeps clearance >= bound on the grid, the cells of its first
+  /// and last points excepted (as in search(): they are the caller's control points).
+  static bool polylineClear(const InflatedOccupancy& grid, const std::vector<Eigen::Vector2d>& path,
+                            double bound);
+
   /// Nodes expanded by the last search.
   int lastExpansions() const { return expansions_; }
 
  private:
   /// Whether every cell along a-b (except the start and goal cells) has clearance >= bound.
-  bool lineFree(const InflatedOccupancy& grid, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                const Eigen::Vector2i& start_cell, const Eigen::Vector2i& goal_cell,
-                double bound) const;
+  static bool lineFree(const InflatedOccupancy& grid, const Eigen::Vector2d& a,
+                       const Eigen::Vector2d& b, const Eigen::Vector2i& start_cell,
+                       const Eigen::Vector2i& goal_cell, double bound);
 
+  /// Per cell: cost so far, parent, closed flag, valid only where stamp_ equals search_: a search
+  /// touches a few hundred cells of a grid of tens of thousands, so it starts a new generation
+  /// instead of resetting the whole grid.
   std::vector<float> g_;
   std::vector<int> parent_;
   std::vector<std::uint8_t> closed_;
+  std::vector<std::uint32_t> stamp_;
+  std::uint32_t search_ = 0;
   int expansions_ = 0;
 };
 
