@@ -5,9 +5,10 @@
 // querying the map), of the front-end (everything but L-BFGS) and of the optimisation, all wall
 // time; p50/p99 of the thread's CPU time per replan (wall time minus preemption on a shared
 // machine); p50/p99 of the map update per cloud (fusion, k-d tree, A* occupancy), wall and
-// thread CPU time; the cloud's and the map's point counts; mean L-BFGS iterations and evaluations;
-// plan quality (the smallest clearance to the cloud over all plans, the mean of each plan's peak
-// curvature and its length); cold against hot start; growth with horizon length and cloud size.
+// thread CPU time; the cloud's and the map's point counts; mean L-BFGS iterations and evaluations,
+// A* searches, kept guides, expansions and retries per replan; plan quality (the smallest clearance
+// to the cloud over all plans, the mean of each plan's peak curvature and its length); cold against
+// hot start; growth with horizon length and cloud size.
 //
 //   bench_planner_replan --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
@@ -110,6 +111,7 @@ void runReplan(benchmark::State& state, const Parameters& params, const scenes::
   LocalPlanner planner(params);
   std::vector<double> total, front, opt, cpu, map, map_cpu;
   double iterations = 0.0, evaluations = 0.0, failures = 0.0, points = 0.0;
+  double searches = 0.0, reused = 0.0, expansions = 0.0, retries = 0.0;
   double min_clearance = INFINITY, curvature = 0.0, length = 0.0, plans = 0.0;
   std::size_t k = 0;
   for (auto _ : state) {
@@ -133,6 +135,10 @@ void runReplan(benchmark::State& state, const Parameters& params, const scenes::
     evaluations += r.stats.evaluations;
     failures += r.ok() ? 0.0 : 1.0;
     points += r.stats.obstacle_points;
+    searches += r.stats.astar_searches;
+    reused += r.stats.guides_reused;
+    expansions += r.stats.astar_expansions;
+    retries += r.stats.retries;
     if (r.ok()) {
       state.PauseTiming();
       const Quality q = qualityOf(*r.trajectory, cloud_index);
@@ -159,6 +165,10 @@ void runReplan(benchmark::State& state, const Parameters& params, const scenes::
   state.counters["iters"] = iterations / n;
   state.counters["evals"] = evaluations / n;
   state.counters["fail_rate"] = failures / n;
+  state.counters["astar"] = searches / n;
+  state.counters["reused"] = reused / n;
+  state.counters["expanded"] = expansions / n;
+  state.counters["retries"] = retries / n;
   state.counters["map_pts"] = points / n;
   state.counters["cloud_pts"] = static_cast<double>(scene.cloud.size());
   state.counters["clear_min"] = min_clearance;

@@ -50,11 +50,16 @@ std::optional<std::vector<Eigen::Vector2d>> GridAStar::search(const InflatedOccu
 
   const int w = grid.width();
   const std::size_t n = static_cast<std::size_t>(w) * grid.height();
-  if (stamp_.size() != n || search_ == std::numeric_limits<std::uint32_t>::max()) {
-    g_.assign(n, 0.0f);
-    parent_.assign(n, -1);
-    closed_.assign(n, 0);
-    stamp_.assign(n, 0);
+  // The window follows the robot and its size varies by a cell: grow only (a stale stamp from a
+  // grid of another width never equals the new generation).
+  if (stamp_.size() < n) {
+    g_.resize(n);
+    parent_.resize(n);
+    closed_.resize(n);
+    stamp_.resize(n, 0);
+  }
+  if (search_ == std::numeric_limits<std::uint32_t>::max()) {
+    std::fill(stamp_.begin(), stamp_.end(), 0u);
     search_ = 0;
   }
   ++search_;

@@ -274,6 +274,8 @@ PlanningResult LocalPlanner::planValidated(const PlanningRequest& request) {
   const FrontEndResult fe =
       replan::frontEndOnReference(front_end_, q_ref, p, obstacles, start_check.escaping);
   result.stats.astar_expansions += fe.expansions;
+  result.stats.astar_searches += fe.searches;
+  result.stats.guides_reused += fe.reused_guides;
   if (!fe.feasible) return stop(PlanStatus::kBlocked, fe.reason);
   std::vector<CollisionAnchor> anchors = fe.anchors;
   std::vector<bool> anchored(n, false);
@@ -351,6 +353,8 @@ PlanningResult LocalPlanner::planValidated(const PlanningRequest& request) {
     const FrontEndResult more =
         front_end_.run(q, p, p, obstacles, anchored, replan::segmentSupport(n, segment, p));
     result.stats.astar_expansions += more.expansions;
+    result.stats.astar_searches += more.searches;
+    result.stats.guides_reused += more.reused_guides;
     if (!more.feasible) return stop(PlanStatus::kBlocked, more.reason);
     for (const auto& a : more.anchors) {
       anchors.push_back(a);

@@ -68,6 +68,8 @@ struct PlanStats {
   int retries = 0;                 ///< optimisations after the first one
   int colliding_points = 0;        ///< control points that received an anchor
   int astar_expansions = 0;        ///< A* nodes expanded
+  int astar_searches = 0;          ///< A* searches run
+  int guides_reused = 0;           ///< runs that kept the previous cycle's guide (no A*)
   int obstacle_points = 0;         ///< obstacle points inside the local window
   bool hot_started = false;        ///< initial guess was the previous solution
   /// Clearance the plan had to keep until it is d_safe from every obstacle [m]: d_safe, or less
