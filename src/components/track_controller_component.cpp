@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "orchard_nav/controller/parameter_schema.hpp"
+#include "orchard_nav/controller/plan_waypoints.hpp"
 #include "orchard_nav/ros/schema_parameters.hpp"
 #include "orchard_nav/ros/time.hpp"
 #include "text_format.hpp"
@@ -127,6 +128,14 @@ void TrackControllerComponent::onOdometry(const nav_msgs::msg::Odometry& msg) {
 void TrackControllerComponent::onLocalPlan(const nav_msgs::msg::Path& msg) {
   try {
     auto mission = conv::missionFromPath(msg, settings_.max_waypoints);
+    if (settings_.local_plan_mode != controller::Mode::kPurePursuit &&
+        settings_.local_plan_spacing > 0.0) {
+      // The waypoint being driven to stays one of the next plan's (waypointsAlongArcLength).
+      const std::optional<controller::Vec2> keep =
+          source_ == Source::kLocalPlan ? controller_->drivenWaypoint() : std::nullopt;
+      mission = controller::waypointsAlongArcLength(mission, settings_.local_plan_spacing, keep,
+                                                    params_.reach_radius);
+    }
     plan_received_ = now();
     followMission(mission, Source::kLocalPlan);
   } catch (const std::invalid_argument& e) {

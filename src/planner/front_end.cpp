@@ -23,8 +23,13 @@ Eigen::Vector2d pointAlongPolyline(const std::vector<Eigen::Vector2d>& polyline,
   return polyline.back();
 }
 
-FrontEnd::FrontEnd(double safe_distance, double resolution, double clearance_margin)
-    : safe_distance_(safe_distance), resolution_(resolution), clearance_margin_(clearance_margin) {
+FrontEnd::FrontEnd(double safe_distance, double resolution, double clearance_margin, bool two_tier,
+                   bool side_hysteresis)
+    : safe_distance_(safe_distance),
+      resolution_(resolution),
+      clearance_margin_(clearance_margin),
+      two_tier_(two_tier),
+      side_hysteresis_(side_hysteresis) {
   if (!(safe_distance > 0.0) || !(resolution >= 0.01 && resolution <= 10.0) ||
       !(clearance_margin >= 0.0)) {
     throw std::invalid_argument(
@@ -131,7 +136,8 @@ FrontEndResult FrontEnd::run(const Eigen::Matrix2Xd& q, int fixed_front, int fix
     while (a > 0 && grid.blocked(grid.cellOf(q.col(a)))) --a;
     while (b < n - 1 && grid.blocked(grid.cellOf(q.col(b)))) ++b;
     const Eigen::Vector2d mid = 0.5 * (q.col(a) + q.col(b)) + origin_;
-    auto path = reusableGuide(grid, q.col(a), q.col(b), mid);
+    // The previous cycle's detour is memory like the side preference: both or neither.
+    auto path = side_hysteresis_ ? reusableGuide(grid, q.col(a), q.col(b), mid) : std::nullopt;
     if (path) {
       ++out.reused_guides;
     } else {
@@ -139,11 +145,13 @@ FrontEndResult FrontEnd::run(const Eigen::Matrix2Xd& q, int fixed_front, int fix
       // Prefer the side taken last cycle by a detour around the same place.
       int preferred = 0;
       for (const Detour& d : previous_detours_) {
-        if ((d.midpoint - mid).norm() < kReuseDistance) preferred = d.side;
+        if (side_hysteresis_ && (d.midpoint - mid).norm() < kReuseDistance) preferred = d.side;
       }
       // Two-tier A*: the margin is kept where the row allows, given up (never below d_safe) only
-      // in a gap narrower than 2 (d_safe + margin).
-      path = astar_.search(grid, q.col(a), q.col(b), preferred, safe_distance_);
+      // in a gap narrower than 2 (d_safe + margin). Single tier: the whole inflation is a hard
+      // bound.
+      const double hard_clearance = two_tier_ ? safe_distance_ : safe_distance_ + clearance_margin_;
+      path = astar_.search(grid, q.col(a), q.col(b), preferred, hard_clearance);
       out.expansions += astar_.lastExpansions();
     }
     if (!path) {

@@ -47,6 +47,25 @@ TEST(ScenarioConfig, OverridesSetTheRowsOfEachNodesSchema) {
   EXPECT_DOUBLE_EQ(c.controller.reach_radius, 0.2);
 }
 
+TEST(ScenarioConfig, PlanFollowingSettingsAndExtensionFlagsAreOverridden) {
+  const ClosedLoopConfig c = configWith(
+      "  planner: {rejoin_blend: false, rejoin_length_per_offset: 1.5, astar_two_tier: false}\n"
+      "  track_controller: {local_plan_spacing: 0.8, control_on_plan: false}\n");
+  EXPECT_FALSE(c.planner.rejoin_blend);
+  EXPECT_DOUBLE_EQ(c.planner.rejoin_length_per_offset, 1.5);
+  EXPECT_FALSE(c.planner.astar_two_tier);
+  EXPECT_TRUE(c.planner.retry_push_anchors);  // untouched: the default
+  EXPECT_DOUBLE_EQ(c.local_plan_spacing, 0.8);
+  EXPECT_FALSE(c.control_on_plan);
+  EXPECT_DOUBLE_EQ(configWith("  track_controller: {local_plan_spacing: 0}\n").local_plan_spacing,
+                   0.0);
+  const std::string spacing = errorOf("  track_controller: {local_plan_spacing: 0.01}\n");
+  EXPECT_NE(spacing.find("nodes.track_controller.local_plan_spacing"), std::string::npos)
+      << spacing;
+  const std::string flag = errorOf("  track_controller: {control_on_plan: maybe}\n");
+  EXPECT_NE(flag.find("nodes.track_controller.control_on_plan"), std::string::npos) << flag;
+}
+
 TEST(ScenarioConfig, BadOverridesNameTheKeyAndTheExpectation) {
   const std::string range = errorOf("  planner: {max_speed: -1.0}\n");
   EXPECT_NE(range.find("nodes.planner.max_speed"), std::string::npos) << range;
