@@ -20,7 +20,7 @@ double clearance(const Eigen::Vector2d& p, const std::vector<Eigen::Vector3f>& c
 
 /// The default parameters with a solve-time budget (max_solve_time, wall time) no cycle reaches:
 /// on a loaded machine preemption alone can use up 20 ms and cut a cycle's retries short. The
-/// closed-loop tests judge the plans; the benchmark measures the time.
+/// tests that need retries (detours, escapes) judge the plans; the benchmark measures the time.
 Parameters unboundedSolveTime() {
   Parameters params;
   params.max_solve_time = 10.0;
@@ -40,7 +40,7 @@ TEST(LocalPlanner, OpenRowPlanStaysOnTheTaskPath) {
 }
 
 TEST(LocalPlanner, AvoidanceScenePlanIsClearTangentAndWithinLimits) {
-  Parameters params;
+  Parameters params = unboundedSolveTime();
   LocalPlanner planner{params};
   const auto scene = scenes::rowWithObstacle(6.0);
   const double theta = 0.0;
@@ -179,7 +179,7 @@ TEST(LocalPlanner, RobotBesideABoxSeenFromOneSideKeepsToThatSide) {
   // box, the LiDAR sees only the box's near side (its front is behind the sensor, its far sides
   // hidden), i.e. a 0.6 m line of points at y = -0.33. The robot at (4.48, -1.26), heading -0.14
   // rad at 0.58 m/s, must keep passing on its side with d_safe, not turn back across the box.
-  Parameters params;
+  Parameters params = unboundedSolveTime();
   params.clearance_margin = 0.3;
   LocalPlanner planner{params};
   scenes::Scene scene;
@@ -201,7 +201,7 @@ TEST(LocalPlanner, RobotBesideABoxSeenFromOneSideKeepsToThatSide) {
 }
 
 TEST(LocalPlanner, BlockedRowGivesAStoppingPlanWithItsReason) {
-  Parameters params;
+  Parameters params = unboundedSolveTime();
   LocalPlanner planner{params};
   const auto scene = scenes::blockedRow(5.0);
   const PlanningResult r = planner.plan(scenes::makeRequest(scene, 1.0, 0.0, 0.0, 0.6, 3.0));
@@ -260,7 +260,7 @@ TEST(LocalPlanner, RobotInsideTheSafetyDistanceButClearOfTheBoxEscapes) {
   // inside d_safe = 0.725 m but outside r = 0.625 m (a tracking error beside the obstacle). The
   // plan must exist, never come closer than the start (minus the escape tolerance: >= 0.67 m),
   // and end out of d_safe. The trunks level with the box are 2.25 - 1.2 - 0.10 = 0.95 m away.
-  Parameters params;
+  Parameters params = unboundedSolveTime();
   LocalPlanner planner{params};
   const auto scene = scenes::rowWithBox(5.0);
   const double d_start = 0.70;
@@ -288,7 +288,7 @@ TEST(LocalPlanner, RobotAtRestHeadingPastABoxCornerJustOutsideTheSafetyDistanceE
   // the box corner (4.7, 0.5) (hypot(0.69, 0.267)), within d_safe + 0.03 m. Straight ahead comes
   // closer to the corner (heading . (corner - robot) > 0), so the plan must leave bent away and
   // never come closer than the start minus the tolerance.
-  Parameters params;
+  Parameters params = unboundedSolveTime();
   LocalPlanner planner{params};
   const auto scene = scenes::rowWithBox(5.0);
   const double d_start = std::hypot(0.69, 0.267);
