@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 namespace orchard_nav::planner {
 namespace {
@@ -43,32 +44,46 @@ void checkState(const BoundaryState& s, int degree, double dt) {
   }
 }
 
+/// The inverses of the p x p blocks that map Q_0..Q_{p-1} (start, u = 0) and Q_{N-p}..Q_{N-1}
+/// (end, u = 1) to the derivatives 0..p-1 times dt^r. They depend on the degree only (dt scales
+/// the right-hand side), so each is inverted once (full-pivot LU) instead of on every replan.
+struct BoundaryInverses {
+  Eigen::MatrixXd start_inverse;
+  Eigen::MatrixXd end_inverse;
+};
+
+const BoundaryInverses& boundarySolve(int degree) {
+  static const std::vector<BoundaryInverses> kByDegree = [] {
+    std::vector<BoundaryInverses> table(8);
+    for (int p = 2; p <= 7; ++p) {
+      const Eigen::MatrixXd basis = uniformBasisMatrix(p);
+      // Derivatives 0..p-1 at u = 0 do not involve Q_p, those at u = 1 not the first point of
+      // the last segment: the p x p blocks are invertible.
+      const Eigen::MatrixXd at_start = derivativeWeights(basis, p, 0.0).topLeftCorner(p, p);
+      const Eigen::MatrixXd at_end = derivativeWeights(basis, p, 1.0).topRightCorner(p, p);
+      table[p] = {at_start.fullPivLu().inverse(), at_end.fullPivLu().inverse()};
+    }
+    return table;
+  }();
+  return kByDegree[degree];
+}
+
 }  // namespace
 
 Eigen::Matrix2Xd startControlPoints(const BoundaryState& s, int degree, double dt) {
   checkState(s, degree, dt);
-  const Eigen::MatrixXd w = derivativeWeights(uniformBasisMatrix(degree), degree, 0.0);
-  // Derivatives 0..p-1 at u = 0 do not involve Q_p: solve the p x p block.
-  const Eigen::MatrixXd a = w.topLeftCorner(degree, degree);
-  const Eigen::MatrixXd sol = a.fullPivLu().solve(stateRhs(s, degree, dt));
-  return sol.transpose();
+  return (boundarySolve(degree).start_inverse * stateRhs(s, degree, dt)).transpose();
 }
 
 Eigen::VectorXd startAccelerationWeights(int degree, double dt) {
   checkState(BoundaryState{}, degree, dt);
   if (degree < 3) return Eigen::VectorXd();
-  const Eigen::MatrixXd w = derivativeWeights(uniformBasisMatrix(degree), degree, 0.0);
-  const Eigen::MatrixXd inv = w.topLeftCorner(degree, degree).inverse();
-  return inv.col(2) * dt * dt;
+  return boundarySolve(degree).start_inverse.col(2) * dt * dt;
 }
 
 Eigen::Matrix2Xd endControlPoints(const BoundaryState& s, int degree, double dt) {
   checkState(s, degree, dt);
-  const Eigen::MatrixXd w = derivativeWeights(uniformBasisMatrix(degree), degree, 1.0);
-  // Derivatives 0..p-1 at u = 1 do not involve the first point of the last segment.
-  const Eigen::MatrixXd a = w.topRightCorner(degree, degree);
-  const Eigen::MatrixXd sol = a.fullPivLu().solve(stateRhs(s, degree, dt));
-  return sol.transpose();
+  return (boundarySolve(degree).end_inverse * stateRhs(s, degree, dt)).transpose();
 }
 
 UniformBSpline fitUniformBSpline(const std::vector<FitTarget>& targets, int num_control_points,
