@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 namespace orchard_nav::planner {
 namespace {
@@ -43,32 +44,46 @@ void checkState(const BoundaryState& s, int degree, double dt) {
   }
 }
 
+/// The inverses of the p x p blocks that map Q_0..Q_{p-1} (start, u = 0) and Q_{N-p}..Q_{N-1}
+/// (end, u = 1) to the derivatives 0..p-1 times dt^r. They depend on the degree only (dt scales
+/// the right-hand side), so each is inverted once (full-pivot LU) instead of on every replan.
+struct BoundaryInverses {
+  Eigen::MatrixXd start_inverse;
+  Eigen::MatrixXd end_inverse;
+};
+
+const BoundaryInverses& boundarySolve(int degree) {
+  static const std::vector<BoundaryInverses> kByDegree = [] {
+    std::vector<BoundaryInverses> table(8);
+    for (int p = 2; p <= 7; ++p) {
+      const Eigen::MatrixXd basis = uniformBasisMatrix(p);
+      // Derivatives 0..p-1 at u = 0 do not involve Q_p, those at u = 1 not the first point of
+      // the last segment: the p x p blocks are invertible.
+      const Eigen::MatrixXd at_start = derivativeWeights(basis, p, 0.0).topLeftCorner(p, p);
+      const Eigen::MatrixXd at_end = derivativeWeights(basis, p, 1.0).topRightCorner(p, p);
+      table[p] = {at_start.fullPivLu().inverse(), at_end.fullPivLu().inverse()};
+    }
+    return table;
+  }();
+  return kByDegree[degree];
+}
+
 }  // namespace
 
 Eigen::Matrix2Xd startControlPoints(const BoundaryState& s, int degree, double dt) {
   checkState(s, degree, dt);
-  const Eigen::MatrixXd w = derivativeWeights(uniformBasisMatrix(degree), degree, 0.0);
-  // Derivatives 0..p-1 at u = 0 do not involve Q_p: solve the p x p block.
-  const Eigen::MatrixXd a = w.topLeftCorner(degree, degree);
-  const Eigen::MatrixXd sol = a.fullPivLu().solve(stateRhs(s, degree, dt));
-  return sol.transpose();
+  return (boundarySolve(degree).start_inverse * stateRhs(s, degree, dt)).transpose();
 }
 
 Eigen::VectorXd startAccelerationWeights(int degree, double dt) {
   checkState(BoundaryState{}, degree, dt);
   if (degree < 3) return Eigen::VectorXd();
-  const Eigen::MatrixXd w = derivativeWeights(uniformBasisMatrix(degree), degree, 0.0);
-  const Eigen::MatrixXd inv = w.topLeftCorner(degree, degree).inverse();
-  return inv.col(2) * dt * dt;
+  return boundarySolve(degree).start_inverse.col(2) * dt * dt;
 }
 
 Eigen::Matrix2Xd endControlPoints(const BoundaryState& s, int degree, double dt) {
   checkState(s, degree, dt);
-  const Eigen::MatrixXd w = derivativeWeights(uniformBasisMatrix(degree), degree, 1.0);
-  // Derivatives 0..p-1 at u = 1 do not involve the first point of the last segment.
-  const Eigen::MatrixXd a = w.topRightCorner(degree, degree);
-  const Eigen::MatrixXd sol = a.fullPivLu().solve(stateRhs(s, degree, dt));
-  return sol.transpose();
+  return (boundarySolve(degree).end_inverse * stateRhs(s, degree, dt)).transpose();
 }
 
 UniformBSpline fitUniformBSpline(const std::vector<FitTarget>& targets, int num_control_points,
@@ -92,26 +107,29 @@ UniformBSpline fitUniformBSpline(const std::vector<FitTarget>& targets, int num_
   const double duration = (n - p) * dt;
   Eigen::MatrixXd h = Eigen::MatrixXd::Zero(n_free, n_free);
   Eigen::MatrixXd g = Eigen::MatrixXd::Zero(n_free, 2);
-  Eigen::VectorXd powers(p + 1);
-
-  // Accumulates the normal equations of one residual row sum_k c_k Q_{idx_k} - y.
-  auto addRow = [&](const std::vector<std::pair<int, double>>& coeffs, const Eigen::Vector2d& y,
+  // Accumulates the normal equations of one residual row sum_k c[k] Q_{idx[k]} - y (plain arrays:
+  // this runs for every target and regulariser row of every fit, twice per replan).
+  auto addRow = [&](const int* idx, const double* c, int count, const Eigen::Vector2d& y,
                     double weight) {
     Eigen::Vector2d rhs = y;
-    for (const auto& [idx, c] : coeffs) {
-      if (idx < first_free || idx >= end_free) rhs -= c * q.col(idx);
+    for (int k = 0; k < count; ++k) {
+      if (idx[k] < first_free || idx[k] >= end_free) rhs -= c[k] * q.col(idx[k]);
     }
-    for (const auto& [i, ci] : coeffs) {
+    for (int a = 0; a < count; ++a) {
+      const int i = idx[a];
       if (i < first_free || i >= end_free) continue;
-      g.row(i - first_free) += weight * ci * rhs.transpose();
-      for (const auto& [j, cj] : coeffs) {
-        if (j < first_free || j >= end_free) continue;
-        h(i - first_free, j - first_free) += weight * ci * cj;
+      g.row(i - first_free) += weight * c[a] * rhs.transpose();
+      for (int b = 0; b < count; ++b) {
+        const int jj = idx[b];
+        if (jj < first_free || jj >= end_free) continue;
+        h(i - first_free, jj - first_free) += weight * c[a] * c[b];
       }
     }
   };
 
-  std::vector<std::pair<int, double>> coeffs(p + 1);
+  int idx[8];
+  double coeff[8];
+  double powers[8];
   for (const FitTarget& target : targets) {
     if (!std::isfinite(target.t) || !target.position.allFinite() || target.t < -1e-9 ||
         target.t > duration + 1e-9) {
@@ -120,14 +138,20 @@ UniformBSpline fitUniformBSpline(const std::vector<FitTarget>& targets, int num_
     const double x = std::clamp(target.t, 0.0, duration) / dt;
     const int j = std::clamp(static_cast<int>(std::floor(x)), 0, n - p - 1);
     const double u = std::clamp(x - j, 0.0, 1.0);
-    powers(0) = 1.0;
-    for (int i = 1; i <= p; ++i) powers(i) = powers(i - 1) * u;
-    const Eigen::VectorXd w = basis.transpose() * powers;
-    for (int k = 0; k <= p; ++k) coeffs[k] = {j + k, w(k)};
-    addRow(coeffs, target.position, 1.0);
+    powers[0] = 1.0;
+    for (int i = 1; i <= p; ++i) powers[i] = powers[i - 1] * u;
+    for (int k = 0; k <= p; ++k) {
+      double w = 0.0;
+      for (int i = 0; i <= p; ++i) w += basis(i, k) * powers[i];
+      idx[k] = j + k;
+      coeff[k] = w;
+    }
+    addRow(idx, coeff, p + 1, target.position, 1.0);
   }
+  const double second_difference[3] = {1.0, -2.0, 1.0};
   for (int i = 1; i + 1 < n; ++i) {
-    addRow({{i - 1, 1.0}, {i, -2.0}, {i + 1, 1.0}}, Eigen::Vector2d::Zero(), kRegulariserWeight);
+    const int rows[3] = {i - 1, i, i + 1};
+    addRow(rows, second_difference, 3, Eigen::Vector2d::Zero(), kRegulariserWeight);
   }
   const Eigen::MatrixXd sol = h.ldlt().solve(g);
   q.middleCols(first_free, n_free) = sol.transpose();

@@ -185,7 +185,9 @@ struct Parameters {
   /// clearance_margin = 0). Default true.
   bool astar_two_tier = true;
   /// A* prefers the side a detour took in the previous cycle near the same place (cost x 1.5 on
-  /// the other side), so replanning does not flip sides. false (paper): no memory. Default true.
+  /// the other side), so replanning does not flip sides, and a colliding run keeps the previous
+  /// cycle's guide without a search while it holds the full inflation (FrontEnd::run). false
+  /// (paper): no memory, A* on every colliding run. Default true.
   bool astar_side_hysteresis = true;
   /// A collision left after the retries farther ahead than the braking distance publishes the
   /// clear part braking to rest 0.3 m before it (status collision_ahead), so a later cycle can
