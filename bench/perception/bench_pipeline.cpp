@@ -1,9 +1,15 @@
-// Decode + obstacle pipeline on ray-cast 64 x 2048 Ouster-layout frames (48-byte points, NaN
-// holes) of a sloped orchard row. Prints per-stage counts, mean stage times and the
-// percentiles of the whole process() call (decode included).
+// Decode + obstacle pipeline on 64 x 2048 frames, either ray-cast synthetic Ouster-layout
+// frames (48-byte points, NaN holes) of a sloped orchard row with a box (--source synthetic,
+// the default) or ten scans of the simulator's LiDAR driving down an orchard alley (--source
+// sim: the world of the closed-loop soak by default, canopies and a box on the path). Prints,
+// per stage, the mean points in and out (what the stage removes) and its mean wall and thread
+// CPU time, then the percentiles of the whole process() call (decode included). Thread CPU
+// time leaves out the time the thread waits while other processes run (a loaded machine).
 //
 // Usage: bench_perception_pipeline [--frames N] [--warmup N] [--predecimation SIZE_M]
-//        (defaults 300, 20 and the Parameters default; SIZE_M 0 turns pre-decimation off)
+//        [--outlier-min-neighbors K] [--source synthetic|sim] [--world FILE] [--columns N]
+//        (defaults 300, 20, the Parameters defaults, synthetic, the closed-loop soak's world,
+//        2048; SIZE_M 0 and K 0 turn those stages off)
 #include <time.h>
 
 #include <algorithm>
@@ -11,9 +17,14 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <exception>
+#include <string>
 #include <vector>
 
 #include "orchard_nav/perception/obstacle_pipeline.hpp"
+#ifdef ORCHARD_NAV_BENCH_WITH_SIM
+#include "sim_frames.hpp"
+#endif
 #include "synthetic_clouds.hpp"
 
 namespace {
@@ -81,11 +92,64 @@ std::vector<Frame> makeFrames(const Parameters& parameters) {
   return frames;
 }
 
+// Mean over the timed frames of each stage's points and times.
+struct StageSums {
+  StageCounts counts;
+  StageDurations wall;
+  StageDurations cpu;
+
+  void add(const ProcessResult& r) {
+    const StageCounts& c = r.counts;
+    counts.input += c.input;
+    counts.finite += c.finite;
+    counts.cropped += c.cropped;
+    counts.predecimated += c.predecimated;
+    counts.above_ground += c.above_ground;
+    counts.voxelized += c.voxelized;
+    counts.without_isolated += c.without_isolated;
+    counts.output += c.output;
+    for (double StageDurations::*stage : kStages) {
+      wall.*stage += r.durations.*stage;
+      cpu.*stage += r.cpu_durations.*stage;
+    }
+  }
+
+  static constexpr double StageDurations::*kStages[] = {
+      &StageDurations::read_us, &StageDurations::ground_us, &StageDurations::voxel_us,
+      &StageDurations::outlier_us, &StageDurations::to_odom_us};
+};
+
+void printStages(const StageSums& sum, int frames) {
+  const double n = frames;
+  const auto mean = [n](std::size_t total) { return static_cast<double>(total) / n; };
+  const StageCounts& c = sum.counts;
+  std::printf("stage                          points in -> out (mean)   wall ms   thread CPU ms\n");
+  const auto row = [&](const char* name, double in, double out, double StageDurations::*stage) {
+    std::printf("%-30s %9.0f -> %-9.0f      %7.3f   %7.3f\n", name, in, out,
+                sum.wall.*stage / n * 1e-3, sum.cpu.*stage / n * 1e-3);
+  };
+  std::printf("  (decode: %.0f of %.0f finite; crop: %.0f left)\n", mean(c.finite), mean(c.input),
+              mean(c.cropped));
+  row("decode+crop+predecimate", mean(c.input), mean(c.predecimated), &StageDurations::read_us);
+  row("ground removal", mean(c.predecimated), mean(c.above_ground), &StageDurations::ground_us);
+  row("voxel grid", mean(c.above_ground), mean(c.voxelized), &StageDurations::voxel_us);
+  row("isolated-return removal", mean(c.voxelized), mean(c.without_isolated),
+      &StageDurations::outlier_us);
+  row("cap + to odom", mean(c.without_isolated), mean(c.output), &StageDurations::to_odom_us);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   int frames_to_run = 300;
   int warmup = 20;
+  std::string source = "synthetic";
+#ifdef ORCHARD_NAV_BENCH_WITH_SIM
+  std::string world_file = ORCHARD_NAV_SOURCE_DIR "/src/reliability/closed_loop_world.yaml";
+#else
+  std::string world_file;
+#endif
+  int columns = 2048;
   Parameters parameters;  // the defaults, as in params/perception.yaml
   for (int i = 1; i + 1 < argc; i += 2) {
     if (std::strcmp(argv[i], "--frames") == 0) {
@@ -94,17 +158,46 @@ int main(int argc, char** argv) {
       warmup = std::max(0, std::atoi(argv[i + 1]));
     } else if (std::strcmp(argv[i], "--predecimation") == 0) {
       parameters.predecimation_size = std::atof(argv[i + 1]);
+    } else if (std::strcmp(argv[i], "--outlier-min-neighbors") == 0) {
+      parameters.outlier_min_neighbors = std::atoi(argv[i + 1]);
+    } else if (std::strcmp(argv[i], "--source") == 0) {
+      source = argv[i + 1];
+    } else if (std::strcmp(argv[i], "--world") == 0) {
+      world_file = argv[i + 1];
+    } else if (std::strcmp(argv[i], "--columns") == 0) {
+      columns = std::atoi(argv[i + 1]);
+    } else {
+      std::fprintf(stderr, "unknown option %s\n", argv[i]);
+      return 2;
     }
   }
 
-  const std::vector<Frame> frames = makeFrames(parameters);
+  std::vector<Frame> frames;
+  try {
+    if (source == "sim") {
+#ifdef ORCHARD_NAV_BENCH_WITH_SIM
+      for (bench::SimFrame& f : bench::simulatedFrames(world_file, columns, 10, parameters)) {
+        frames.push_back(Frame{std::move(f.cloud), std::move(f.poses)});
+      }
+#else
+      std::fprintf(stderr, "--source sim needs the sim part (built without it)\n");
+      return 2;
+#endif
+    } else if (source == "synthetic") {
+      frames = makeFrames(parameters);
+    } else {
+      std::fprintf(stderr, "--source must be synthetic or sim\n");
+      return 2;
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  }
   ObstaclePipeline pipeline(parameters);
 
   std::vector<double> total_ms;
   std::vector<double> cpu_ms;
-  std::vector<double> decode_ms;
-  StageDurations sum;
-  StageCounts last;
+  StageSums sum;
   for (int i = 0; i < warmup + frames_to_run; ++i) {
     const Frame& frame = frames[static_cast<std::size_t>(i) % frames.size()];
     const double cpu_start = threadCpuMs();
@@ -121,34 +214,19 @@ int main(int argc, char** argv) {
     }
     total_ms.push_back(std::chrono::duration<double, std::milli>(stop - start).count());
     cpu_ms.push_back(cpu_stop - cpu_start);
-    decode_ms.push_back(result.durations.decode_us * 1e-3);
-    const StageDurations& d = result.durations;
-    sum.decode_us += d.decode_us;
-    sum.crop_us += d.crop_us;
-    sum.predecimate_us += d.predecimate_us;
-    sum.ground_us += d.ground_us;
-    sum.voxel_us += d.voxel_us;
-    sum.outlier_us += d.outlier_us;
-    sum.to_odom_us += d.to_odom_us;
-    last = result.counts;
+    sum.add(result);
   }
 
-  const double n = static_cast<double>(frames_to_run);
-  std::printf("64x2048 Ouster-layout frames (48-byte points), %d timed after %d warm-up\n",
-              frames_to_run, warmup);
-  std::printf(
-      "counts (last frame): input %zu, finite %zu, cropped %zu, predecimated %zu, "
-      "above_ground %zu, voxelized %zu, without_isolated %zu, output %zu\n",
-      last.input, last.finite, last.cropped, last.predecimated, last.above_ground, last.voxelized,
-      last.without_isolated, last.output);
-  std::printf(
-      "mean stage ms: decode %.3f, crop %.3f, predecimate %.3f, ground %.3f, voxel %.3f, "
-      "outlier %.3f, to_odom %.3f\n",
-      sum.decode_us / n * 1e-3, sum.crop_us / n * 1e-3, sum.predecimate_us / n * 1e-3,
-      sum.ground_us / n * 1e-3, sum.voxel_us / n * 1e-3, sum.outlier_us / n * 1e-3,
-      sum.to_odom_us / n * 1e-3);
-  std::printf("decode only     ms: p50 %.3f  p99 %.3f\n", percentile(decode_ms, 0.5),
-              percentile(decode_ms, 0.99));
+  if (source == "sim") {
+    std::printf("sim LiDAR 64x%d frames on %s, %d timed after %d warm-up\n", columns,
+                world_file.c_str(), frames_to_run, warmup);
+  } else {
+    std::printf(
+        "synthetic 64x2048 Ouster-layout frames (48-byte points), %d timed after %d "
+        "warm-up\n",
+        frames_to_run, warmup);
+  }
+  printStages(sum, frames_to_run);
   std::printf("decode+pipeline thread CPU ms: p50 %.3f  p99 %.3f\n", percentile(cpu_ms, 0.5),
               percentile(cpu_ms, 0.99));
   std::printf("decode+pipeline wall ms: p50 %.3f  p90 %.3f  p99 %.3f  max %.3f\n",

@@ -1,10 +1,11 @@
 # orchard_nav_perception: PointCloud2 -> obstacle points in odom. PCL is a PRIVATE dependency:
 # it appears only in src/perception/*.cpp, never in include/orchard_nav/perception/.
-find_package(PCL 1.10 REQUIRED COMPONENTS common filters octree search)
+find_package(PCL 1.10 REQUIRED COMPONENTS common filters)
 
 add_library(orchard_nav_perception STATIC
   cloud_decoder.cpp
   ground_filter.cpp
+  isolated_returns.cpp
   obstacle_pipeline.cpp
   parameter_schema.cpp
   parameters.cpp

@@ -1,61 +1,12 @@
 #include "orchard_nav/perception/cloud_decoder.hpp"
 
-#include <cmath>
-#include <cstring>
 #include <limits>
 #include <sstream>
 
+#include "xyz_reader.hpp"
+
 namespace orchard_nav::perception {
 namespace {
-
-static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__,
-              "the decoder reads little-endian clouds in place and assumes a little-endian host");
-
-struct XyzLayout {
-  std::uint32_t offset[3] = {0, 0, 0};
-  std::uint8_t datatype[3] = {0, 0, 0};
-};
-
-template <typename T>
-T loadUnaligned(const std::uint8_t* p) {
-  T value;
-  std::memcpy(&value, p, sizeof(T));
-  return value;
-}
-
-// Reads one element as double; every integer type is exactly representable.
-double readAsDouble(const std::uint8_t* p, std::uint8_t datatype) {
-  switch (datatype) {
-    case PointFieldData::kInt8:
-      return loadUnaligned<std::int8_t>(p);
-    case PointFieldData::kUint8:
-      return loadUnaligned<std::uint8_t>(p);
-    case PointFieldData::kInt16:
-      return loadUnaligned<std::int16_t>(p);
-    case PointFieldData::kUint16:
-      return loadUnaligned<std::uint16_t>(p);
-    case PointFieldData::kInt32:
-      return loadUnaligned<std::int32_t>(p);
-    case PointFieldData::kUint32:
-      return loadUnaligned<std::uint32_t>(p);
-    case PointFieldData::kFloat32:
-      return loadUnaligned<float>(p);
-    case PointFieldData::kFloat64:
-      return loadUnaligned<double>(p);
-    default:
-      return std::numeric_limits<double>::quiet_NaN();  // unreachable after validation
-  }
-}
-
-// Converting a double beyond float's range to float is undefined behaviour, so such values
-// are treated like non-finite ones.
-bool toFiniteFloat(double v, float& out) {
-  if (!std::isfinite(v) || std::fabs(v) > static_cast<double>(std::numeric_limits<float>::max())) {
-    return false;
-  }
-  out = static_cast<float>(v);
-  return true;
-}
 
 DecodeError fail(DecodeError error, const std::string& text, std::string* message) {
   if (message != nullptr) {
@@ -64,7 +15,7 @@ DecodeError fail(DecodeError error, const std::string& text, std::string* messag
   return error;
 }
 
-DecodeError findXyz(const PointCloudData& cloud, XyzLayout& layout, std::string* message) {
+DecodeError findXyz(const PointCloudData& cloud, detail::XyzLayout& layout, std::string* message) {
   static constexpr const char* kNames[3] = {"x", "y", "z"};
   bool found[3] = {false, false, false};
   for (const PointFieldData& field : cloud.fields) {
@@ -92,6 +43,33 @@ DecodeError findXyz(const PointCloudData& cloud, XyzLayout& layout, std::string*
     }
   }
   return DecodeError::kNone;
+}
+
+}  // namespace
+
+namespace detail {
+
+double readAsDouble(const std::uint8_t* p, std::uint8_t datatype) {
+  switch (datatype) {
+    case PointFieldData::kInt8:
+      return loadUnaligned<std::int8_t>(p);
+    case PointFieldData::kUint8:
+      return loadUnaligned<std::uint8_t>(p);
+    case PointFieldData::kInt16:
+      return loadUnaligned<std::int16_t>(p);
+    case PointFieldData::kUint16:
+      return loadUnaligned<std::uint16_t>(p);
+    case PointFieldData::kInt32:
+      return loadUnaligned<std::int32_t>(p);
+    case PointFieldData::kUint32:
+      return loadUnaligned<std::uint32_t>(p);
+    case PointFieldData::kFloat32:
+      return loadUnaligned<float>(p);
+    case PointFieldData::kFloat64:
+      return loadUnaligned<double>(p);
+    default:
+      return std::numeric_limits<double>::quiet_NaN();  // unreachable after validation
+  }
 }
 
 DecodeError validateAndFindXyz(const PointCloudData& cloud, const DecodeLimits& limits,
@@ -149,41 +127,7 @@ DecodeError validateAndFindXyz(const PointCloudData& cloud, const DecodeLimits& 
   return DecodeError::kNone;
 }
 
-// Fast path for the usual case (x, y, z all FLOAT32): no per-field dispatch.
-void readFloat32(const PointCloudData& cloud, const XyzLayout& layout, std::size_t num_points,
-                 DecodeResult& result) {
-  const std::uint8_t* base = cloud.data.data();
-  for (std::size_t i = 0; i < num_points; ++i) {
-    const std::uint8_t* point = base + i * cloud.point_step;
-    Point3f p;
-    p.x = loadUnaligned<float>(point + layout.offset[0]);
-    p.y = loadUnaligned<float>(point + layout.offset[1]);
-    p.z = loadUnaligned<float>(point + layout.offset[2]);
-    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) {
-      result.points.push_back(p);
-    } else {
-      ++result.non_finite;
-    }
-  }
-}
-
-void readGeneric(const PointCloudData& cloud, const XyzLayout& layout, std::size_t num_points,
-                 DecodeResult& result) {
-  const std::uint8_t* base = cloud.data.data();
-  for (std::size_t i = 0; i < num_points; ++i) {
-    const std::uint8_t* point = base + i * cloud.point_step;
-    Point3f p;
-    if (toFiniteFloat(readAsDouble(point + layout.offset[0], layout.datatype[0]), p.x) &&
-        toFiniteFloat(readAsDouble(point + layout.offset[1], layout.datatype[1]), p.y) &&
-        toFiniteFloat(readAsDouble(point + layout.offset[2], layout.datatype[2]), p.z)) {
-      result.points.push_back(p);
-    } else {
-      ++result.non_finite;
-    }
-  }
-}
-
-}  // namespace
+}  // namespace detail
 
 const char* toString(DecodeError error) {
   switch (error) {
@@ -230,33 +174,23 @@ std::size_t datatypeSize(std::uint8_t datatype) {
 
 DecodeError validateLayout(const PointCloudData& cloud, const DecodeLimits& limits,
                            std::string* message) {
-  XyzLayout layout;
-  return validateAndFindXyz(cloud, limits, layout, message);
+  detail::XyzLayout layout;
+  return detail::validateAndFindXyz(cloud, limits, layout, message);
 }
 
 void decodeXyzInto(const PointCloudData& cloud, const DecodeLimits& limits, DecodeResult& result) {
   result.points.clear();
   result.message.clear();
   result.non_finite = 0;
-  XyzLayout layout;
-  result.error = validateAndFindXyz(cloud, limits, layout, &result.message);
+  detail::XyzLayout layout;
+  result.error = detail::validateAndFindXyz(cloud, limits, layout, &result.message);
   if (result.error != DecodeError::kNone) {
     return;
   }
-  // Validation bounds num_points by limits.max_points and proves that point i's bytes
-  // [i*point_step, (i+1)*point_step) lie inside data, since rows are contiguous
-  // (row_step == width*point_step) and data.size() == height*row_step.
-  const auto num_points = static_cast<std::size_t>(static_cast<std::uint64_t>(cloud.width) *
-                                                   static_cast<std::uint64_t>(cloud.height));
-  result.points.reserve(num_points);
-  const bool all_float32 = layout.datatype[0] == PointFieldData::kFloat32 &&
-                           layout.datatype[1] == PointFieldData::kFloat32 &&
-                           layout.datatype[2] == PointFieldData::kFloat32;
-  if (all_float32) {
-    readFloat32(cloud, layout, num_points, result);
-  } else {
-    readGeneric(cloud, layout, num_points, result);
-  }
+  result.points.reserve(static_cast<std::size_t>(static_cast<std::uint64_t>(cloud.width) *
+                                                 static_cast<std::uint64_t>(cloud.height)));
+  result.non_finite = detail::forEachFiniteXyz(
+      cloud, layout, [&](const Point3f& p) { result.points.push_back(p); });
 }
 
 DecodeResult decodeXyz(const PointCloudData& cloud, const DecodeLimits& limits) {

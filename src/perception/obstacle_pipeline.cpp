@@ -1,43 +1,62 @@
 #include "orchard_nav/perception/obstacle_pipeline.hpp"
 
+#include <time.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstring>
 
+#include "isolated_returns.hpp"
 #include "orchard_nav/perception/ground_filter.hpp"
 #include "pcl_filters.hpp"
 #include "region_filters.hpp"
+#include "xyz_reader.hpp"
 
 namespace orchard_nav::perception {
 namespace {
 
-// Microseconds since the previous call (starts at construction).
+double threadCpuUs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e6 + static_cast<double>(t.tv_nsec) * 1e-3;
+}
+
+// Sets a stage's wall and thread CPU time to the time since the previous lap (or since
+// construction).
 class LapTimer {
  public:
-  double lap() {
+  LapTimer(StageDurations& wall, StageDurations& cpu) : wall_(wall), cpu_(cpu) {}
+
+  void lap(double StageDurations::*stage) {
     const auto now = std::chrono::steady_clock::now();
-    const double us = std::chrono::duration<double, std::micro>(now - last_).count();
+    const double now_cpu = threadCpuUs();
+    wall_.*stage = std::chrono::duration<double, std::micro>(now - last_).count();
+    cpu_.*stage = now_cpu - last_cpu_;
     last_ = now;
-    return us;
+    last_cpu_ = now_cpu;
   }
 
  private:
+  StageDurations& wall_;
+  StageDurations& cpu_;
   std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+  double last_cpu_ = threadCpuUs();
 };
 
 }  // namespace
 
 struct ObstaclePipeline::Impl {
   explicit Impl(const Parameters& p)
-      : mounting(detail::mountingTransform(p.mounting)),
+      : crop(detail::mountingTransform(p.mounting), p.min_range, p.crop, p.self_filter),
         ground(p.ground, p.crop),
-        pcl(p.voxel_size, p.outlier_radius, p.outlier_min_neighbors) {}
+        voxel_grid(p.voxel_size),
+        isolated(p.outlier_radius, p.outlier_min_neighbors) {}
 
-  Eigen::Isometry3d mounting;
+  detail::BaseLinkCrop crop;
   GroundFilter ground;
-  detail::PclFilters pcl;
-  DecodeResult decoded;            // reused between clouds: no allocation once warm
-  std::vector<Point3f> base_link;  // reused
+  detail::PclFilters voxel_grid;
+  detail::IsolatedReturnFilter isolated;
+  std::vector<Point3f> base_link;  // reused between clouds: no allocation once warm
 };
 
 const char* toString(ProcessError error) {
@@ -62,10 +81,9 @@ ObstaclePipeline::ObstaclePipeline(const Parameters& parameters) : parameters_(p
 ObstaclePipeline::~ObstaclePipeline() = default;
 
 ProcessResult ObstaclePipeline::process(const PointCloudData& cloud, const PoseBuffer& poses) {
-  LapTimer timer;
   ProcessResult result;
+  LapTimer timer(result.durations, result.cpu_durations);
   StageCounts& counts = result.counts;
-  StageDurations& durations = result.durations;
   result.stamp_ns = toNanoseconds(cloud.stamp_sec, cloud.stamp_nanosec);
   counts.input = static_cast<std::size_t>(static_cast<std::uint64_t>(cloud.width) *
                                           static_cast<std::uint64_t>(cloud.height));
@@ -79,7 +97,7 @@ ProcessResult ObstaclePipeline::process(const PointCloudData& cloud, const PoseB
   const auto tolerance_ns =
       static_cast<std::int64_t>(std::llround(parameters_.pose_tolerance_s * 1e9));
   const PoseLookup pose = poses.lookup(result.stamp_ns, tolerance_ns);
-  durations.pose_lookup_us = timer.lap();
+  timer.lap(&StageDurations::pose_lookup_us);
   if (!pose.ok()) {
     result.error = ProcessError::kNoPose;
     result.pose_error = pose.error;
@@ -87,37 +105,43 @@ ProcessResult ObstaclePipeline::process(const PointCloudData& cloud, const PoseB
     return result;
   }
 
-  decodeXyzInto(cloud, parameters_.decode, impl_->decoded);
-  durations.decode_us = timer.lap();
-  if (!impl_->decoded.ok()) {
+  // Stages 2-4 in one pass over the cloud, as each point is read: the 6 MB of a 64 x 2048
+  // Ouster frame are read once and only the thinned points are written.
+  detail::XyzLayout layout;
+  result.decode_error =
+      detail::validateAndFindXyz(cloud, parameters_.decode, layout, &result.message);
+  if (result.decode_error != DecodeError::kNone) {
     result.error = ProcessError::kMalformedCloud;
-    result.decode_error = impl_->decoded.error;
-    result.message = impl_->decoded.message;
     return result;
   }
-  counts.finite = impl_->decoded.points.size();
-
   std::vector<Point3f>& points = impl_->base_link;
-  detail::transformAndCrop(impl_->decoded.points, impl_->mounting, parameters_.min_range,
-                           parameters_.crop, parameters_.self_filter, points);
-  counts.cropped = points.size();
-  durations.crop_us = timer.lap();
-  detail::thinScanLines(points, parameters_.predecimation_size);
+  points.clear();
+  detail::ScanLineThinner thinner(parameters_.predecimation_size);
+  Point3f q;
+  const std::size_t non_finite = detail::forEachFiniteXyz(cloud, layout, [&](const Point3f& p) {
+    if (impl_->crop.accept(p, q)) {
+      ++counts.cropped;
+      if (thinner.keep(q)) {
+        points.push_back(q);
+      }
+    }
+  });
+  counts.finite = counts.input - non_finite;
   counts.predecimated = points.size();
-  durations.predecimate_us = timer.lap();
+  timer.lap(&StageDurations::read_us);
   impl_->ground.removeGround(points);
   counts.above_ground = points.size();
-  durations.ground_us = timer.lap();
-  impl_->pcl.voxelize(points);
+  timer.lap(&StageDurations::ground_us);
+  impl_->voxel_grid.voxelize(points);
   counts.voxelized = points.size();
-  durations.voxel_us = timer.lap();
-  impl_->pcl.removeIsolated(points);
+  timer.lap(&StageDurations::voxel_us);
+  impl_->isolated.apply(points);
   counts.without_isolated = points.size();
-  durations.outlier_us = timer.lap();
+  timer.lap(&StageDurations::outlier_us);
   detail::capPoints(points, parameters_.max_output_points);
   counts.output = points.size();
   detail::transformPoints(points, pose.pose.transform(), result.points);
-  durations.to_odom_us = timer.lap();
+  timer.lap(&StageDurations::to_odom_us);
   return result;
 }
 

@@ -1,4 +1,4 @@
-// PCL's voxel grid and radius outlier removal behind a PCL-free interface (private to the
+// PCL's voxel grid behind a PCL-free interface (private to the
 // perception library), so that no header outside src/perception/*.cpp pulls in PCL.
 #pragma once
 
@@ -12,18 +12,13 @@ namespace orchard_nav::perception::detail {
 
 class PclFilters {
  public:
-  /// @param outlier_min_neighbors 0 disables the outlier stage
-  PclFilters(double voxel_size, double outlier_radius, int outlier_min_neighbors);
+  explicit PclFilters(double voxel_size);
   ~PclFilters();
   PclFilters(const PclFilters&) = delete;
   PclFilters& operator=(const PclFilters&) = delete;
 
   /// Voxel-grid centroids of `points` (pcl::VoxelGrid), in place.
   void voxelize(std::vector<Point3f>& points);
-
-  /// Drops points with fewer than min_neighbors others within the radius
-  /// (PCL octree radius search), in place.
-  void removeIsolated(std::vector<Point3f>& points);
 
  private:
   struct Impl;

@@ -6,11 +6,6 @@
 namespace orchard_nav::perception::detail {
 namespace {
 
-bool inside(const AxisBox& box, float x, float y, float z) {
-  return x >= box.min_x && x <= box.max_x && y >= box.min_y && y <= box.max_y && z >= box.min_z &&
-         z <= box.max_z;
-}
-
 bool isDisabled(const AxisBox& box) {
   return box.min_x == 0.0 && box.max_x == 0.0 && box.min_y == 0.0 && box.max_y == 0.0 &&
          box.min_z == 0.0 && box.max_z == 0.0;
@@ -28,27 +23,32 @@ Eigen::Isometry3d mountingTransform(const MountingPose& mounting) {
   return t;
 }
 
+BaseLinkCrop::BaseLinkCrop(const Eigen::Isometry3d& transform, double min_range,
+                           const AxisBox& crop, const AxisBox& self_filter)
+    : rotation_(transform.linear().cast<float>()),
+      translation_(transform.translation().cast<float>()),
+      min_range_squared_(static_cast<float>(min_range * min_range)),
+      crop_(toFloat(crop)),
+      self_filter_(toFloat(self_filter)),
+      use_self_filter_(!isDisabled(self_filter)) {}
+
+BaseLinkCrop::Box BaseLinkCrop::toFloat(const AxisBox& box) {
+  return Box{static_cast<float>(box.min_x), static_cast<float>(box.max_x),
+             static_cast<float>(box.min_y), static_cast<float>(box.max_y),
+             static_cast<float>(box.min_z), static_cast<float>(box.max_z)};
+}
+
 void transformAndCrop(const std::vector<Point3f>& in, const Eigen::Isometry3d& transform,
                       double min_range, const AxisBox& crop, const AxisBox& self_filter,
                       std::vector<Point3f>& out) {
+  const BaseLinkCrop filter(transform, min_range, crop, self_filter);
   out.clear();
   out.reserve(in.size());
-  const Eigen::Matrix3f r = transform.linear().cast<float>();
-  const Eigen::Vector3f t = transform.translation().cast<float>();
-  const bool use_self_filter = !isDisabled(self_filter);
-  const auto min_range_squared = static_cast<float>(min_range * min_range);
+  Point3f q;
   for (const Point3f& p : in) {
-    if (p.x * p.x + p.y * p.y + p.z * p.z < min_range_squared) {
-      continue;
+    if (filter.accept(p, q)) {
+      out.push_back(q);
     }
-    const Eigen::Vector3f q = r * Eigen::Vector3f(p.x, p.y, p.z) + t;
-    if (!inside(crop, q.x(), q.y(), q.z())) {
-      continue;
-    }
-    if (use_self_filter && inside(self_filter, q.x(), q.y(), q.z())) {
-      continue;
-    }
-    out.push_back(Point3f{q.x(), q.y(), q.z()});
   }
 }
 
@@ -66,19 +66,13 @@ void transformPoints(const std::vector<Point3f>& in, const Eigen::Isometry3d& tr
 }
 
 void thinScanLines(std::vector<Point3f>& points, double min_spacing) {
-  if (min_spacing <= 0.0 || points.empty()) {
+  if (min_spacing <= 0.0) {
     return;
   }
-  const auto spacing_squared = static_cast<float>(min_spacing * min_spacing);
-  std::size_t kept = 1;  // the first point is always kept
-  Point3f last = points.front();
-  for (std::size_t i = 1; i < points.size(); ++i) {
-    const Point3f& p = points[i];
-    const float dx = p.x - last.x;
-    const float dy = p.y - last.y;
-    const float dz = p.z - last.z;
-    if (dx * dx + dy * dy + dz * dz >= spacing_squared) {
-      last = p;
+  ScanLineThinner thinner(min_spacing);
+  std::size_t kept = 0;
+  for (const Point3f& p : points) {
+    if (thinner.keep(p)) {
       points[kept++] = p;
     }
   }

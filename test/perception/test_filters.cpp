@@ -1,11 +1,14 @@
 // The library's private stages (region filters, pre-decimation, PCL voxel grid and
-// isolated-return removal) on point sets small enough to know the answer by hand.
+// isolated-return removal) on point sets small enough to know the answer by hand, and the
+// isolated-return removal against brute force.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <stdexcept>
 
+#include "isolated_returns.hpp"
 #include "pcl_filters.hpp"
 #include "region_filters.hpp"
 
@@ -95,7 +98,7 @@ TEST(CapPoints, UniformStride) {
 }
 
 TEST(PclFilters, VoxelGridReturnsCentroids) {
-  PclFilters filters(0.1, 0.3, 2);
+  PclFilters filters(0.1);
   // Two points in voxel [0, 0.1)^3 and one in [0.5, 0.6) x [0, 0.1) x [0, 0.1).
   std::vector<Point3f> points = {
       {0.02F, 0.02F, 0.02F}, {0.06F, 0.04F, 0.08F}, {0.55F, 0.05F, 0.05F}};
@@ -109,7 +112,7 @@ TEST(PclFilters, VoxelGridReturnsCentroids) {
   EXPECT_NEAR(points[1].x, 0.55F, 1e-6F);
 }
 
-TEST(PclFilters, IsolatedReturnsNeedMinNeighborsOthersInRadius) {
+TEST(IsolatedReturnFilter, NeedsMinNeighborsOthersInRadius) {
   // Five points 0.1 m apart on a line, plus one 1 m away. Radius 0.25, at least 3 others:
   // the ends have 2 (at 0.1 and 0.2), the next ones 3, the middle 4, the far point 0.
   std::vector<Point3f> points;
@@ -117,22 +120,74 @@ TEST(PclFilters, IsolatedReturnsNeedMinNeighborsOthersInRadius) {
     points.push_back(Point3f{0.1F * i, 0.0F, 0.0F});
   }
   points.push_back(Point3f{1.4F, 0.0F, 0.0F});
-  PclFilters three(0.1, 0.25, 3);
+  IsolatedReturnFilter three(0.25, 3);
   std::vector<Point3f> kept = points;
-  three.removeIsolated(kept);
+  three.apply(kept);
   ASSERT_EQ(kept.size(), 3U);
   EXPECT_NEAR(kept[0].x, 0.1F, 1e-6F);
   EXPECT_NEAR(kept[2].x, 0.3F, 1e-6F);
 
-  PclFilters two(0.1, 0.25, 2);  // the line ends stay, the far point goes
+  IsolatedReturnFilter two(0.25, 2);  // the line ends stay, the far point goes
   kept = points;
-  two.removeIsolated(kept);
+  two.apply(kept);
   EXPECT_EQ(kept.size(), 5U);
 
-  PclFilters off(0.1, 0.25, 0);  // 0 disables the stage
+  IsolatedReturnFilter off(0.25, 0);  // 0 disables the stage
   kept = points;
-  off.removeIsolated(kept);
+  off.apply(kept);
   EXPECT_EQ(kept.size(), 6U);
+}
+
+TEST(IsolatedReturnFilter, NeighboursAcrossCellBordersAndNegativeCoordinates) {
+  // Cells have edge 0.3: these pairs straddle the borders at 0, -0.3 and 0.3 on each axis.
+  const std::vector<Point3f> points = {{-0.01F, 0.0F, 0.0F},  {0.01F, 0.0F, 0.0F},
+                                       {5.0F, -0.31F, 1.0F},  {5.0F, -0.29F, 1.0F},
+                                       {-3.0F, 2.0F, 0.299F}, {-3.0F, 2.0F, 0.301F}};
+  IsolatedReturnFilter one(0.3, 1);
+  std::vector<Point3f> kept = points;
+  one.apply(kept);
+  EXPECT_EQ(kept.size(), 6U);
+}
+
+// Counts by brute force: the definition, with no spatial structure.
+std::vector<Point3f> keptByBruteForce(const std::vector<Point3f>& points, float radius,
+                                      int min_neighbors) {
+  std::vector<Point3f> kept;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    int others = 0;
+    for (std::size_t j = 0; j < points.size(); ++j) {
+      const float dx = points[j].x - points[i].x;
+      const float dy = points[j].y - points[i].y;
+      const float dz = points[j].z - points[i].z;
+      others += (j != i && dx * dx + dy * dy + dz * dz <= radius * radius) ? 1 : 0;
+    }
+    if (others >= min_neighbors) {
+      kept.push_back(points[i]);
+    }
+  }
+  return kept;
+}
+
+TEST(IsolatedReturnFilter, MatchesBruteForceOnRandomClouds) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> coordinate(-2.0F, 2.0F);
+  for (int min_neighbors : {1, 2, 5}) {
+    std::vector<Point3f> points(1500);
+    for (Point3f& p : points) {
+      p = Point3f{coordinate(rng), coordinate(rng), 0.25F * coordinate(rng)};
+    }
+    const std::vector<Point3f> expected = keptByBruteForce(points, 0.2F, min_neighbors);
+    ASSERT_GT(expected.size(), 0U);
+    ASSERT_LT(expected.size(), points.size());  // both outcomes occur
+    IsolatedReturnFilter filter(0.2, min_neighbors);
+    filter.apply(points);
+    ASSERT_EQ(points.size(), expected.size()) << "min_neighbors " << min_neighbors;
+    for (std::size_t i = 0; i < points.size(); ++i) {  // same points, same order
+      EXPECT_EQ(points[i].x, expected[i].x);
+      EXPECT_EQ(points[i].y, expected[i].y);
+      EXPECT_EQ(points[i].z, expected[i].z);
+    }
+  }
 }
 
 }  // namespace

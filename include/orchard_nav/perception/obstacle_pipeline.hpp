@@ -6,9 +6,11 @@
 //   2. decode (validating; non-finite points skipped)               sensor frame
 //   3. min range + mounting transform + crop box + self filter      base_link
 //   4. pre-decimation: scan-line thinning to predecimation_size     base_link
+//      (2-4 are one pass: each point is tested as it is read, so the cloud is read once and
+//      no intermediate cloud is written)
 //   5. ground removal (slope-limited lower envelope, ground_filter.hpp)
 //   6. voxel grid (pcl::VoxelGrid, centroid per voxel_size voxel)
-//   7. isolated-return removal (radius test over pcl::search::Octree)
+//   7. isolated-return removal (exact radius count over sorted cells, isolated_returns.hpp)
 //   8. cap at max_output_points, transform by the pose at the stamp  odom
 #pragma once
 
@@ -38,13 +40,11 @@ struct StageCounts {
   std::size_t output = 0;            ///< published (after the max_output_points cap)
 };
 
-/// Wall time spent in each stage of the last process() call, microseconds (for logging and
-/// the benchmark; the stages are those of the file comment).
+/// Time spent in each stage of one process() call, microseconds (for logging and the
+/// benchmark; the stages are those of the file comment).
 struct StageDurations {
   double pose_lookup_us = 0.0;
-  double decode_us = 0.0;
-  double crop_us = 0.0;
-  double predecimate_us = 0.0;
+  double read_us = 0.0;  ///< stages 2-4 (decode, crop, thinning: one pass)
   double ground_us = 0.0;
   double voxel_us = 0.0;
   double outlier_us = 0.0;
@@ -70,7 +70,8 @@ struct ProcessResult {
   std::int64_t stamp_ns = 0;    ///< the cloud's stamp
   std::vector<Point3f> points;  ///< obstacle points in odom
   StageCounts counts;
-  StageDurations durations;
+  StageDurations durations;      ///< wall time
+  StageDurations cpu_durations;  ///< this thread's CPU time (what a loaded machine leaves out)
 
   bool ok() const { return error == ProcessError::kNone; }
 };
