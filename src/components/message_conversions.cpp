@@ -124,6 +124,12 @@ sensor_msgs::msg::PointCloud2 toPointCloud2(PointCloudData cloud) {
 }
 
 PointCloudData toPointCloudData(const sensor_msgs::msg::PointCloud2& cloud) {
+  PointCloudData out = toPointCloudHeader(cloud);
+  out.data = cloud.data();
+  return out;
+}
+
+PointCloudData toPointCloudHeader(const sensor_msgs::msg::PointCloud2& cloud) {
   PointCloudData out;
   out.stamp_sec = cloud.header().stamp().sec();
   out.stamp_nanosec = cloud.header().stamp().nanosec();
@@ -137,7 +143,6 @@ PointCloudData toPointCloudData(const sensor_msgs::msg::PointCloud2& cloud) {
   out.is_bigendian = cloud.is_bigendian();
   out.point_step = cloud.point_step();
   out.row_step = cloud.row_step();
-  out.data = cloud.data();
   out.is_dense = cloud.is_dense();
   return out;
 }

@@ -92,4 +92,8 @@ sensor_msgs::msg::PointCloud2 toPointCloud2(PointCloudData cloud);
 /// nothing is checked (the cloud decoders validate the layout before reading a byte).
 PointCloudData toPointCloudData(const sensor_msgs::msg::PointCloud2& cloud);
 
+/// toPointCloudData without the bytes (data stays empty): for a reader that borrows them from
+/// the message (perception::PointBytes) instead of copying a 6 MB scan.
+PointCloudData toPointCloudHeader(const sensor_msgs::msg::PointCloud2& cloud);
+
 }  // namespace orchard_nav::components::msg_conv

@@ -161,7 +161,8 @@ void PerceptionComponent::onCloud(const sensor_msgs::msg::PointCloud2& msg) {
     return;
   }
   const perception::ProcessResult result =
-      pipeline_->process(msg_conv::toPointCloudData(msg), *poses_);
+      pipeline_->process(msg_conv::toPointCloudHeader(msg),
+                         perception::PointBytes{msg.data().data(), msg.data().size()}, *poses_);
   switch (result.error) {
     case ProcessError::kNone:
       break;

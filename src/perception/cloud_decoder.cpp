@@ -72,8 +72,9 @@ double readAsDouble(const std::uint8_t* p, std::uint8_t datatype) {
   }
 }
 
-DecodeError validateAndFindXyz(const PointCloudData& cloud, const DecodeLimits& limits,
-                               XyzLayout& layout, std::string* message) {
+DecodeError validateAndFindXyz(const PointCloudData& cloud, PointBytes bytes,
+                               const DecodeLimits& limits, XyzLayout& layout,
+                               std::string* message) {
   if (cloud.is_bigendian) {
     return fail(DecodeError::kBigEndian, "is_bigendian is set; big-endian data is not swapped",
                 message);
@@ -118,10 +119,10 @@ DecodeError validateAndFindXyz(const PointCloudData& cloud, const DecodeLimits& 
   }
   const std::uint64_t expected_data =
       static_cast<std::uint64_t>(cloud.height) * static_cast<std::uint64_t>(cloud.row_step);
-  if (static_cast<std::uint64_t>(cloud.data.size()) != expected_data) {
+  if (static_cast<std::uint64_t>(bytes.size) != expected_data) {
     std::ostringstream text;
-    text << "data holds " << cloud.data.size() << " bytes but height*row_step = " << cloud.height
-         << "*" << cloud.row_step << " = " << expected_data;
+    text << "data holds " << bytes.size << " bytes but height*row_step = " << cloud.height << "*"
+         << cloud.row_step << " = " << expected_data;
     return fail(DecodeError::kDataSizeMismatch, text.str(), message);
   }
   return DecodeError::kNone;
@@ -175,7 +176,7 @@ std::size_t datatypeSize(std::uint8_t datatype) {
 DecodeError validateLayout(const PointCloudData& cloud, const DecodeLimits& limits,
                            std::string* message) {
   detail::XyzLayout layout;
-  return detail::validateAndFindXyz(cloud, limits, layout, message);
+  return detail::validateAndFindXyz(cloud, pointBytes(cloud), limits, layout, message);
 }
 
 void decodeXyzInto(const PointCloudData& cloud, const DecodeLimits& limits, DecodeResult& result) {
@@ -183,14 +184,15 @@ void decodeXyzInto(const PointCloudData& cloud, const DecodeLimits& limits, Deco
   result.message.clear();
   result.non_finite = 0;
   detail::XyzLayout layout;
-  result.error = detail::validateAndFindXyz(cloud, limits, layout, &result.message);
+  result.error =
+      detail::validateAndFindXyz(cloud, pointBytes(cloud), limits, layout, &result.message);
   if (result.error != DecodeError::kNone) {
     return;
   }
   result.points.reserve(static_cast<std::size_t>(static_cast<std::uint64_t>(cloud.width) *
                                                  static_cast<std::uint64_t>(cloud.height)));
   result.non_finite = detail::forEachFiniteXyz(
-      cloud, layout, [&](const Point3f& p) { result.points.push_back(p); });
+      cloud, pointBytes(cloud), layout, [&](const Point3f& p) { result.points.push_back(p); });
 }
 
 DecodeResult decodeXyz(const PointCloudData& cloud, const DecodeLimits& limits) {

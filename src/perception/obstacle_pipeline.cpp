@@ -81,6 +81,11 @@ ObstaclePipeline::ObstaclePipeline(const Parameters& parameters) : parameters_(p
 ObstaclePipeline::~ObstaclePipeline() = default;
 
 ProcessResult ObstaclePipeline::process(const PointCloudData& cloud, const PoseBuffer& poses) {
+  return process(cloud, pointBytes(cloud), poses);
+}
+
+ProcessResult ObstaclePipeline::process(const PointCloudData& cloud, PointBytes bytes,
+                                        const PoseBuffer& poses) {
   ProcessResult result;
   LapTimer timer(result.durations, result.cpu_durations);
   StageCounts& counts = result.counts;
@@ -109,7 +114,7 @@ ProcessResult ObstaclePipeline::process(const PointCloudData& cloud, const PoseB
   // Ouster frame are read once and only the thinned points are written.
   detail::XyzLayout layout;
   result.decode_error =
-      detail::validateAndFindXyz(cloud, parameters_.decode, layout, &result.message);
+      detail::validateAndFindXyz(cloud, bytes, parameters_.decode, layout, &result.message);
   if (result.decode_error != DecodeError::kNone) {
     result.error = ProcessError::kMalformedCloud;
     return result;
@@ -118,14 +123,15 @@ ProcessResult ObstaclePipeline::process(const PointCloudData& cloud, const PoseB
   points.clear();
   detail::ScanLineThinner thinner(parameters_.predecimation_size);
   Point3f q;
-  const std::size_t non_finite = detail::forEachFiniteXyz(cloud, layout, [&](const Point3f& p) {
-    if (impl_->crop.accept(p, q)) {
-      ++counts.cropped;
-      if (thinner.keep(q)) {
-        points.push_back(q);
-      }
-    }
-  });
+  const std::size_t non_finite =
+      detail::forEachFiniteXyz(cloud, bytes, layout, [&](const Point3f& p) {
+        if (impl_->crop.accept(p, q)) {
+          ++counts.cropped;
+          if (thinner.keep(q)) {
+            points.push_back(q);
+          }
+        }
+      });
   counts.finite = counts.input - non_finite;
   counts.predecimated = points.size();
   timer.lap(&StageDurations::read_us);

@@ -25,9 +25,10 @@ struct XyzLayout {
   std::uint8_t datatype[3] = {0, 0, 0};
 };
 
-/// validateLayout (cloud_decoder.hpp), also returning the layout of x, y and z.
-DecodeError validateAndFindXyz(const PointCloudData& cloud, const DecodeLimits& limits,
-                               XyzLayout& layout, std::string* message);
+/// validateLayout (cloud_decoder.hpp) of `cloud` with its points in `bytes` (cloud.data is
+/// not read), also returning the layout of x, y and z.
+DecodeError validateAndFindXyz(const PointCloudData& cloud, PointBytes bytes,
+                               const DecodeLimits& limits, XyzLayout& layout, std::string* message);
 
 template <typename T>
 T loadUnaligned(const std::uint8_t* p) {
@@ -50,15 +51,16 @@ inline bool toFiniteFloat(double v, float& out) {
   return true;
 }
 
-/// Calls sink(point) for every finite point of `cloud` in row-major order and returns the
-/// number of non-finite points skipped.
-/// @pre validateAndFindXyz(cloud, ..., layout, ...) returned kNone: it proves that point i's
-/// bytes [i*point_step, (i+1)*point_step) lie inside data for i < width*height.
+/// Calls sink(point) for every finite point of `cloud` (its points in `bytes`) in row-major
+/// order and returns the number of non-finite points skipped.
+/// @pre validateAndFindXyz(cloud, bytes, ..., layout, ...) returned kNone: it proves that point
+/// i's bytes [i*point_step, (i+1)*point_step) lie inside `bytes` for i < width*height.
 template <typename Sink>
-std::size_t forEachFiniteXyz(const PointCloudData& cloud, const XyzLayout& layout, Sink&& sink) {
+std::size_t forEachFiniteXyz(const PointCloudData& cloud, PointBytes bytes, const XyzLayout& layout,
+                             Sink&& sink) {
   const auto num_points = static_cast<std::size_t>(static_cast<std::uint64_t>(cloud.width) *
                                                    static_cast<std::uint64_t>(cloud.height));
-  const std::uint8_t* base = cloud.data.data();
+  const std::uint8_t* base = bytes.data;
   std::size_t non_finite = 0;
   const bool all_float32 = layout.datatype[0] == PointFieldData::kFloat32 &&
                            layout.datatype[1] == PointFieldData::kFloat32 &&

@@ -54,6 +54,7 @@ struct Options {
   double duration = 60.0, warmup = 15.0, sample_period = 5.0, speed = 0.5, rate = 10.0;
   std::uint32_t columns = 2048;
   std::string csv, events, log_dir = "/tmp/orchard_nav_soak";
+  bool container = false;  // the three nodes in one orchard_nav_container (one participant)
 };
 
 const std::vector<std::string> kProcesses = {"perception", "planner", "track_controller", "soak"};
@@ -82,6 +83,9 @@ int main(int argc, char** argv) {
   app.add_option("--events", o.events,
                  "write every cloud, obstacle cloud, plan and command time here");
   app.add_option("--log-dir", o.log_dir, "node logs");
+  app.add_flag("--container", o.container,
+               "run the nodes in one orchard_nav_container process (one participant) instead "
+               "of three processes; the RSS rows then all show that process");
   CLI11_PARSE(app, argc, argv);
   if (o.warmup >= o.duration) {
     std::fprintf(stderr, "--warmup must be shorter than --duration\n");
@@ -103,13 +107,31 @@ int main(int argc, char** argv) {
   // (soak_policy.xml), given by the caller's ROS_SECURITY_ENCLAVE_OVERRIDE.
   const char* security = std::getenv("ROS_SECURITY_ENABLE");
   const bool secured = security != nullptr && std::string(security) == "true";
-  for (const auto& [name, exe] : executables) {
+  if (o.container) {
     std::vector<std::string> env;
-    if (secured) env.push_back("ROS_SECURITY_ENCLAVE_OVERRIDE=/orchard_nav/" + name);
-    nodes[name] = std::make_unique<runner::ChildProcess>(
-        std::vector<std::string>{exe, "--ros-args", "--params-file", params + "/" + name + ".yaml"},
-        env, o.log_dir + "/" + name + ".log");
+    if (secured) env.push_back("ROS_SECURITY_ENCLAVE_OVERRIDE=/orchard_nav/container");
+    std::vector<std::string> argv_container = {CONTAINER_PATH, "--nodes",
+                                               "perception,planner,track_controller", "--ros-args"};
+    for (const auto& [name, exe] : executables) {
+      argv_container.push_back("--params-file");
+      argv_container.push_back(params + "/" + name + ".yaml");
+    }
+    nodes["container"] =
+        std::make_unique<runner::ChildProcess>(argv_container, env, o.log_dir + "/container.log");
+  } else {
+    for (const auto& [name, exe] : executables) {
+      std::vector<std::string> env;
+      if (secured) env.push_back("ROS_SECURITY_ENCLAVE_OVERRIDE=/orchard_nav/" + name);
+      nodes[name] = std::make_unique<runner::ChildProcess>(
+          std::vector<std::string>{exe, "--ros-args", "--params-file",
+                                   params + "/" + name + ".yaml"},
+          env, o.log_dir + "/" + name + ".log");
+    }
   }
+  const auto pid_of = [&](const std::string& name) {
+    if (name == "soak") return getpid();
+    return nodes.at(o.container ? "container" : name)->pid();
+  };
 
   ros::Context context(ros::ContextOptions{-1, false, 16u << 20});
   const ros::ShutdownBinding binding(signals, context.executor());
@@ -218,8 +240,7 @@ int main(int argc, char** argv) {
   const auto sample = [&] {
     reliability::RssSample s{std::chrono::duration<double>(Clock::now() - start).count(), {}};
     for (const std::string& name : kProcesses) {
-      s.kb.push_back(
-          reliability::residentKilobytes(name == "soak" ? getpid() : nodes.at(name)->pid()));
+      s.kb.push_back(reliability::residentKilobytes(pid_of(name)));
     }
     samples.push_back(s);
     std::size_t published = 0, seen = 0, plans = 0, commands = 0;
@@ -237,8 +258,9 @@ int main(int argc, char** argv) {
         seen, plans, commands);
     std::fflush(stdout);
   };
-  std::printf("soak: %.0f s (warm-up %.0f s), 64 x %u clouds at %.0f Hz, DDS-Security %s\n",
+  std::printf("soak: %.0f s (warm-up %.0f s), 64 x %u clouds at %.0f Hz, %s, DDS-Security %s\n",
               o.duration, o.warmup, o.columns, o.rate,
+              o.container ? "nodes in one orchard_nav_container" : "nodes as three processes",
               context.secured() ? "on (every node in its enclave)" : "off");
   sample();
   reliability::spinAndSample(context, start, end, o.sample_period, stop, sample);
@@ -293,6 +315,8 @@ int main(int argc, char** argv) {
   cmd_sub.reset();
   plan_sub.reset();
   obstacles_sub.reset();
-  for (const char* name : {"track_controller", "planner", "perception"}) nodes.erase(name);
+  for (const char* name : {"track_controller", "planner", "perception", "container"}) {
+    nodes.erase(name);
+  }
   return 0;
 }

@@ -293,6 +293,17 @@ TEST(MessageConversionsCloud, PointCloud2ToPointCloudDataKeepsEveryFieldAndByte)
   EXPECT_EQ(c.data, (std::vector<std::uint8_t>{1, 2, 3, 250}));
   EXPECT_TRUE(c.is_dense);
 
+  // The header alone (perception borrows the bytes from the message): all but data.
+  const PointCloudData h = toPointCloudHeader(m);
+  EXPECT_EQ(h.frame_id, "os_sensor");
+  EXPECT_EQ(h.stamp_nanosec, 8u);
+  EXPECT_EQ(h.width, 3u);
+  ASSERT_EQ(h.fields.size(), 4u);
+  EXPECT_EQ(h.fields[3].name, "ring");
+  EXPECT_EQ(h.row_step, 50u);
+  EXPECT_TRUE(h.is_dense);
+  EXPECT_TRUE(h.data.empty());
+
   // And back: the same message.
   const auto back = toPointCloud2(c);
   EXPECT_EQ(back.header().frame_id(), "os_sensor");

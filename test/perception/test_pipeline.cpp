@@ -211,6 +211,32 @@ TEST(ObstaclePipeline, MalformedCloudIsReportedWithItsReason) {
   EXPECT_TRUE(r.points.empty());
 }
 
+TEST(ObstaclePipeline, BorrowedPointBytesAreReadAndValidatedLikeTheCloudsOwn) {
+  // A node passes its message's buffer and a header whose data is empty.
+  OrchardFixture f;
+  ObstaclePipeline owned(f.parameters);
+  ObstaclePipeline borrowed(f.parameters);
+  const PointCloudData cloud = f.scan();
+  PointCloudData header = cloud;
+  header.data.clear();
+  const ProcessResult a = owned.process(cloud, f.poses);
+  const ProcessResult b = borrowed.process(header, pointBytes(cloud), f.poses);
+  ASSERT_TRUE(a.ok()) << a.message;
+  ASSERT_TRUE(b.ok()) << b.message;
+  ASSERT_GT(a.points.size(), 100U);
+  ASSERT_EQ(a.points.size(), b.points.size());
+  for (std::size_t i = 0; i < a.points.size(); ++i) {
+    EXPECT_EQ(a.points[i].x, b.points[i].x);
+    EXPECT_EQ(a.points[i].y, b.points[i].y);
+    EXPECT_EQ(a.points[i].z, b.points[i].z);
+  }
+  // The size checked is that of the borrowed bytes, not of the (empty) header.data.
+  const ProcessResult short_bytes =
+      borrowed.process(header, PointBytes{cloud.data.data(), cloud.data.size() - 1}, f.poses);
+  EXPECT_EQ(short_bytes.decode_error, DecodeError::kDataSizeMismatch);
+  EXPECT_TRUE(short_bytes.points.empty());
+}
+
 TEST(ObstaclePipeline, CloudInAnotherFrameIsRejectedWhenTheSensorFrameIsSet) {
   OrchardFixture f;
   const PointCloudData cloud = f.scan();  // frame_id "os_lidar"

@@ -55,6 +55,18 @@ struct DecodeResult {
   bool ok() const { return error == DecodeError::kNone; }
 };
 
+/// The point bytes of a cloud, borrowed: lets a node read the data of its middleware's message
+/// in place instead of copying a 6 MB scan into PointCloudData::data.
+struct PointBytes {
+  const std::uint8_t* data = nullptr;
+  std::size_t size = 0;
+};
+
+/// The bytes of cloud.data.
+inline PointBytes pointBytes(const PointCloudData& cloud) {
+  return PointBytes{cloud.data.data(), cloud.data.size()};
+}
+
 /// Size in bytes of one element of a PointField datatype, or 0 when the datatype is unknown.
 std::size_t datatypeSize(std::uint8_t datatype);
 

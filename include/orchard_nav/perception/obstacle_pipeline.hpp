@@ -91,6 +91,10 @@ class ObstaclePipeline {
   /// Never throws for bad data: a malformed cloud or a missing pose gives !ok().
   ProcessResult process(const PointCloudData& cloud, const PoseBuffer& poses);
 
+  /// As above with the point bytes borrowed from `bytes` (cloud.data is not read): a node
+  /// passes its message's buffer and copies only the header and fields into `cloud`.
+  ProcessResult process(const PointCloudData& cloud, PointBytes bytes, const PoseBuffer& poses);
+
   const Parameters& parameters() const { return parameters_; }
 
  private:
