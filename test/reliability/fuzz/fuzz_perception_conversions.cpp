@@ -1,9 +1,10 @@
 // libFuzzer target: the perception node's wire -> core conversions
 // (src/components/perception_conversions.hpp, message_conversions.hpp) on messages built from
 // the input (message_archive.hpp): /odom -> StampedPose, and /ouster/points the way
-// PerceptionComponent::onCloud takes it (stamp check, toPointCloudData, then the layout check
-// and decoding of perception::decodeXyz that ObstaclePipeline::process starts with). Checks,
-// besides ASan + UBSan: only std::invalid_argument leaves a conversion; the pose is finite
+// PerceptionComponent::onCloud takes it (stamp check, toPointCloudData - the node itself takes
+// toPointCloudHeader and reads the message's bytes in place, the same layout and bytes - then the
+// layout check and decoding of perception::decodeXyz that ObstaclePipeline::process starts with).
+// Checks, besides ASan + UBSan: only std::invalid_argument leaves a conversion; the pose is finite
 // with a unit quaternion; the copied cloud is byte for byte the message; decoded points are
 // finite and account for width x height.
 #include <cmath>
