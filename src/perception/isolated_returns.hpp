@@ -15,10 +15,12 @@ namespace orchard_nav::perception::detail {
 /// and starts in the point's own column (found by walking out from the point's own entry), so
 /// a point on a surface costs a few distances; only the others binary-search the 8 other runs.
 ///
-/// Why not PCL: pcl::search::Octree took 0.8 us per query (2.2 ms for the 2,729 voxels of the
-/// benchmark frame) and pcl::RadiusOutlierRemoval's FLANN kd-tree ~3 us (an OpenMP region per
-/// query); this is a few tens of ns per point for the same set (test_filters checks it against
-/// brute force).
+/// Why not a library: pcl::search::Octree took 0.8 us per query (2.2 ms of CPU for the 2,683
+/// voxels of the benchmark frame), pcl::RadiusOutlierRemoval's FLANN kd-tree ~3 us (an OpenMP
+/// region per query), and nanoflann (the planner's k-d tree), built per cloud with a result set
+/// that stops at min_neighbors, 0.50 ms (1.73 ms on the sim's 8,190 voxels); this takes 0.28 ms
+/// (0.89 ms), thread CPU at load ~11 (bench_perception_pipeline); test_filters checks it against
+/// brute force.
 class IsolatedReturnFilter {
  public:
   /// @pre radius > 0; min_neighbors <= 0 disables the filter
