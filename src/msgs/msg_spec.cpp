@@ -121,7 +121,9 @@ MsgSpec parseMsg(const std::string& type_name, const std::string& text) {
     }
     FieldSpec field;
     std::istringstream rest_words(rest);
-    rest_words >> field.name;  // anything after the name is a default value (not hashed)
+    rest_words >> field.name;
+    std::getline(rest_words, field.default_value);  // not hashed; served in descriptions
+    field.default_value = trim(field.default_value);
     if (!isIdentifier(field.name)) {
       throw std::invalid_argument(where + ": expected '<type> <name>', got '" + line + "'");
     }
@@ -129,7 +131,8 @@ MsgSpec parseMsg(const std::string& type_name, const std::string& text) {
     spec.fields.push_back(field);
   }
   if (spec.fields.empty()) {
-    spec.fields.push_back({"structure_needs_at_least_one_member", "uint8", ArrayKind::kNone, 0, 0});
+    spec.fields.push_back(
+        {"structure_needs_at_least_one_member", "uint8", ArrayKind::kNone, 0, 0, ""});
   }
   return spec;
 }
@@ -149,6 +152,7 @@ SrvSpec parseSrv(const std::string& type_name, const std::string& text) {
   if (!in_response) throw std::invalid_argument(type_name + ": missing '---' separator");
   SrvSpec srv;
   srv.type_name = type_name;
+  srv.text = text;
   srv.request = parseMsg(type_name + "_Request", request);
   srv.response = parseMsg(type_name + "_Response", response);
   return srv;

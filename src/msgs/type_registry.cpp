@@ -3,7 +3,9 @@
 #include <openssl/evp.h>
 
 #include <cctype>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -93,6 +95,92 @@ std::string idlElementType(const FieldSpec& f, bool dds_names) {
   return f.string_bound ? base + "<" + std::to_string(f.string_bound) + ">" : base;
 }
 
+// Python's str() of a float, as rosidl prints a float default: the shortest digits that read
+// back as the same double, positional for decimal exponents -4..15 (`1.0`, `0.001`), else
+// scientific (`1e-05`, `1.5e+16`).
+std::string pythonFloat(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char buffer[64];
+  int digits = 1;
+  for (; digits < 17; ++digits) {
+    std::snprintf(buffer, sizeof(buffer), "%.*e", digits - 1, v);
+    if (std::strtod(buffer, nullptr) == v) break;
+  }
+  std::snprintf(buffer, sizeof(buffer), "%.*e", digits - 1, v);
+  const std::string scientific = buffer;
+  const auto e = scientific.find('e');
+  const int exponent = std::stoi(scientific.substr(e + 1));
+  const std::string sign = scientific[0] == '-' ? "-" : "";
+  std::string significant;
+  for (const char c : scientific.substr(sign.size(), e - sign.size())) {
+    if (c != '.') significant += c;
+  }
+  while (significant.size() > 1 && significant.back() == '0') significant.pop_back();
+  const auto count = static_cast<int>(significant.size());
+  if (exponent < -4 || exponent >= 16) {
+    std::string out = sign + significant.substr(0, 1);
+    if (count > 1) out += "." + significant.substr(1);
+    std::snprintf(buffer, sizeof(buffer), "e%c%02d", exponent < 0 ? '-' : '+', std::abs(exponent));
+    return out + buffer;
+  }
+  if (exponent < 0) return sign + "0." + std::string(-exponent - 1, '0') + significant;
+  if (count <= exponent + 1)
+    return sign + significant + std::string(exponent + 1 - count, '0') + ".0";
+  return sign + significant.substr(0, exponent + 1) + "." + significant.substr(exponent + 1);
+}
+
+// A .msg default as rosidl_generator_type_description stores it: str() of the value that
+// rosidl_adapter parsed from the literal.
+std::string rosidlDefault(const std::string& type_name, const FieldSpec& f) {
+  const std::string& literal = f.default_value;
+  const std::string where = type_name + "." + f.name + " default '" + literal + "'";
+  if (literal.empty()) return "";
+  if (f.array != ArrayKind::kNone) {
+    throw std::invalid_argument(where + ": array defaults are not supported");
+  }
+  std::size_t used = 0;
+  try {
+    if (f.type == "bool") {
+      std::string lower;
+      for (const char c : literal) lower += static_cast<char>(std::tolower(c));
+      if (lower == "true" || lower == "1") return "True";
+      if (lower == "false" || lower == "0") return "False";
+    } else if (f.type == "float32" || f.type == "float64") {
+      const double value = std::stod(literal, &used);
+      if (used == literal.size()) return pythonFloat(value);
+    } else if (f.type == "string" || f.type == "wstring") {
+      const bool quoted = literal.size() >= 2 && (literal[0] == '"' || literal[0] == '\'') &&
+                          literal.back() == literal[0];
+      return quoted ? literal.substr(1, literal.size() - 2) : literal;
+    } else if (f.type[0] == 'u' || f.type == "byte" || f.type == "char") {
+      const unsigned long long value = std::stoull(literal, &used, 0);
+      if (used == literal.size()) return std::to_string(value);
+    } else if (!f.isNested()) {
+      const long long value = std::stoll(literal, &used, 0);
+      if (used == literal.size()) return std::to_string(value);
+    }
+  } catch (const std::logic_error&) {
+    // reported below
+  }
+  throw std::invalid_argument(where + ": not a value of type " + f.type);
+}
+
+IndividualTypeDescription describe(const MsgSpec& spec) {
+  IndividualTypeDescription out{spec.type_name, {}};
+  for (const FieldSpec& f : spec.fields) {
+    out.fields.push_back({f.name, static_cast<std::uint8_t>(typeId(f)), f.array_size,
+                          f.string_bound, f.isNested() ? f.type : "",
+                          rosidlDefault(spec.type_name, f)});
+  }
+  return out;
+}
+
+// rosidl_generator_c's raw source: the file's lines joined by '\n', so without its last newline.
+std::string rawSource(const std::string& text) {
+  return !text.empty() && text.back() == '\n' ? text.substr(0, text.size() - 1) : text;
+}
+
 }  // namespace
 
 void TypeRegistry::addMessage(const MsgSpec& spec) {
@@ -108,16 +196,16 @@ void TypeRegistry::addService(const SrvSpec& srv) {
   // rosidl's generated <Srv>_Event: event info plus at most one request and one response.
   MsgSpec event;
   event.type_name = srv.type_name + "_Event";
-  event.fields = {{"info", "service_msgs/msg/ServiceEventInfo", ArrayKind::kNone, 0, 0},
-                  {"request", srv.request.type_name, ArrayKind::kBounded, 1, 0},
-                  {"response", srv.response.type_name, ArrayKind::kBounded, 1, 0}};
+  event.fields = {{"info", "service_msgs/msg/ServiceEventInfo", ArrayKind::kNone, 0, 0, ""},
+                  {"request", srv.request.type_name, ArrayKind::kBounded, 1, 0, ""},
+                  {"response", srv.response.type_name, ArrayKind::kBounded, 1, 0, ""}};
   addMessage(event);
   // The service itself is described as a message of its three members.
   MsgSpec service;
   service.type_name = srv.type_name;
-  service.fields = {{"request_message", srv.request.type_name, ArrayKind::kNone, 0, 0},
-                    {"response_message", srv.response.type_name, ArrayKind::kNone, 0, 0},
-                    {"event_message", event.type_name, ArrayKind::kNone, 0, 0}};
+  service.fields = {{"request_message", srv.request.type_name, ArrayKind::kNone, 0, 0, ""},
+                    {"response_message", srv.response.type_name, ArrayKind::kNone, 0, 0, ""},
+                    {"event_message", event.type_name, ArrayKind::kNone, 0, 0, ""}};
   addMessage(service);
   services_.emplace(srv.type_name, srv);
 }
@@ -169,6 +257,37 @@ std::string TypeRegistry::hashInputJson(const std::string& type_name) const {
 
 std::string TypeRegistry::typeHash(const std::string& type_name) const {
   return "RIHS01_" + sha256Hex(hashInputJson(type_name));
+}
+
+TypeDescription TypeRegistry::description(const std::string& type_name) const {
+  TypeDescription out;
+  out.type_description = describe(message(type_name));
+  for (const std::string& referenced : referencedTypes(type_name)) {
+    out.referenced_type_descriptions.push_back(describe(message(referenced)));
+  }
+  return out;
+}
+
+std::vector<TypeSource> TypeRegistry::typeSources(const std::string& type_name) const {
+  const auto source = [this](const std::string& name) -> TypeSource {
+    if (const auto it = services_.find(name); it != services_.end()) {
+      return {name, "srv", rawSource(it->second.text)};
+    }
+    for (const char* member : {"_Request", "_Response", "_Event"}) {
+      const std::string suffix = member;
+      if (name.size() > suffix.size() &&
+          name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0 &&
+          services_.count(name.substr(0, name.size() - suffix.size())) != 0) {
+        return {name, "implicit", ""};
+      }
+    }
+    return {name, "msg", rawSource(message(name).text)};
+  };
+  std::vector<TypeSource> sources = {source(type_name)};
+  for (const std::string& referenced : referencedTypes(type_name)) {
+    sources.push_back(source(referenced));
+  }
+  return sources;
 }
 
 std::string TypeRegistry::ros2msgDefinition(const std::string& type_name) const {

@@ -6,6 +6,7 @@
 #include "orchard_nav/ros/time.hpp"
 
 #include "orchard_nav/ros/parameter_services.hpp"
+#include "orchard_nav/ros/type_description_service.hpp"
 
 namespace orchard_nav::ros {
 namespace {
@@ -61,6 +62,7 @@ Node::Node(Context& context, NodeOptions options)
 }
 
 Node::~Node() {
+  type_description_service_.reset();
   parameter_services_.reset();
   clock_subscription_.reset();
   logger_.setSink(nullptr);
@@ -75,9 +77,11 @@ void Node::finishParameters() {
   finished_ = true;
   if (options_.args.rosout_logs) {
     rosout_ = makeRosoutPublisher(context_, ns_, name_);
+    types_.add("rcl_interfaces/msg/Log");
     logger_.setSink(rosout_);
   }
   parameter_services_ = std::make_unique<ParameterServices>(*this, parameters_);
+  type_description_service_ = std::make_unique<TypeDescriptionService>(*this, types_);
   if (clock_->isSimTime()) {
     clock_subscription_ = createSubscription<rosgraph_msgs::msg::Clock>(
         "/clock", Qos::bestEffortLatest(),

@@ -81,6 +81,105 @@ TEST(TypeHash, MatchesRos2JazzyRclInterfaces) {
   }
 }
 
+// type_description_interfaces (~/get_type_description): the hashes in Jazzy's rosidl_runtime_c
+// (src/type_description/*__description.c, copied from rosidl_generator_c's output for
+// type_description_interfaces) and in the generated get_type_description__description.c.
+TEST(TypeHash, MatchesRos2JazzyTypeDescriptionInterfaces) {
+  const TypeRegistry& types = builtinTypes();
+  const std::vector<std::pair<std::string, std::string>> published = {
+      {"type_description_interfaces/msg/Field",
+       "c0b01379cd4226281285ccaf6be46653968f855f7c5e41614ff5d7a854efef7c"},
+      {"type_description_interfaces/msg/FieldType",
+       "a70b6dd919645a03a3586f7f821defbc886ea3e531a1d95cc0f380a3973ccaa6"},
+      {"type_description_interfaces/msg/IndividualTypeDescription",
+       "55c827d86c3c141bdd318fe6c22e11190e4d3b37c8f4f9751a084aa05ce96560"},
+      {"type_description_interfaces/msg/KeyValue",
+       "274fe56bf14f33c7512e34c646a37579ee36779f745f049a9760763e817f0c42"},
+      {"type_description_interfaces/msg/TypeDescription",
+       "739f2508c9fa3a6f330913ff5b9d25fb74159a077da71e1087f51a60c12a080b"},
+      {"type_description_interfaces/msg/TypeSource",
+       "faeaec7596c04ecf5b6e99ad225e4c7cbb997ad5435f793526fb3984d011aae5"},
+      {"type_description_interfaces/srv/GetTypeDescription",
+       "69b9c19c1021405984cc60dbbb1edceb147a6538b411d812ba6afabeed962cd5"},
+      {"type_description_interfaces/srv/GetTypeDescription_Request",
+       "470f56ccbcf13d55c78c8b735fb12da03e639e5acded994426c89d94778d9e28"},
+      {"type_description_interfaces/srv/GetTypeDescription_Response",
+       "648c49d976240861a482f961c5621ddd0d2135d8cce6f297a76d4f6376d93b75"},
+      {"type_description_interfaces/srv/GetTypeDescription_Event",
+       "491e3350e7a0b11918fb16a523cf01a22d76fdaa53c43b52164fea14aabb5612"},
+  };
+  for (const auto& [type, hash] : published) {
+    EXPECT_EQ(types.typeHash(type), "RIHS01_" + hash) << type;
+  }
+}
+
+// The default values rosidl_generator_c compiles into the descriptions (Jazzy's generated
+// Quaternion__description.c: "0.0" / "1.0"; get_type_description__description.c: "True").
+TEST(TypeDescription, DefaultsArePrintedAsRosidlPrintsThem) {
+  const TypeRegistry& types = builtinTypes();
+  const TypeDescription quaternion = types.description("geometry_msgs/msg/Quaternion");
+  ASSERT_EQ(quaternion.type_description.fields.size(), 4u);
+  EXPECT_EQ(quaternion.type_description.fields[0].default_value, "0.0");
+  EXPECT_EQ(quaternion.type_description.fields[3].default_value, "1.0");
+  EXPECT_EQ(quaternion.type_description.fields[3].type_id, 11);
+  EXPECT_TRUE(quaternion.referenced_type_descriptions.empty());
+
+  const TypeDescription request =
+      types.description("type_description_interfaces/srv/GetTypeDescription_Request");
+  ASSERT_EQ(request.type_description.fields.size(), 3u);
+  EXPECT_EQ(request.type_description.fields[2].name, "include_type_sources");
+  EXPECT_EQ(request.type_description.fields[2].default_value, "True");
+  EXPECT_EQ(request.type_description.fields[0].default_value, "");
+
+  const TypeDescription descriptor = types.description("rcl_interfaces/msg/ParameterDescriptor");
+  for (const FieldDescription& f : descriptor.type_description.fields) {
+    if (f.name == "read_only") {
+      EXPECT_EQ(f.default_value, "False");
+    }
+  }
+}
+
+TEST(TypeDescription, EveryBuiltinTypeIsDescribedWithItsReferences) {
+  const TypeRegistry& types = builtinTypes();
+  for (const std::string& name : types.messageNames()) {
+    const TypeDescription d = types.description(name);
+    EXPECT_EQ(d.type_description.type_name, name);
+    EXPECT_EQ(d.referenced_type_descriptions.size(), types.referencedTypes(name).size()) << name;
+  }
+  const TypeDescription odometry = types.description("nav_msgs/msg/Odometry");
+  ASSERT_EQ(odometry.referenced_type_descriptions.size(), 9u);
+  EXPECT_EQ(odometry.referenced_type_descriptions[0].type_name, "builtin_interfaces/msg/Time");
+  const FieldDescription& covariance = odometry.referenced_type_descriptions[3].fields[1];
+  EXPECT_EQ(covariance.name, "covariance");
+  EXPECT_EQ(covariance.type_id, 11 + 48);  // FIELD_TYPE_DOUBLE_ARRAY
+  EXPECT_EQ(covariance.capacity, 36u);
+}
+
+TEST(TypeSources, ServiceIsSrvAndItsMembersImplicit) {
+  const std::vector<TypeSource> sources = builtinTypes().typeSources("std_srvs/srv/Trigger");
+  // The service, then its referenced types sorted by name.
+  std::vector<std::string> names, encodings;
+  for (const TypeSource& s : sources) {
+    names.push_back(s.type_name);
+    encodings.push_back(s.encoding);
+  }
+  const std::vector<std::string> expected_names = {"std_srvs/srv/Trigger",
+                                                   "builtin_interfaces/msg/Time",
+                                                   "service_msgs/msg/ServiceEventInfo",
+                                                   "std_srvs/srv/Trigger_Event",
+                                                   "std_srvs/srv/Trigger_Request",
+                                                   "std_srvs/srv/Trigger_Response"};
+  EXPECT_EQ(names, expected_names);
+  const std::vector<std::string> expected_encodings = {"srv",      "msg",      "msg",
+                                                       "implicit", "implicit", "implicit"};
+  EXPECT_EQ(encodings, expected_encodings);
+  ASSERT_EQ(sources.size(), 6u);
+  EXPECT_NE(sources[0].raw_file_contents.find("---"), std::string::npos);
+  EXPECT_NE(sources[0].raw_file_contents.back(), '\n');  // rosidl drops the last newline
+  EXPECT_NE(sources[1].raw_file_contents.find("int32 sec"), std::string::npos);
+  EXPECT_EQ(sources[3].raw_file_contents, "");
+}
+
 TEST(TypeHash, JsonHasPythonSeparatorsAndNoDefaults) {
   // Quaternion's defaults (w = 1) must not appear; Python's json.dumps(separators=(', ', ': ')).
   const std::string json = builtinTypes().hashInputJson("geometry_msgs/msg/Quaternion");

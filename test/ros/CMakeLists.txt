@@ -49,3 +49,12 @@ target_compile_definitions(test_ros_discovery PRIVATE
   DISCOVERY_PROBE_PATH="$<TARGET_FILE:orchard_nav_test_discovery_probe>")
 add_dependencies(test_ros_discovery orchard_nav_test_discovery_probe)
 gtest_discover_tests(test_ros_discovery DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 120 LABELS dds)
+
+# ~/get_type_description answered to a raw Fast DDS client, checked against Jazzy's hashes.
+find_package(OpenSSL REQUIRED)
+add_executable(test_ros_type_description type_description_test.cpp)
+target_link_libraries(test_ros_type_description PRIVATE orchard_nav_ros orchard_nav_warnings
+                                                     OpenSSL::Crypto GTest::gtest_main)
+target_include_directories(test_ros_type_description PRIVATE ${PROJECT_SOURCE_DIR}/test/components)
+target_compile_definitions(test_ros_type_description PRIVATE IDL_DIR="${PROJECT_SOURCE_DIR}/idl")
+gtest_discover_tests(test_ros_type_description DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 60 LABELS dds)

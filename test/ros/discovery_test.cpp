@@ -32,6 +32,7 @@ struct Discovery {
   std::string static_peers = "";
   std::string server = "";  // ROS_DISCOVERY_SERVER
   std::string localhost_only = "";
+  std::string super_client = "";  // ROS_SUPER_CLIENT
 };
 
 // Every discovery variable set deliberately, so nothing depends on the shell's.
@@ -41,15 +42,18 @@ std::vector<std::string> environmentOf(const Discovery& d) {
           "ROS_STATIC_PEERS=" + d.static_peers,
           "ROS_DISCOVERY_SERVER=" + d.server,
           "ROS_LOCALHOST_ONLY=" + d.localhost_only,
-          "ROS_SUPER_CLIENT="};
+          "ROS_SUPER_CLIENT=" + d.super_client};
 }
 
 // One probe: a child in a namespace, with its log.
 struct Probe {
-  Probe(const NetworkNamespace& ns, const std::string& tag, const Discovery& d)
+  /// `arguments`: "--bare" for a plain Fast DDS participant (discovery_probe.cpp).
+  Probe(const NetworkNamespace& ns, const std::string& tag, const Discovery& d,
+        const std::string& arguments = "")
       : log(tag),
-        process(ns.shell("'" DISCOVERY_PROBE_PATH "' > '" + log.path() + "' 2>&1"),
-                environmentOf(d)) {}
+        process(
+            ns.shell("'" DISCOVERY_PROBE_PATH "' " + arguments + " > '" + log.path() + "' 2>&1"),
+            environmentOf(d)) {}
   ~Probe() { process.stop(); }
   /// The last count the probe printed (0 before any).
   int discovered() const {
@@ -147,6 +151,41 @@ TEST_F(DiscoveryTest, DiscoveryServerConnectsClientsWhereMulticastIsUnavailable)
   ASSERT_TRUE(ProcessLog::waitFor([&] { return alone.log.hasLine("READY"); }, kFound)) << logs();
   ProcessLog::waitFor([] { return false; }, kAnnouncementWindow);
   EXPECT_EQ(alone.discovered(), 0) << "multicast must be unavailable in this namespace\n" << logs();
+  server.stop();
+}
+
+// ROS_SUPER_CLIENT: a Fast DDS discovery server introduces a plain client only to participants
+// it shares a topic with, a super client to every participant the server knows (what `ros2`
+// CLI tools need to see the whole graph). A bare Fast DDS client with a topic of its own and no
+// ros_discovery_info is found by the super client and never by the plain one.
+TEST_F(DiscoveryTest, SuperClientLearnsParticipantsAPlainClientDoesNot) {
+  if (std::system("command -v fast-discovery-server >/dev/null 2>&1") != 0) {
+    GTEST_SKIP() << "needs fast-discovery-server (Debian's fastdds-tools)";
+  }
+  NetworkNamespace ns("dss");  // loopback only: no route for multicast
+  ProcessLog server_log("discovery_server_super");
+  ChildProcess server(ns.shell("fast-discovery-server -i 0 -l 127.0.0.1 -p 11811 > '" +
+                               server_log.path() + "' 2>&1"),
+                      environmentOf({""}));
+  const Discovery client{"", "", "127.0.0.1:11811"};
+  Discovery super = client;
+  super.super_client = "TRUE";
+  Probe bare(ns, "bare_client", client, "--bare");
+  Probe plain(ns, "plain_client", client);
+  Probe super_client(ns, "super_client", super);
+  const auto logs = [&] {
+    return logsOf({&bare, &plain, &super_client}) + "--- server\n" + server_log.text();
+  };
+  ASSERT_TRUE(ProcessLog::waitFor([&] { return bare.log.hasLine("READY"); }, kFound)) << logs();
+  // The super client: the server, the plain client and the bare one.
+  ASSERT_TRUE(ProcessLog::waitFor([&] { return super_client.discovered() == 3; }, kFound))
+      << logs();
+  // The plain client: the server and the super client (both have ros_discovery_info), and,
+  // one announcement period later, still not the bare participant.
+  ASSERT_TRUE(ProcessLog::waitFor([&] { return plain.discovered() >= 2; }, kFound)) << logs();
+  ProcessLog::waitFor([] { return false; }, kAnnouncementWindow);
+  EXPECT_EQ(plain.discovered(), 2) << "a plain client must not learn the bare participant\n"
+                                   << logs();
   server.stop();
 }
 

@@ -19,6 +19,9 @@ struct FieldSpec {
   ArrayKind array = ArrayKind::kNone;
   std::uint32_t array_size = 0;    ///< N of `T[N]` or `T[<=N]`, else 0.
   std::uint32_t string_bound = 0;  ///< N of `string<=N`, else 0.
+  /// The default as written after the name (`1` of `float64 w 1`), empty when there is none.
+  /// Not part of the hash; served in type descriptions (TypeRegistry::description()).
+  std::string default_value = {};
   bool isNested() const { return type.find('/') != std::string::npos; }
 };
 
@@ -51,6 +54,7 @@ MsgSpec parseMsg(const std::string& type_name, const std::string& text);
 /// A service: `<srv>_Request` and `<srv>_Response` messages split at `---`.
 struct SrvSpec {
   std::string type_name;  ///< e.g. `std_srvs/srv/Trigger`
+  std::string text;       ///< the .srv text as written, for type sources
   MsgSpec request;
   MsgSpec response;
 };

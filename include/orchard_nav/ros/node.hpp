@@ -19,6 +19,7 @@
 #include "orchard_nav/ros/endpoint.hpp"
 #include "orchard_nav/ros/logger.hpp"
 #include "orchard_nav/ros/names.hpp"
+#include "orchard_nav/ros/node_type_cache.hpp"
 #include "orchard_nav/ros/parameters.hpp"
 #include "orchard_nav/ros/ros_args.hpp"
 #include "orchard_nav/ros/rosout.hpp"
@@ -46,6 +47,7 @@ class Timer {
 };
 
 class ParameterServices;
+class TypeDescriptionService;
 
 class Node {
  public:
@@ -67,7 +69,7 @@ class Node {
 
   /// Checks that every given parameter was declared, then announces the node, starts its
   /// /rosout publisher (unless `--disable-rosout-logs`), serves the six parameter services and
-  /// /parameter_events, and subscribes /clock with use_sim_time.
+  /// /parameter_events and `~/get_type_description`, and subscribes /clock with use_sim_time.
   /// @throws ParameterError naming the file and key.
   void finishParameters();
 
@@ -77,6 +79,7 @@ class Node {
   template <typename Message>
   std::shared_ptr<Publisher<Message>> createPublisher(const std::string& topic, const Qos& qos) {
     requireFinished();
+    types_.add(MessageTraits<Message>::kName);
     return std::make_shared<Publisher<Message>>(context_, ns_, name_, topicToDds(resolve(topic)),
                                                 qos);
   }
@@ -86,6 +89,7 @@ class Node {
       const std::string& topic, const Qos& qos, typename Subscription<Message>::Callback callback,
       Delivery delivery = Delivery::kEverySample) {
     requireFinished();
+    types_.add(MessageTraits<Message>::kName);
     return std::make_shared<Subscription<Message>>(context_, ns_, name_, topicToDds(resolve(topic)),
                                                    qos, std::move(callback), delivery);
   }
@@ -98,6 +102,7 @@ class Node {
       const std::string& topic, std::int32_t depth,
       typename AnyDurabilitySubscription<Message>::Callback callback) {
     requireFinished();
+    types_.add(MessageTraits<Message>::kName);
     return std::make_shared<AnyDurabilitySubscription<Message>>(
         context_, ns_, name_, topicToDds(resolve(topic)), depth, std::move(callback));
   }
@@ -107,6 +112,7 @@ class Node {
       const std::string& name, typename ServiceServer<Service>::Handler handler,
       const Qos& qos = Qos::services()) {
     requireFinished();
+    types_.add(Service::kName);
     return std::make_shared<ServiceServer<Service>>(context_, ns_, name_, resolve(name),
                                                     std::move(handler), qos);
   }
@@ -114,8 +120,13 @@ class Node {
   template <typename Service>
   std::shared_ptr<ServiceClient<Service>> createClient(const std::string& name) {
     requireFinished();
+    types_.add(Service::kName);
     return std::make_shared<ServiceClient<Service>>(context_, ns_, name_, resolve(name));
   }
+
+  /// The types of every endpoint the node has created (`~/get_type_description` serves them);
+  /// code that creates endpoints outside the factories above adds their types here.
+  NodeTypeCache& types() { return types_; }
 
   /// A timer on the node's clock (sim time when use_sim_time is true).
   std::unique_ptr<Timer> createTimer(std::chrono::nanoseconds period,
@@ -133,7 +144,9 @@ class Node {
   std::unique_ptr<Clock> clock_;
   bool finished_ = false;
   std::shared_ptr<Subscription<rosgraph_msgs::msg::Clock>> clock_subscription_;
+  NodeTypeCache types_;
   std::unique_ptr<ParameterServices> parameter_services_;
+  std::unique_ptr<TypeDescriptionService> type_description_service_;
   std::shared_ptr<LogSink> rosout_;  ///< the /rosout publisher, unless --disable-rosout-logs
 };
 
