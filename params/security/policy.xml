@@ -35,6 +35,7 @@
             <service>~/describe_parameters</service>
             <service>~/set_parameters</service>
             <service>~/set_parameters_atomically</service>
+            <service>~/get_type_description</service>
           </services>
         </profile>
       </profiles>
@@ -60,6 +61,7 @@
             <service>~/describe_parameters</service>
             <service>~/set_parameters</service>
             <service>~/set_parameters_atomically</service>
+            <service>~/get_type_description</service>
           </services>
         </profile>
       </profiles>
@@ -88,6 +90,7 @@
             <service>~/describe_parameters</service>
             <service>~/set_parameters</service>
             <service>~/set_parameters_atomically</service>
+            <service>~/get_type_description</service>
           </services>
         </profile>
       </profiles>
@@ -115,6 +118,7 @@
             <service>~/describe_parameters</service>
             <service>~/set_parameters</service>
             <service>~/set_parameters_atomically</service>
+            <service>~/get_type_description</service>
             <service>~/start</service>
             <service>~/stop</service>
             <service>~/reset</service>
@@ -160,6 +164,7 @@
             <service>~/describe_parameters</service>
             <service>~/set_parameters</service>
             <service>~/set_parameters_atomically</service>
+            <service>~/get_type_description</service>
           </services>
         </profile>
       </profiles>
@@ -222,6 +227,7 @@
             <service>~/describe_parameters</service>
             <service>~/set_parameters</service>
             <service>~/set_parameters_atomically</service>
+            <service>~/get_type_description</service>
           </services>
         </profile>
       </profiles>

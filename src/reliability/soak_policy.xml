@@ -28,6 +28,7 @@
             <service>~/describe_parameters</service>
             <service>~/set_parameters</service>
             <service>~/set_parameters_atomically</service>
+            <service>~/get_type_description</service>
           </services>
         </profile>
       </profiles>
