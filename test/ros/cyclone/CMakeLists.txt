@@ -28,7 +28,13 @@ set(cyclone_types
   geometry_msgs/msg/Quaternion geometry_msgs/msg/Pose geometry_msgs/msg/PoseStamped
   geometry_msgs/msg/PoseWithCovariance geometry_msgs/msg/TwistWithCovariance
   nav_msgs/msg/Odometry nav_msgs/msg/Path
-  sensor_msgs/msg/PointField sensor_msgs/msg/PointCloud2)
+  sensor_msgs/msg/PointField sensor_msgs/msg/PointCloud2
+  type_description_interfaces/msg/FieldType type_description_interfaces/msg/Field
+  type_description_interfaces/msg/IndividualTypeDescription
+  type_description_interfaces/msg/TypeDescription type_description_interfaces/msg/TypeSource
+  type_description_interfaces/msg/KeyValue
+  type_description_interfaces/srv/GetTypeDescription_Request
+  type_description_interfaces/srv/GetTypeDescription_Response)
 set(cyclone_sources "")
 foreach(type IN LISTS cyclone_types)
   add_custom_command(
@@ -80,4 +86,20 @@ target_compile_definitions(test_ros_cyclone_discovery PRIVATE
 add_dependencies(test_ros_cyclone_discovery orchard_nav_test_cyclone_discovery_peer
                                             orchard_nav_test_discovery_probe)
 gtest_discover_tests(test_ros_cyclone_discovery DISCOVERY_TIMEOUT 120
+                     PROPERTIES TIMEOUT 120 LABELS dds)
+
+# 6. ~/get_type_description called by a Cyclone DDS client (C API, idlc types).
+add_executable(orchard_nav_test_cyclone_type_description_client cyclone_type_description_client.c)
+set_target_properties(orchard_nav_test_cyclone_type_description_client PROPERTIES
+                      C_STANDARD 99 C_STANDARD_REQUIRED ON)
+target_link_libraries(orchard_nav_test_cyclone_type_description_client
+  PRIVATE orchard_nav_test_cyclone_types orchard_nav_warnings)
+add_executable(test_ros_cyclone_type_description cyclone_type_description_test.cpp)
+target_include_directories(test_ros_cyclone_type_description PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(test_ros_cyclone_type_description
+  PRIVATE orchard_nav_ros orchard_nav_warnings GTest::gtest_main)
+target_compile_definitions(test_ros_cyclone_type_description PRIVATE
+  CYCLONE_TYPE_DESCRIPTION_CLIENT_PATH="$<TARGET_FILE:orchard_nav_test_cyclone_type_description_client>")
+add_dependencies(test_ros_cyclone_type_description orchard_nav_test_cyclone_type_description_client)
+gtest_discover_tests(test_ros_cyclone_type_description DISCOVERY_TIMEOUT 120
                      PROPERTIES TIMEOUT 120 LABELS dds)
