@@ -58,3 +58,17 @@ target_link_libraries(test_ros_type_description PRIVATE orchard_nav_ros orchard_
 target_include_directories(test_ros_type_description PRIVATE ${PROJECT_SOURCE_DIR}/test/components)
 target_compile_definitions(test_ros_type_description PRIVATE IDL_DIR="${PROJECT_SOURCE_DIR}/idl")
 gtest_discover_tests(test_ros_type_description DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 60 LABELS dds)
+
+# ~/get_type_description on each node of orchard_nav_container.
+if(TARGET orchard_nav_container)
+  add_executable(test_ros_type_description_nodes type_description_nodes_test.cpp)
+  target_link_libraries(test_ros_type_description_nodes PRIVATE orchard_nav_ros
+                                                              orchard_nav_warnings GTest::gtest_main)
+  target_include_directories(test_ros_type_description_nodes PRIVATE
+                             ${PROJECT_SOURCE_DIR}/test/components)
+  target_compile_definitions(test_ros_type_description_nodes PRIVATE
+                             CONTAINER_PATH="$<TARGET_FILE:orchard_nav_container>")
+  add_dependencies(test_ros_type_description_nodes orchard_nav_container)
+  gtest_discover_tests(test_ros_type_description_nodes DISCOVERY_TIMEOUT 120
+                       PROPERTIES TIMEOUT 180 LABELS dds)
+endif()
