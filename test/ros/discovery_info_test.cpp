@@ -45,14 +45,15 @@ TEST(DiscoveryInfo, ListsNodeNamesWithTheirEndpointGids) {
         }
       });
   // The snapshot with both nodes and all their endpoints (transient local: late joiners get
-  // it): each node's /rosout writer, and its parameter interface: six service reply writers and
-  // request readers, and the /parameter_events writer.
-  constexpr std::size_t kParameterWriters = 7, kParameterReaders = 6;
+  // it): each node's /rosout writer, its parameter interface (six service reply writers and
+  // request readers, and the /parameter_events writer) and ~/get_type_description's reply
+  // writer and request reader.
+  constexpr std::size_t kLayerWriters = 7 + 1, kLayerReaders = 6 + 1;
   const auto complete = [&] {
     if (!received) return false;
     const auto& nodes = latest.node_entities_info_seq();
     return nodes[0].writer_gid_seq().size() + nodes[1].writer_gid_seq().size() ==
-           2 + 2 + 2 * kParameterWriters;
+           2 + 2 + 2 * kLayerWriters;
   };
   theirs.executor().spinUntil(complete, std::chrono::seconds(10));
   ASSERT_TRUE(complete());
@@ -67,7 +68,7 @@ TEST(DiscoveryInfo, ListsNodeNamesWithTheirEndpointGids) {
     } else {
       EXPECT_EQ(node.node_name().to_string(), "track_controller");
       EXPECT_TRUE(contains(node.writer_gid_seq(), cmd->gid()));
-      EXPECT_EQ(node.reader_gid_seq().size(), kParameterReaders);
+      EXPECT_EQ(node.reader_gid_seq().size(), kLayerReaders);
     }
   }
   // The GID is the endpoint's GUID: prefix of the participant, then the entity id.
