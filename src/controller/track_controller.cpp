@@ -18,6 +18,12 @@ void requireFinite(const Pose2D& pose, double now, const char* where) {
 
 double dist(Vec2 a, const Pose2D& p) { return std::hypot(a.x - p.x, a.y - p.y); }
 
+// Whether `a` lies in front of the robot's lateral axis; it stops being so at the closest
+// approach of a straight pass.
+bool isAhead(Vec2 a, const Pose2D& p) {
+  return (a.x - p.x) * std::cos(p.theta) + (a.y - p.y) * std::sin(p.theta) > 0.0;
+}
+
 }  // namespace
 
 std::string toString(State state) {
@@ -56,6 +62,7 @@ FeasibilityReport TrackController::setMission(const Mission& mission, const Pose
   runPending();
   loadRoute(mission);
   target_ = 0;
+  final_approach_ = false;
   progress_ = route_->project({current_pose.x, current_pose.y}, 0, 0, 0.0);
   state_ = held_ ? State::kStopped : State::kAlign;
   return checkFeasibility(route_->mission(), target_, current_pose, params_.min_turning_radius,
@@ -71,6 +78,7 @@ FeasibilityReport TrackController::replaceMission(const Mission& mission,
   loadRoute(mission);
   const Vec2 here{current_pose.x, current_pose.y};
   target_ = route_->firstWaypointAhead(here);
+  final_approach_ = false;
   const std::size_t from_segment = target_ > 0 ? target_ - 1 : 0;
   progress_ = route_->project(here, from_segment, std::min(target_, route_->size() - 1),
                               route_->arcLength(target_));
@@ -158,6 +166,7 @@ ServiceResult TrackController::execute(Request r) {
       route_.reset();
       pending_.clear();
       target_ = 0;
+      final_approach_ = false;
       state_ = State::kIdle;
       held_ = !params_.autostart;
       return {true, "mission and state machine cleared"};
@@ -213,11 +222,17 @@ bool TrackController::advance(const Pose2D& pose, double now) {
     return false;
   };
 
+  const std::size_t last = route.size() - 1;
   if (params_.mode != Mode::kPurePursuit) {
     while (dist(route.position(target_), pose) < params_.reach_radius) {
+      if (target_ == last) {
+        final_approach_ = true;
+        break;
+      }
       if (route.isStop(target_)) return arrive(target_);
       ++target_;
     }
+    if (final_approach_ && !isAhead(route.position(last), pose)) return arrive(last);
     return true;
   }
 
@@ -232,7 +247,9 @@ bool TrackController::advance(const Pose2D& pose, double now) {
     const Vec2 last_dir{w.x - route.position(stop - 1).x, w.y - route.position(stop - 1).y};
     passed = (here.x - w.x) * last_dir.x + (here.y - w.y) * last_dir.y >= 0.0;
   }
-  if (dist(w, pose) < params_.reach_radius || passed) return arrive(stop);
+  if (stop == last && (dist(w, pose) < params_.reach_radius || passed)) final_approach_ = true;
+  if (final_approach_ && (passed || !isAhead(w, pose))) return arrive(stop);
+  if (stop != last && (dist(w, pose) < params_.reach_radius || passed)) return arrive(stop);
   target_ = std::min(stop, std::max(target_, progress_.segment + 1));
   return true;
 }
@@ -258,18 +275,40 @@ Command TrackController::drive(const Pose2D& pose) {
   } else {
     Vec2 aim = target;
     const double rb = params_.tangent_blending_radius;
-    if (rb > 0.0 && d < rb && !route.isStop(target_)) {
+    // Blending only while heading for W itself (Goto): an aim point that moves with d gave the
+    // Align arc below a moving target, and at kappa_max 2.5 the robot circled it (zig-zag 0.5 m).
+    const bool heading_for_target =
+        std::abs(headingError(pose, target.x, target.y)) <= params_.heading_tolerance;
+    if (rb > 0.0 && d < rb && heading_for_target && !route.isStop(target_)) {
       const double w = 1.0 - d / rb;
       const Vec2 t = route.tangent(target_);
       aim = {target.x - 0.5 * w * d * t.x, target.y - 0.5 * w * d * t.y};
     }
     heading_error = headingError(pose, aim.x, aim.y);
     kappa = p2pCurvature(heading_error, dist(aim, pose), params_.distance_regularizer);
-    if (params_.mode == Mode::kClippedP2P) kappa = clipCurvature(kappa, params_.maxCurvature());
+    const bool aligning = !final_approach_ && std::abs(heading_error) > params_.heading_tolerance;
+    const RobotFramePoint aim_local = toRobotFrame(pose, aim.x, aim.y);
+    // Align turns on at least the forward arc through the aim point (eq. 12): for
+    // |dtheta| < 1.9 rad the law's dtheta / d is below that arc's 2 sin(dtheta) / d, so the
+    // robot passes outside the point and, with the clip, can circle it for ever.
+    if (aligning) {
+      kappa = std::copysign(std::max(std::abs(kappa), std::abs(arcCurvature(aim_local))), kappa);
+    }
+    if (params_.mode == Mode::kClippedP2P) {
+      kappa = clipCurvature(kappa, params_.maxCurvature());
+      // Inside the tightest turn no arc within kappa_max reaches the point: straight ahead until
+      // it is outside, then the arc above (a Dubins-like loop instead of an endless orbit).
+      if (aligning && insideTightestTurn(aim_local, params_.min_turning_radius) > 0.0) kappa = 0.0;
+    }
     remaining = d + route.remainingToStop(target_);
   }
 
-  if (state_ == State::kGoto && std::abs(heading_error) > params_.heading_tolerance) {
+  if (final_approach_) {
+    // Inside reach_radius of the last waypoint: hold the heading until it is abeam, the closest
+    // approach of a straight pass (d |sin(dtheta)| at entry). Steering there would chase a
+    // bearing that swings to +-pi/2 and end the run on a curvature spike.
+    kappa = 0.0;
+  } else if (state_ == State::kGoto && std::abs(heading_error) > params_.heading_tolerance) {
     state_ = State::kAlign;
   } else if (state_ == State::kAlign && std::abs(heading_error) <= params_.heading_tolerance) {
     state_ = State::kGoto;

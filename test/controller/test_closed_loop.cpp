@@ -21,15 +21,17 @@ constexpr double kTimeLimit = 200.0;  // [s] of simulated time; the slowest run 
 struct Case {
   Pattern pattern;
   double spacing;
+  double min_turning_radius = 0.10;  // Table 1; 0.40 = the sim vehicle's 1.5 rad/s at 0.6 m/s
 };
 
 void PrintTo(const Case& c, std::ostream* os) {
-  *os << toString(c.pattern) << " at " << c.spacing << " m";
+  *os << toString(c.pattern) << " at " << c.spacing << " m, R_min " << c.min_turning_radius;
 }
 
 std::string name(const ::testing::TestParamInfo<Case>& info) {
   return toString(info.param.pattern) + "_" +
-         std::to_string(static_cast<int>(info.param.spacing * 10)) + "dm";
+         std::to_string(static_cast<int>(info.param.spacing * 10)) + "dm_rmin" +
+         std::to_string(static_cast<int>(info.param.min_turning_radius * 100)) + "cm";
 }
 
 Trace drive(const Parameters& p, const Mission& m) {
@@ -42,7 +44,8 @@ Trace drive(const Parameters& p, const Mission& m) {
 class PatternLoop : public ::testing::TestWithParam<Case> {};
 
 TEST_P(PatternLoop, ClippedReachesEveryWaypointWithinKappaMax) {
-  const Parameters p;  // Table 1 defaults
+  Parameters p;  // Table 1 defaults
+  p.min_turning_radius = GetParam().min_turning_radius;
   const Mission m = makePattern(GetParam().pattern, GetParam().spacing, p.v_nom);
   const Trace t = drive(p, m);
   ASSERT_TRUE(t.finished) << "not finished after " << kTimeLimit << " s";
@@ -79,6 +82,29 @@ INSTANTIATE_TEST_SUITE_P(AllPatterns, PatternLoop,
                                            Case{Pattern::kZigZag, 0.5}),
                          name);
 
+// kappa_max 2.5 rad/m: the clip binds at the zig-zag's 90-degree corners, where the law alone
+// circled the next waypoint for ever at 1.0 and 0.5 m spacing (Align's arc and straight escape).
+INSTANTIATE_TEST_SUITE_P(
+    VehicleLimit, PatternLoop,
+    ::testing::Values(Case{Pattern::kCurved, 2.0, 0.4}, Case{Pattern::kCurved, 1.0, 0.4},
+                      Case{Pattern::kCurved, 0.5, 0.4}, Case{Pattern::kZigZag, 2.0, 0.4},
+                      Case{Pattern::kZigZag, 1.0, 0.4}, Case{Pattern::kZigZag, 0.5, 0.4}),
+    name);
+
+TEST(ClosedLoop, TheLastWaypointIsPassedAtItsClosestApproach) {
+  // The run ends level with the last waypoint, not on entering its 0.15 m reach radius: on the
+  // straight line it is passed within millimetres, on the 8 m arc within the chord's error.
+  const Parameters p;
+  const Mission line = makePattern(Pattern::kStraight, 2.0, p.v_nom);
+  const Trace on_line = drive(p, line);
+  ASSERT_TRUE(on_line.finished);
+  EXPECT_LT(closestApproach(on_line, line).back(), 0.005);
+  const Mission arc = makePattern(Pattern::kCurved, 1.0, p.v_nom);
+  const Trace on_arc = drive(p, arc);
+  ASSERT_TRUE(on_arc.finished);
+  EXPECT_LT(closestApproach(on_arc, arc).back(), 0.03);
+}
+
 TEST(ClosedLoop, UnclippedExceedsKappaMaxOnTheZigZagWhereClippedDoesNot) {
   // With Table 1's kappa_max = 10 rad/m the law dtheta / max(d, 0.25) can exceed the bound only
   // for |dtheta| > 2.5 rad, so to see the difference the bound is tightened to R_min = 0.5 m
@@ -93,6 +119,7 @@ TEST(ClosedLoop, UnclippedExceedsKappaMaxOnTheZigZagWhereClippedDoesNot) {
   EXPECT_GT(unclipped.max_abs_kappa, 2.0);
   EXPECT_LE(clipped.max_abs_kappa, 2.0);
   EXPECT_TRUE(unclipped.finished);
+  EXPECT_TRUE(clipped.finished);
 }
 
 TEST(ClosedLoop, PurePursuitOnAnArcCommandsOneOverR) {

@@ -167,5 +167,22 @@ TEST(Parameters, ModeSpellings) {
   EXPECT_THROW(modeFromString("PurePursuit"), std::invalid_argument);
 }
 
+TEST(ControlLaw, ArcCurvatureIsTheInverseOfTheRequiredRadius) {
+  // (dx, dy) = (1, 1): R = 2 / 2 = 1 (eq. 12), kappa = 2 * 1 / 2 = 1; to the right it is -1.
+  EXPECT_DOUBLE_EQ(arcCurvature({1.0, 1.0}), 1.0);
+  EXPECT_DOUBLE_EQ(arcCurvature({1.0, -1.0}), -1.0);
+  EXPECT_DOUBLE_EQ(arcCurvature({0.0, 2.0}), 1.0);  // straight left: a half circle of R = 1
+  EXPECT_EQ(arcCurvature({3.0, 0.0}), 0.0);
+}
+
+TEST(ControlLaw, InsideTightestTurnMeasuresFromTheTurnCentre) {
+  // R = 0.5: the left turn circles (0, 0.5), the right one (0, -0.5).
+  EXPECT_NEAR(insideTightestTurn({0.0, 0.5}, 0.5), 0.5, 1e-12);  // the centre itself
+  EXPECT_NEAR(insideTightestTurn({0.1, 0.3}, 0.5), 0.5 - std::sqrt(0.05), 1e-12);
+  EXPECT_NEAR(insideTightestTurn({0.0, -1.0}, 0.5), 0.0, 1e-12);   // on the circle
+  EXPECT_NEAR(insideTightestTurn({0.0, -2.0}, 0.5), -1.0, 1e-12);  // outside: reachable
+  EXPECT_LT(insideTightestTurn({2.0, 0.0}, 0.5), 0.0);             // ahead
+}
+
 }  // namespace
 }  // namespace orchard_nav::controller

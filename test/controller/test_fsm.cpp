@@ -38,16 +38,25 @@ TEST(Fsm, IdleWithoutMission) {
 }
 
 TEST(Fsm, AlignIsAForwardArcAtAlignSpeed) {
-  // Waypoint 2 m to the left: dtheta = pi/2 > 0.4 -> Align. kappa = (pi/2) / 2 = 0.7854,
-  // v = v_align = 0.25 (profile speed 0.5 is higher), omega = 0.25 * 0.7854 = 0.19635.
+  // Waypoint 2 m to the left: dtheta = pi/2 > 0.4 -> Align. The law gives (pi/2) / 2 = 0.7854,
+  // the forward arc through the waypoint (eq. 12) 2 dy / (dx^2 + dy^2) = 4 / 4 = 1; Align turns
+  // on the tighter of the two: kappa = 1, v = v_align = 0.25 (profile speed 0.5 is higher).
   TrackController c;
   c.setMission(mission({{0, 2, 0}}, {0.5}), {0, 0, 0}, 0.0);
   const Command cmd = c.update({0, 0, 0}, 0.0);
   EXPECT_EQ(cmd.state, State::kAlign);
   EXPECT_DOUBLE_EQ(cmd.v, 0.25);
-  EXPECT_NEAR(cmd.kappa, M_PI / 4.0, 1e-12);
-  EXPECT_NEAR(cmd.omega, 0.25 * M_PI / 4.0, 1e-12);
+  EXPECT_NEAR(cmd.kappa, 1.0, 1e-12);
+  EXPECT_NEAR(cmd.omega, 0.25, 1e-12);
   EXPECT_GT(cmd.v, 0.0);  // never in place
+}
+
+TEST(Fsm, AlignKeepsTheLawWhereItTurnsTighterThanTheArc) {
+  // Waypoint behind-left at (-1, 1): dtheta = 3/4 pi, d = sqrt(2): law 2.3562 / 1.4142 = 1.6661,
+  // arc 2 / 2 = 1: the law is the tighter.
+  TrackController c;
+  c.setMission(mission({{-1, 1, 0}}, {0.5}), {0, 0, 0}, 0.0);
+  EXPECT_NEAR(c.update({0, 0, 0}, 0.0).kappa, 0.75 * M_PI / std::sqrt(2.0), 1e-12);
 }
 
 TEST(Fsm, GotoUsesTheProfileSpeed) {
@@ -79,8 +88,27 @@ TEST(Fsm, HeadingToleranceSwitchesAlignAndGoto) {
 }
 
 TEST(Fsm, ClipOnlyInClippedMode) {
-  // Waypoint (0.1, 0.3): d = sqrt(0.1) = 0.3162, dtheta = atan2(0.3, 0.1) = 1.2490,
-  // kappa = 1.2490 / 0.3162 = 3.9498. With R_min = 0.5 (kappa_max 2): clipped -> 2.
+  // Goto (dtheta within 0.4): waypoint (0.2, 0.06), d = 0.2088 < eps = 0.25, dtheta =
+  // atan2(0.06, 0.2) = 0.2915, kappa = 0.2915 / 0.25 = 1.1659. With R_min = 2 (kappa_max 0.5):
+  // clipped -> 0.5.
+  Parameters p;
+  p.min_turning_radius = 2.0;
+  TrackController clipped(p);
+  p.mode = Mode::kUnclippedP2P;
+  TrackController unclipped(p);
+  const Mission m = mission({{0.2, 0.06, 0}}, {0.5});
+  clipped.setMission(m, {0, 0, 0}, 0.0);
+  unclipped.setMission(m, {0, 0, 0}, 0.0);
+  const Command free = unclipped.update({0, 0, 0}, 0.0);
+  EXPECT_EQ(free.state, State::kGoto);
+  EXPECT_NEAR(free.kappa, std::atan2(0.06, 0.2) / 0.25, 1e-12);
+  EXPECT_DOUBLE_EQ(clipped.update({0, 0, 0}, 0.0).kappa, 0.5);
+}
+
+TEST(Fsm, AlignGoesStraightWhileTheWaypointIsInsideTheTightestTurn) {
+  // Waypoint (0.1, 0.3), dtheta = 1.249 -> Align. The arc through it needs 2 * 0.3 / 0.1 = 6
+  // rad/m (unclipped commands that); with R_min = 0.5 the tightest left turn circles (0, 0.5),
+  // 0.2236 m from the waypoint, inside: kappa_max would orbit it, so clipped drives straight.
   Parameters p;
   p.min_turning_radius = 0.5;
   TrackController clipped(p);
@@ -89,9 +117,14 @@ TEST(Fsm, ClipOnlyInClippedMode) {
   const Mission m = mission({{0.1, 0.3, 0}}, {0.5});
   clipped.setMission(m, {0, 0, 0}, 0.0);
   unclipped.setMission(m, {0, 0, 0}, 0.0);
-  const double expected = std::atan2(0.3, 0.1) / std::sqrt(0.1);
-  EXPECT_NEAR(unclipped.update({0, 0, 0}, 0.0).kappa, expected, 1e-12);
-  EXPECT_DOUBLE_EQ(clipped.update({0, 0, 0}, 0.0).kappa, 2.0);
+  EXPECT_NEAR(unclipped.update({0, 0, 0}, 0.0).kappa, 6.0, 1e-12);
+  const Command straight = clipped.update({0, 0, 0}, 0.0);
+  EXPECT_EQ(straight.state, State::kAlign);
+  EXPECT_EQ(straight.kappa, 0.0);
+  EXPECT_GT(straight.v, 0.0);
+  // 0.6 m further on the waypoint lies behind-left at (-0.5, 0.3), 0.539 m from the turn's
+  // centre, outside it: the clipped law turns again, at kappa_max = 2 (law 2.60 / 0.58 = 4.46).
+  EXPECT_DOUBLE_EQ(clipped.update({0.6, 0, 0}, 0.1).kappa, 2.0);
 }
 
 TEST(Fsm, PurePursuitCurvatureForAKnownGeometry) {
@@ -132,11 +165,37 @@ TEST(Fsm, ReachingAdvancesAndTheLastFinishes) {
   EXPECT_GT(at_w0.v, 0.0);
   // 0.16 m from W1: not yet.
   EXPECT_EQ(c.update({1.84, 0, 0}, 0.2).state, State::kGoto);
-  const Command done = c.update({1.9, 0, 0}, 0.3);
+  // Inside the reach radius of the last waypoint but short of it: still driving.
+  EXPECT_EQ(c.update({1.9, 0, 0}, 0.3).state, State::kGoto);
+  // Level with it (its closest approach): finished.
+  const Command done = c.update({2.0, 0, 0}, 0.4);
   EXPECT_EQ(done.state, State::kFinished);
   EXPECT_EQ(done.v, 0.0);
-  EXPECT_EQ(c.update({1.9, 0, 0}, 0.4).state, State::kFinished);
+  EXPECT_EQ(c.update({2.0, 0, 0}, 0.5).state, State::kFinished);
   EXPECT_FALSE(c.start().success);
+}
+
+TEST(Fsm, TheFinalApproachHoldsTheHeadingUntilTheLastWaypointIsAbeam) {
+  // Last waypoint (2, 0); the robot enters its reach radius at (1.9, 0.05) heading +x: dtheta =
+  // atan2(-0.05, 0.1) = -0.46 rad would be an Align turn of 2 |dy| / d^2 = 8 rad/m; instead
+  // kappa = 0 and the robot drives on until x >= 2, passing the waypoint at 0.05 m.
+  for (Mode mode : {Mode::kClippedP2P, Mode::kUnclippedP2P, Mode::kPurePursuit}) {
+    Parameters p;
+    p.mode = mode;
+    TrackController c(p);
+    c.setMission(mission({{0, 0, 0}, {2, 0, 0}}, {0.5, 0.5}), {0, 0, 0}, 0.0);
+    c.update({0, 0, 0}, 0.0);
+    const Command inside = c.update({1.9, 0.05, 0}, 0.1);
+    EXPECT_NE(inside.state, State::kFinished) << toString(mode);
+    EXPECT_EQ(inside.kappa, 0.0) << toString(mode);
+    EXPECT_GT(inside.v, 0.0) << toString(mode);
+    EXPECT_LT(inside.v, 0.2) << toString(mode);  // slowing to v_min = 0.15 at the goal
+    // Leaving the reach radius before it is abeam does not restart the approach.
+    const Command off = c.update({1.99, 0.16, 0}, 0.2);
+    EXPECT_NE(off.state, State::kFinished) << toString(mode);
+    EXPECT_EQ(off.kappa, 0.0) << toString(mode);
+    EXPECT_EQ(c.update({2.001, 0.16, 0}, 0.3).state, State::kFinished) << toString(mode);
+  }
 }
 
 TEST(Fsm, PauseHoldsForPauseDurationThenResumes) {
@@ -317,7 +376,7 @@ namespace {
 TEST(Fsm, SetSteeringSwitchesTheLawMidMission) {
   // Robot at the origin heading +x, waypoints along y = 1 (a left turn ahead). By hand:
   // clipped P2P towards W1 = (2, 1): dtheta = atan2(1, 2) = 0.4636 rad, d = sqrt(5) = 2.236 m,
-  // kappa = 0.4636 / 2.236 = 0.2073 rad/m. Pure Pursuit with L = 2: the lookahead point lies on
+  // law kappa = 0.4636 / 2.236 = 0.2073 rad/m. Pure Pursuit with L = 2: the lookahead point lies on
   // the route 2 m from the robot, alpha > 0, kappa = 2 sin(alpha) / 2 = sin(alpha).
   Parameters p;
   p.tangent_blending_radius = 0.0;
@@ -325,7 +384,9 @@ TEST(Fsm, SetSteeringSwitchesTheLawMidMission) {
   c.setMission(Mission::fromPosesAndSpeeds({{0, 0, 0}, {2, 1, 0}, {4, 1, 0}}, {0.5, 0.5, 0.5}),
                {0, 0, 0}, 0.0);
   const Command p2p = c.update({0, 0, 0}, 0.1);
-  EXPECT_NEAR(p2p.kappa, std::atan2(1.0, 2.0) / std::sqrt(5.0), 1e-9);
+  // 0.4636 > heading_tolerance 0.4: Align, on the arc through W1, 2 * 1 / 5 = 0.4 > 0.2073.
+  EXPECT_EQ(p2p.state, State::kAlign);
+  EXPECT_NEAR(p2p.kappa, 0.4, 1e-9);
   c.setSteering(Mode::kPurePursuit, 2.0);
   EXPECT_EQ(c.parameters().mode, Mode::kPurePursuit);
   EXPECT_EQ(c.parameters().lookahead_distance, 2.0);

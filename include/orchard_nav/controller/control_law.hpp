@@ -67,4 +67,21 @@ inline double requiredTurningRadius(const RobotFramePoint& p) {
   return (p.dx * p.dx + p.dy * p.dy) / (2.0 * std::abs(p.dy));
 }
 
+/// Signed curvature of that arc, kappa_arc = 2 dy / (dx^2 + dy^2) = 2 sin(dtheta) / d (positive
+/// to the left); 0 for a point on the forward axis (dy = 0).
+inline double arcCurvature(const RobotFramePoint& p) {
+  const double d2 = p.dx * p.dx + p.dy * p.dy;
+  return p.dy == 0.0 ? 0.0 : 2.0 * p.dy / d2;
+}
+
+/// How far the point p lies inside the tightest forward turn towards it, the circle of radius R
+/// tangent to the robot's heading on p's side (centre C = (0, sign(dy) R), sign(0) = +1):
+///   m = R - |p - C|.
+/// m > 0: p is inside that circle, so no forward arc with curvature <= 1 / R passes through it
+/// (eq. 12 gives a radius < R), and turning at 1 / R circles C with p at distance m, forever.
+/// m <= 0: the arc of radius R, or a wider one, reaches p. @pre R > 0.
+inline double insideTightestTurn(const RobotFramePoint& p, double R) {
+  return R - std::hypot(p.dx, p.dy - std::copysign(R, p.dy));
+}
+
 }  // namespace orchard_nav::controller

@@ -66,8 +66,9 @@ struct Parameters {
 
   /// Tangent blending radius [m], default 0.8 (Table 1), range [0, 100], 0 disables. The paper
   /// names this value but not its equation; this library uses it as follows (P2P modes only).
-  /// Inside this radius of an intermediate waypoint W_i (not a pause and not the last), the aim
-  /// point slides back along the path tangent t_i at W_i:
+  /// Inside this radius of an intermediate waypoint W_i (not a pause and not the last), while
+  /// the heading error to W_i itself is within heading_tolerance (Goto), the aim point slides
+  /// back along the path tangent t_i at W_i:
   ///   w = 1 - d / r_b,  A = W_i - (w d / 2) t_i,
   /// and dtheta, d in the curvature law are taken to A instead of W_i. A coincides with W_i at
   /// d = r_b and again at d -> 0, so the waypoint is still reached, but the robot arrives

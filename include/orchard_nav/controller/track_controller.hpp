@@ -146,6 +146,7 @@ class TrackController {
   State state_ = State::kIdle;
   bool held_ = false;
   std::size_t target_ = 0;
+  bool final_approach_ = false;  // inside reach_radius of the last waypoint: finish when abeam
   std::size_t pause_index_ = 0;
   double pause_start_ = 0.0;
   PolylineProjection progress_;  // Pure Pursuit: last projection of the robot on the route
