@@ -62,12 +62,22 @@ std::string waypointHeadlineTable(const WaypointCondition& headline,
   }
   std::ostringstream s;
   s << "| Pattern | Spacing (m) | Controller | n | MAE (m) | paper | RMSE (m) | paper | Max (m) | "
-       "paper | MAE, 0.2 s samples (m) | κmax geom. 0.2 s (rad/m) | paper | κmax ω/v (rad/m) |";
+       "paper | MAE, 0.2 s samples (m) | MAE without the last waypoint (m) | κmax geom. 0.2 s "
+       "(rad/m) | paper | κmax ω/v (rad/m) |";
   for (const auto& o : others) s << " MAE, " << o.name << " (m) |";
-  s << "\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|";
+  s << "\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|";
   for (std::size_t i = 0; i < others.size(); ++i) s << "---|";
   s << "\n";
   const Metric mae = [](const auto& e) { return e.continuous.mae; };
+  // The paper averages over "the waypoint set"; whether that includes the final stop is not
+  // said, so the MAE over W_0 .. W_{n-2} is given beside it.
+  const Metric mae_without_last = [](const WaypointTrialEvaluation& e) {
+    const std::vector<double>& errors = e.continuous.errors;
+    if (errors.size() < 2) return std::numeric_limits<double>::quiet_NaN();
+    double sum = 0.0;
+    for (std::size_t i = 0; i + 1 < errors.size(); ++i) sum += errors[i];
+    return sum / static_cast<double>(errors.size() - 1);
+  };
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const auto& key = *rows[i];
     const auto* ref = paper::findControllerRow(key.pattern, key.spacing, key.controller);
@@ -85,7 +95,7 @@ std::string waypointHeadlineTable(const WaypointCondition& headline,
       << " | " << paper_cell(ref ? ref->max : 0.0, 4) << " | "
       << cell(
              headline.runs, key, [](const auto& e) { return e.logged.mae; }, 4)
-      << " | "
+      << " | " << cell(headline.runs, key, mae_without_last, 4) << " | "
       << cell(
              headline.runs, key, [](const auto& e) { return e.logged.kappa_max_geometric; }, 3)
       << " | " << paper_cell(ref ? ref->kappa_max : 0.0, 3) << " | "

@@ -91,6 +91,7 @@ TEST(WaypointMetrics, KappaPeakIsLocatedInTime) {
 TEST(WaypointTables, HeadlineShowsTheContinuousErrorAndTheOtherConditions) {
   WaypointTrialEvaluation a;
   a.continuous.mae = 0.0042;
+  a.continuous.errors = {0.001, 0.002, 0.0096};  // mean 0.0042; 0.0015 without the last
   a.logged.mae = 0.0311;
   a.logged.kappa_max_geometric = 0.25;
   WaypointTrialEvaluation b = a;
@@ -100,10 +101,12 @@ TEST(WaypointTables, HeadlineShowsTheContinuousErrorAndTheOtherConditions) {
   const WaypointCondition noisy{"gnss_noise", {{"curved", 1.0, "clipped_p2p", b}}};
   const std::string t = waypointHeadlineTable(paper, {noisy});
   EXPECT_TRUE(contains(t, "MAE, 0.2 s samples (m)")) << t;
+  EXPECT_TRUE(contains(t, "MAE without the last waypoint (m)")) << t;
   EXPECT_TRUE(contains(t, "MAE, gnss_noise (m)")) << t;
-  // curved 1.0 clipped: ours 0.0042, the paper's 0.0096, 0.2 s 0.0311, the other 0.0123.
+  // curved 1.0 clipped: ours 0.0042, the paper's 0.0096, 0.2 s 0.0311, without the last
+  // waypoint 0.0015, the other condition 0.0123.
   EXPECT_TRUE(contains(t, "| curved | 1.0 | clipped_p2p | 1 | 0.0042 | 0.0096 |")) << t;
-  EXPECT_TRUE(contains(t, "| 0.0311 | 0.250 | 0.077 |")) << t;
+  EXPECT_TRUE(contains(t, "| 0.0311 | 0.0015 | 0.250 | 0.077 |")) << t;
   EXPECT_TRUE(contains(t, "| 0.0123 |\n")) << t;
   // The straight row has no run under gnss_noise.
   EXPECT_TRUE(contains(t, "| straight | 2.0 | pure_pursuit | 1 | 0.0042 | 0.0021 |")) << t;
