@@ -15,6 +15,8 @@ track_controller:
     min_turning_radius: 0.10       # R_min; kappa_max = 1 / R_min [m], (0, 1000]
     tangent_blending_radius: 0.8   # aim point slides along the path tangent inside this radius, 0 off [m], [0, 100]
     goal_slowdown_distance: 1.0    # slow linearly to v_min over this path length before a stop, 0 off [m], [0, 100]
+    align_on_arc: true             # Align turns at least on the forward arc through the waypoint (eq. 12) and, clipped, straight while it is inside the tightest turn; false = the paper's law alone
+    finish_abeam: true             # the last waypoint finishes when abeam (heading held inside reach_radius); false = on entering reach_radius
     pause_duration: 2.0            # time at rest at a zero-speed waypoint [s], [0, 3600]
     lookahead_distance: 1.0        # Pure Pursuit lookahead L, pure_pursuit mode only [m], (0, 100]
     mode: clipped_p2p              # steering law for /waypoints missions: clipped_p2p | unclipped_p2p | pure_pursuit

@@ -40,6 +40,12 @@ const parameters::Schema<Parameters>& parameterSchema() {
           field<&P::goal_slowdown_distance>(
               "goal_slowdown_distance", "m", closed(0, 100), kDyn,
               "slow linearly to v_min over this distance before a stop, 0 = off"),
+          field<&P::align_on_arc>("align_on_arc", "", finite(), kDyn,
+                                  "Align turns at least on the arc through the waypoint and, "
+                                  "clipped, straight while it is inside the tightest turn"),
+          field<&P::finish_abeam>("finish_abeam", "", finite(), kDyn,
+                                  "the last waypoint finishes when abeam (heading held inside "
+                                  "reach_radius), else on entering reach_radius"),
           field<&P::pause_duration>("pause_duration", "s", closed(0, 3600), kDyn,
                                     "time at rest at a zero-speed waypoint"),
           field<&P::lookahead_distance>("lookahead_distance", "m", openClosed(0, 100), kDyn,

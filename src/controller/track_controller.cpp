@@ -225,7 +225,7 @@ bool TrackController::advance(const Pose2D& pose, double now) {
   const std::size_t last = route.size() - 1;
   if (params_.mode != Mode::kPurePursuit) {
     while (dist(route.position(target_), pose) < params_.reach_radius) {
-      if (target_ == last) {
+      if (target_ == last && params_.finish_abeam) {
         final_approach_ = true;
         break;
       }
@@ -247,9 +247,11 @@ bool TrackController::advance(const Pose2D& pose, double now) {
     const Vec2 last_dir{w.x - route.position(stop - 1).x, w.y - route.position(stop - 1).y};
     passed = (here.x - w.x) * last_dir.x + (here.y - w.y) * last_dir.y >= 0.0;
   }
-  if (stop == last && (dist(w, pose) < params_.reach_radius || passed)) final_approach_ = true;
+  if (stop == last && params_.finish_abeam && (dist(w, pose) < params_.reach_radius || passed)) {
+    final_approach_ = true;
+  }
   if (final_approach_ && (passed || !isAhead(w, pose))) return arrive(stop);
-  if (stop != last && (dist(w, pose) < params_.reach_radius || passed)) return arrive(stop);
+  if (!final_approach_ && (dist(w, pose) < params_.reach_radius || passed)) return arrive(stop);
   target_ = std::min(stop, std::max(target_, progress_.segment + 1));
   return true;
 }
@@ -286,7 +288,8 @@ Command TrackController::drive(const Pose2D& pose) {
     }
     heading_error = headingError(pose, aim.x, aim.y);
     kappa = p2pCurvature(heading_error, dist(aim, pose), params_.distance_regularizer);
-    const bool aligning = !final_approach_ && std::abs(heading_error) > params_.heading_tolerance;
+    const bool aligning = params_.align_on_arc && !final_approach_ &&
+                          std::abs(heading_error) > params_.heading_tolerance;
     const RobotFramePoint aim_local = toRobotFrame(pose, aim.x, aim.y);
     // Align turns on at least the forward arc through the aim point (eq. 12): for
     // |dtheta| < 1.9 rad the law's dtheta / d is below that arc's 2 sin(dtheta) / d, so the

@@ -59,6 +59,34 @@ TEST(Fsm, AlignKeepsTheLawWhereItTurnsTighterThanTheArc) {
   EXPECT_NEAR(c.update({0, 0, 0}, 0.0).kappa, 0.75 * M_PI / std::sqrt(2.0), 1e-12);
 }
 
+TEST(Fsm, WithoutAlignOnArcAlignIsThePapersLawAlone) {
+  // The waypoint of AlignIsAForwardArcAtAlignSpeed: kappa = (pi/2) / 2.
+  Parameters p;
+  p.align_on_arc = false;
+  TrackController c(p);
+  c.setMission(mission({{0, 2, 0}}, {0.5}), {0, 0, 0}, 0.0);
+  EXPECT_NEAR(c.update({0, 0, 0}, 0.0).kappa, M_PI / 4.0, 1e-12);
+  // Inside the tightest turn (AlignGoesStraightWhileTheWaypointIsInsideTheTightestTurn) the
+  // clipped law turns at kappa_max instead of going straight.
+  p.min_turning_radius = 0.5;
+  TrackController clipped(p);
+  clipped.setMission(mission({{0.1, 0.3, 0}}, {0.5}), {0, 0, 0}, 0.0);
+  EXPECT_DOUBLE_EQ(clipped.update({0, 0, 0}, 0.0).kappa, 2.0);
+}
+
+TEST(Fsm, WithoutFinishAbeamTheLastWaypointFinishesOnEnteringReachRadius) {
+  for (Mode mode : {Mode::kClippedP2P, Mode::kPurePursuit}) {
+    Parameters p;
+    p.mode = mode;
+    p.finish_abeam = false;
+    TrackController c(p);
+    c.setMission(mission({{0, 0, 0}, {2, 0, 0}}, {0.5, 0.5}), {0, 0, 0}, 0.0);
+    c.update({0, 0, 0}, 0.0);
+    EXPECT_EQ(c.update({1.84, 0, 0}, 0.1).state, State::kGoto) << toString(mode);
+    EXPECT_EQ(c.update({1.9, 0.05, 0}, 0.2).state, State::kFinished) << toString(mode);
+  }
+}
+
 TEST(Fsm, GotoUsesTheProfileSpeed) {
   // Waypoint 5 m ahead, speed 0.5, remaining 5 m > slow-down distance 1 m: v = 0.5, kappa = 0.
   TrackController c;

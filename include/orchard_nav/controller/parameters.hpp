@@ -76,6 +76,23 @@ struct Parameters {
   /// the incoming segment, which halves the heading step at the switch to W_{i+1}.
   double tangent_blending_radius = 0.8;
 
+  /// Align on the arc, default true; false is the paper's law alone. Not in the paper (its
+  /// Align is "a curvature-bounded forward arc", its law kappa = dtheta / max(d, eps)). When
+  /// true, in Align (P2P modes) the curvature is at least that of the forward arc through the
+  /// aim point (eq. 12), kappa_arc = 2 dy / (dx^2 + dy^2) = 2 sin(dtheta) / d, which the law
+  /// falls short of for |dtheta| < 1.9 rad; and, clipped, it is 0 (straight ahead) while the
+  /// point lies inside the tightest turn (controller::insideTightestTurn() > 0), where no arc
+  /// within kappa_max reaches it. Without it the law circled zig-zag corners for ever at
+  /// kappa_max 2.5 rad/m (docs/metrics.md).
+  bool align_on_arc = true;
+
+  /// Finish abeam of the last waypoint, default true; false finishes on entering reach_radius.
+  /// Not in the paper, which gives only eps_d = 0.15 m, but its 2-6 mm errors on straight runs
+  /// cannot come from a robot that stops up to 0.15 m short of the last waypoint. When true,
+  /// inside reach_radius of the last waypoint the heading is held (kappa = 0) until the waypoint
+  /// is no longer ahead (its closest approach on that straight pass), then Finished.
+  bool finish_abeam = true;
+
   /// Slow-down distance [m], default 1.0, range [0, 100], 0 disables. Not in the paper (it
   /// says only "slowing to v_min near the goal"): within this path length of the next stop the
   /// Goto speed falls linearly from the profile speed to v_min.

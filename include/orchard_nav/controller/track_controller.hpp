@@ -57,11 +57,16 @@ struct ServiceResult {
 /// lookahead point on the polyline; for |alpha| > pi/2 (goal point behind, where sin falls
 /// again) it is held at sign(alpha) 2 / L, the tightest turn the law commands.
 ///
+/// In Align with align_on_arc (P2P modes), |kappa| is at least that of the forward arc through
+/// the aim point, 2 |dy| / (dx^2 + dy^2) (eq. 12), and clipped_p2p drives straight while the
+/// point lies inside its tightest turn (Parameters::align_on_arc).
+///
 /// Transitions: Goto -> Align when |dtheta| > heading_tolerance, Align -> Goto when within it.
 /// A waypoint is reached when d < reach_radius (Pure Pursuit also counts a stop as reached once
 /// the projection of the robot on the path has passed it, because the law cuts corners).
 /// Reaching an intermediate waypoint advances the target; reaching a pause waypoint enters
-/// Pause; reaching the last waypoint enters Finished (no pause there).
+/// Pause; the last waypoint enters Finished (no pause there): on entering reach_radius, or with
+/// finish_abeam once inside it the heading is held until the waypoint is no longer ahead.
 ///
 /// Service commands (start/stop/reset) act at once, except in Pause where, as in the paper, they
 /// are queued and run at the next update() (still inside the pause: the robot is at rest).
