@@ -295,7 +295,10 @@ Command TrackController::drive(const Pose2D& pose) {
     // |dtheta| < 1.9 rad the law's dtheta / d is below that arc's 2 sin(dtheta) / d, so the
     // robot passes outside the point and, with the clip, can circle it for ever.
     if (aligning) {
-      kappa = std::copysign(std::max(std::abs(kappa), std::abs(arcCurvature(aim_local))), kappa);
+      kappa =
+          std::copysign(std::max(std::abs(kappa),
+                                 std::abs(arcCurvature(aim_local, params_.distance_regularizer))),
+                        kappa);
     }
     if (params_.mode == Mode::kClippedP2P) {
       kappa = clipCurvature(kappa, params_.maxCurvature());

@@ -169,10 +169,13 @@ TEST(Parameters, ModeSpellings) {
 
 TEST(ControlLaw, ArcCurvatureIsTheInverseOfTheRequiredRadius) {
   // (dx, dy) = (1, 1): R = 2 / 2 = 1 (eq. 12), kappa = 2 * 1 / 2 = 1; to the right it is -1.
-  EXPECT_DOUBLE_EQ(arcCurvature({1.0, 1.0}), 1.0);
-  EXPECT_DOUBLE_EQ(arcCurvature({1.0, -1.0}), -1.0);
-  EXPECT_DOUBLE_EQ(arcCurvature({0.0, 2.0}), 1.0);  // straight left: a half circle of R = 1
-  EXPECT_EQ(arcCurvature({3.0, 0.0}), 0.0);
+  EXPECT_DOUBLE_EQ(arcCurvature({1.0, 1.0}, 0.25), 1.0);
+  EXPECT_DOUBLE_EQ(arcCurvature({1.0, -1.0}, 0.25), -1.0);
+  EXPECT_DOUBLE_EQ(arcCurvature({0.0, 2.0}, 0.25), 1.0);  // straight left: half a circle, R = 1
+  EXPECT_EQ(arcCurvature({3.0, 0.0}, 0.25), 0.0);
+  // Inside eps the gain stops growing as in eq. 9: (0, 0.1) gives 2 * 0.1 / (0.1 * 0.25) = 8,
+  // not 1 / R = 20.
+  EXPECT_DOUBLE_EQ(arcCurvature({0.0, 0.1}, 0.25), 8.0);
 }
 
 TEST(ControlLaw, InsideTightestTurnMeasuresFromTheTurnCentre) {

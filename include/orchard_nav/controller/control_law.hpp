@@ -67,11 +67,14 @@ inline double requiredTurningRadius(const RobotFramePoint& p) {
   return (p.dx * p.dx + p.dy * p.dy) / (2.0 * std::abs(p.dy));
 }
 
-/// Signed curvature of that arc, kappa_arc = 2 dy / (dx^2 + dy^2) = 2 sin(dtheta) / d (positive
-/// to the left); 0 for a point on the forward axis (dy = 0).
-inline double arcCurvature(const RobotFramePoint& p) {
-  const double d2 = p.dx * p.dx + p.dy * p.dy;
-  return p.dy == 0.0 ? 0.0 : 2.0 * p.dy / d2;
+/// Signed curvature of that arc, regularised like eq. 9:
+///   kappa_arc = 2 sin(dtheta) / max(d, eps) = 2 dy / (d max(d, eps))   (positive to the left),
+/// which is 2 dy / (dx^2 + dy^2) = 1 / R for d >= eps; 0 for a point on the forward axis
+/// (dy = 0). @pre eps > 0.
+inline double arcCurvature(const RobotFramePoint& p, double eps) {
+  if (p.dy == 0.0) return 0.0;
+  const double d = std::hypot(p.dx, p.dy);
+  return 2.0 * p.dy / (d * std::max(d, eps));
 }
 
 /// How far the point p lies inside the tightest forward turn towards it, the circle of radius R
