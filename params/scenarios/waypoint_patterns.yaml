@@ -4,7 +4,7 @@
 # controllers, the controller driving the waypoints directly (no planner, no LiDAR) on open
 # ground -> closest-approach waypoint error MAE / RMSE / max (headline: to the continuous
 # trajectory; the paper's formula on 0.2 s samples beside it) and kappa max of the executed
-# trajectory beside the paper's values, under each of patterns.conditions (81 runs, about 35 min
+# trajectory beside the paper's values, under each of patterns.conditions (81 runs, about 25 min
 # on 2 cores). Keys: docs/scenarios.md; metrics: docs/metrics.md.
 kind: waypoint_patterns
 name: waypoint_patterns
@@ -15,8 +15,9 @@ real_time_factor: 2.0          # no LiDAR, so the sim could run faster, but the 
                                # separate process on wall time: at 8 the same seed three times
                                # gave Curved-Medium unclipped MAE 0.088 +- 0.080 m on a loaded
                                # 2-core host, at 1 0.036 +- 0.003 m (docs/metrics.md)
-timeout: 180.0                 # sim seconds per run (the P2P laws align at v_align = 0.25 m/s after each
-                               # zig-zag corner: 2.0 m spacing took 106 s in `orchard_nav demo`)
+timeout: 300.0                 # sim seconds per run: the longest, zig-zag 0.5 m clipped at kappa max 2.5,
+                               # loops at each of its 5 corners (R_min 0.4 m at v_align 0.25 m/s, about
+                               # 27 s a corner): 157 s measured for its 12 m; the rest finish in 20-60 s
 goal_tolerance: 0.3            # [m]
 obstacle_source: oracle        # no perception runs in this experiment (nothing is published)
 robot: {length: 1.0, width: 0.75}
@@ -37,8 +38,7 @@ evaluation:
 nodes:
   sim: {}
   # Tangent blending off: the paper names its 0.8 m radius but not its equation, and ours (the
-  # aim point slid BACK along the tangent, controller/parameters.hpp) turns the robot away from
-  # the next segment before the 0.15 m switch: Curved-Sparse clipped P2P then arrived 0.49 rad off,
-  # aligned at 0.25 m/s and looped for 54 s (19 s without); Curved-Medium kappa max 0.8-1.1
-  # rad/m with it, 0.29 without (docs/metrics.md).
+  # aim point slid BACK along the tangent, controller/parameters.hpp) still misses waypoints in
+  # the sim: with it (Goto only) Curved-Medium clipped P2P looped once (29.4 s run, 20.0 s
+  # without), MAE 0.0184 m, kappa max 2.88 rad/m; without: 0.0118 m, 0.29 rad/m (docs/metrics.md).
   track_controller: {tangent_blending_radius: 0.0}
