@@ -67,4 +67,24 @@ inline double requiredTurningRadius(const RobotFramePoint& p) {
   return (p.dx * p.dx + p.dy * p.dy) / (2.0 * std::abs(p.dy));
 }
 
+/// Signed curvature of that arc, regularised like eq. 9:
+///   kappa_arc = 2 sin(dtheta) / max(d, eps) = 2 dy / (d max(d, eps))   (positive to the left),
+/// which is 2 dy / (dx^2 + dy^2) = 1 / R for d >= eps; 0 for a point on the forward axis
+/// (dy = 0). @pre eps > 0.
+inline double arcCurvature(const RobotFramePoint& p, double eps) {
+  if (p.dy == 0.0) return 0.0;
+  const double d = std::hypot(p.dx, p.dy);
+  return 2.0 * p.dy / (d * std::max(d, eps));
+}
+
+/// How far the point p lies inside the tightest forward turn towards it, the circle of radius R
+/// tangent to the robot's heading on p's side (centre C = (0, sign(dy) R), sign(0) = +1):
+///   m = R - |p - C|.
+/// m > 0: p is inside that circle, so no forward arc with curvature <= 1 / R passes through it
+/// (eq. 12 gives a radius < R), and turning at 1 / R circles C with p at distance m, forever.
+/// m <= 0: the arc of radius R, or a wider one, reaches p. @pre R > 0.
+inline double insideTightestTurn(const RobotFramePoint& p, double R) {
+  return R - std::hypot(p.dx, p.dy - std::copysign(R, p.dy));
+}
+
 }  // namespace orchard_nav::controller

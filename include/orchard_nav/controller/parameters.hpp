@@ -66,14 +66,32 @@ struct Parameters {
 
   /// Tangent blending radius [m], default 0.8 (Table 1), range [0, 100], 0 disables. The paper
   /// names this value but not its equation; this library uses it as follows (P2P modes only).
-  /// Inside this radius of an intermediate waypoint W_i (not a pause and not the last), the aim
-  /// point slides back along the path tangent t_i at W_i:
+  /// Inside this radius of an intermediate waypoint W_i (not a pause and not the last), while
+  /// the heading error to W_i itself is within heading_tolerance (Goto), the aim point slides
+  /// back along the path tangent t_i at W_i:
   ///   w = 1 - d / r_b,  A = W_i - (w d / 2) t_i,
   /// and dtheta, d in the curvature law are taken to A instead of W_i. A coincides with W_i at
   /// d = r_b and again at d -> 0, so the waypoint is still reached, but the robot arrives
   /// turned towards t_i (the bisector of the incoming and outgoing segments) instead of along
   /// the incoming segment, which halves the heading step at the switch to W_{i+1}.
   double tangent_blending_radius = 0.8;
+
+  /// Align on the arc, default true; false is the paper's law alone. Not in the paper (its
+  /// Align is "a curvature-bounded forward arc", its law kappa = dtheta / max(d, eps)). When
+  /// true, in Align (P2P modes) the curvature is at least that of the forward arc through the
+  /// aim point (eq. 12), kappa_arc = 2 dy / (dx^2 + dy^2) = 2 sin(dtheta) / d, which the law
+  /// falls short of for |dtheta| < 1.9 rad; and, clipped, it is 0 (straight ahead) while the
+  /// point lies inside the tightest turn (controller::insideTightestTurn() > 0), where no arc
+  /// within kappa_max reaches it. Without it the law circled zig-zag corners for ever at
+  /// kappa_max 2.5 rad/m (docs/metrics.md).
+  bool align_on_arc = true;
+
+  /// Finish abeam of the last waypoint, default true; false finishes on entering reach_radius.
+  /// Not in the paper, which gives only eps_d = 0.15 m, but its 2-6 mm errors on straight runs
+  /// cannot come from a robot that stops up to 0.15 m short of the last waypoint. When true,
+  /// inside reach_radius of the last waypoint the heading is held (kappa = 0) until the waypoint
+  /// is no longer ahead (its closest approach on that straight pass), then Finished.
+  bool finish_abeam = true;
 
   /// Slow-down distance [m], default 1.0, range [0, 100], 0 disables. Not in the paper (it
   /// says only "slowing to v_min near the goal"): within this path length of the next stop the
