@@ -8,6 +8,7 @@
 
 #include "message_conversions.hpp"
 #include "orchard_nav/ros/time.hpp"
+#include "orchard_nav/sim/real_time_pacer.hpp"
 #include "orchard_nav/sim/simulator.hpp"
 #include "sim_conversions.hpp"
 #include "sim_world_file.hpp"
@@ -27,9 +28,6 @@ constexpr const char* kBaseFrame = "base_link";
 // applied within 50 ms of sim time even far faster than real time).
 constexpr auto kTickBudget = std::chrono::milliseconds(20);
 constexpr double kTickMaxSimSeconds = 0.05;
-// Behind schedule by more than this much sim time: stop trying to catch up (re-anchor the
-// pacing), i.e. run slower than real_time_factor rather than in bursts.
-constexpr double kMaxLagSeconds = 0.1;
 constexpr auto kLagLogPeriod = std::chrono::seconds(5);
 
 SimNodeSettings declareSettings(ros::ParameterStore& p) {
@@ -112,10 +110,10 @@ struct SimComponent::State {
   conv::OdometryNoise odom_noise;
   conv::OdometryNoise exact;
 
-  // Pacing: sim time should be sim_anchor + real_time_factor · (wall now − wall_anchor).
+  // Pacing (real_time_pacer.hpp): behind real_time_factor, the world slows; it never bursts.
+  std::unique_ptr<sim::RealTimePacer> pacer;
   bool started = false;
-  SteadyClock::time_point wall_anchor;
-  double sim_anchor = 0.0;
+  SteadyClock::time_point wall_origin;
   SteadyClock::time_point lag_report_wall;
   double lag_report_sim = 0.0;
   std::uint64_t clock_ticks = 0;  // /clock samples published; the next is due at this / rate
@@ -194,6 +192,13 @@ SimComponent::State::State(ros::Context& context, ros::NodeOptions options)
   const auto period = std::max<std::chrono::nanoseconds>(
       std::chrono::milliseconds(1),
       ros::durationFromSeconds(settings.physics_dt / settings.real_time_factor));
+  sim::PacingParameters pacing;
+  pacing.real_time_factor = settings.real_time_factor;
+  pacing.physics_dt = settings.physics_dt;
+  pacing.tick_period = std::chrono::duration<double>(period).count();
+  pacing.max_catch_up = settings.physics_dt;  // one step more than a normal tick, at most
+  pacing.max_tick_advance = std::max(kTickMaxSimSeconds, settings.physics_dt);
+  pacer = std::make_unique<sim::RealTimePacer>(pacing);
   timer = node.createTimer(period, [this] { tick(); });
 
   node.logger().info(
@@ -208,22 +213,19 @@ void SimComponent::State::tick() {
   const auto now = SteadyClock::now();
   if (!started) {
     started = true;
-    wall_anchor = lag_report_wall = now;
-    sim_anchor = lag_report_sim = simulator->time();
+    wall_origin = lag_report_wall = now;
+    lag_report_sim = simulator->time();
     publishDue();  // the t = 0 clock, localisation sample and scan
   }
-  const double target = sim_anchor + settings.real_time_factor *
-                                         std::chrono::duration<double>(now - wall_anchor).count();
+  const std::int64_t steps =
+      pacer->stepsDue(std::chrono::duration<double>(now - wall_origin).count(), simulator->time());
   const auto deadline = now + kTickBudget;
-  const double sim_deadline = simulator->time() + kTickMaxSimSeconds;
-  while (simulator->time() + 0.5 * settings.physics_dt <= std::min(target, sim_deadline)) {
+  for (std::int64_t i = 0; i < steps; ++i) {
     stepOnce();
-    if (SteadyClock::now() > deadline) break;
+    if (SteadyClock::now() > deadline) break;  // what is left is owed, or forgiven next tick
   }
-  if (target - simulator->time() > kMaxLagSeconds) {
+  if (pacer->fellBehind()) {
     const auto after = SteadyClock::now();
-    wall_anchor = after;
-    sim_anchor = simulator->time();
     const double wall = std::chrono::duration<double>(after - lag_report_wall).count();
     // Rates over less than a second of wall time (start-up, the first scans) mislead.
     if (wall >= 1.0 &&
@@ -231,7 +233,8 @@ void SimComponent::State::tick() {
             ros::LogLevel::kWarn, "behind", kLagLogPeriod,
             "cannot keep real_time_factor " + fixed(settings.real_time_factor, 2) +
                 ": running at " + fixed((simulator->time() - lag_report_sim) / wall, 2) +
-                "x real time" + (settings.lidar_enabled ? " (LiDAR ray casting)" : ""))) {
+                "x real time" + (settings.lidar_enabled ? " (LiDAR ray casting)" : "") + "; " +
+                fixed(pacer->forgivenSeconds(), 1) + " s of sim time not run so far")) {
       lag_report_wall = after;
       lag_report_sim = simulator->time();
     }

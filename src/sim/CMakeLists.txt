@@ -5,6 +5,7 @@ add_library(orchard_nav_sim STATIC
   height_field.cpp
   lidar.cpp
   localisation.cpp
+  real_time_pacer.cpp
   shapes.cpp
   sim_yaml.cpp
   simulator.cpp

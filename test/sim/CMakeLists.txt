@@ -1,5 +1,5 @@
 # Unit tests of the simulator core, one executable per topic.
-foreach(topic shapes lidar vehicle collision world simulator yaml)
+foreach(topic shapes lidar vehicle collision world simulator yaml pacer)
   add_executable(test_sim_${topic} test_${topic}.cpp)
   target_link_libraries(test_sim_${topic} PRIVATE orchard_nav_sim orchard_nav_warnings
                                                   GTest::gtest_main)
