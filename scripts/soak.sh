@@ -11,7 +11,9 @@
 #     seconds (default 1800); also writes OUT/rss.csv and OUT/rss.png (RSS per process over time)
 #     and the node logs to OUT (default /tmp/orchard_nav_closed_loop_soak, env SOAK_OUT).
 #
-# Environment: BUILD_DIR (default build), JOBS, ROS_DOMAIN_ID (default 77, away from 0).
+# Environment: BUILD_DIR (default build), JOBS, ROS_DOMAIN_ID (default 77, away from 0; the
+# program locks it for the run, as test leases do, and stops at once if a test or another soak
+# holds it).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build_dir=${BUILD_DIR:-build}

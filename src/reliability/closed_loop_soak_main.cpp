@@ -18,7 +18,9 @@
 //     1 m from the goal, grouped into stops when less than 0.2 s apart; each with the longest
 //     /clock gap before it, since a sim that cannot keep real time on a loaded machine delivers
 //     its scans and odometry late, which a robot's sensors do not.
-// Usage: orchard_nav_closed_loop_soak [--duration 1800] [--warmup 120] [--sample-period 10]
+// The domain: as orchard_nav_soak (ROS_DOMAIN_ID or a free one, locked for the run,
+// soak_domain.hpp). Usage: orchard_nav_closed_loop_soak [--duration 1800] [--warmup 120]
+// [--sample-period 10]
 //        [--columns 1024] [--wall-clock] [--csv FILE] [--plot FILE.png] [--log-dir DIR]
 #include <unistd.h>
 
@@ -29,6 +31,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <mutex>
 
 #include "closed_loop.hpp"
@@ -38,6 +41,7 @@
 #include "orchard_nav/ros/time.hpp"
 #include "orchard_nav/runner/child_process.hpp"
 #include "sample_loop.hpp"
+#include "soak_domain.hpp"
 #include "soak_stats.hpp"
 
 namespace {
@@ -132,6 +136,14 @@ int main(int argc, char** argv) {
     return 2;
   }
 
+  std::unique_ptr<reliability::SoakDomain> domain;
+  try {
+    domain = std::make_unique<reliability::SoakDomain>();
+  } catch (const std::runtime_error& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  }
+  std::printf("ROS domain %d\n", domain->id());
   std::atomic<bool> stop{false};
   ros::SignalWatcher signals([&](int) { stop = true; });  // before any thread exists
 
@@ -158,8 +170,8 @@ int main(int argc, char** argv) {
     if (name != "sim" && !o.wall_clock) {
       argv_of.insert(argv_of.end(), {"-p", "use_sim_time:=true"});
     }
-    nodes[name] = std::make_unique<runner::ChildProcess>(argv_of, std::vector<std::string>{},
-                                                         o.log_dir + "/" + name + ".log");
+    nodes[name] = std::make_unique<runner::ChildProcess>(
+        argv_of, std::vector<std::string>{domain->env()}, o.log_dir + "/" + name + ".log");
   }
 
   ros::Context context(ros::ContextOptions{-1, false, 16u << 20});

@@ -12,7 +12,8 @@
 //     ends), grouped into stops when less than 0.2 s apart.
 // Usage: orchard_nav_soak [--duration 60] [--warmup 15] [--sample-period 5] [--columns 2048]
 //                         [--csv FILE] [--log-dir DIR]
-// The domain is ROS_DOMAIN_ID (default 0 as every node). Node logs go to --log-dir.
+// The domain is ROS_DOMAIN_ID (scripts/soak.sh: 77), or a free one when unset, held by a lock
+// for the run (soak_domain.hpp). Node logs go to --log-dir.
 // DDS-Security: with ROS_SECURITY_ENABLE=true, ROS_SECURITY_KEYSTORE (scripts/make_keystore.sh
 // with params/security/policy.xml and src/reliability/soak_policy.xml) and
 // ROS_SECURITY_ENCLAVE_OVERRIDE=/orchard_nav/soak, each node runs in its own enclave, every
@@ -26,6 +27,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <mutex>
 #include <thread>
 
@@ -35,6 +37,7 @@
 #include "orchard_nav/ros/time.hpp"
 #include "orchard_nav/runner/child_process.hpp"
 #include "sample_loop.hpp"
+#include "soak_domain.hpp"
 #include "soak_scan.hpp"
 #include "soak_stats.hpp"
 
@@ -88,6 +91,14 @@ int main(int argc, char** argv) {
     return 2;
   }
 
+  std::unique_ptr<reliability::SoakDomain> domain;
+  try {
+    domain = std::make_unique<reliability::SoakDomain>();
+  } catch (const std::runtime_error& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  }
+  std::printf("ROS domain %d\n", domain->id());
   std::atomic<bool> stop{false};
   ros::SignalWatcher signals([&](int) { stop = true; });  // before any thread exists
 
@@ -104,7 +115,7 @@ int main(int argc, char** argv) {
   const char* security = std::getenv("ROS_SECURITY_ENABLE");
   const bool secured = security != nullptr && std::string(security) == "true";
   for (const auto& [name, exe] : executables) {
-    std::vector<std::string> env;
+    std::vector<std::string> env{domain->env()};
     if (secured) env.push_back("ROS_SECURITY_ENCLAVE_OVERRIDE=/orchard_nav/" + name);
     nodes[name] = std::make_unique<runner::ChildProcess>(
         std::vector<std::string>{exe, "--ros-args", "--params-file", params + "/" + name + ".yaml"},

@@ -1,0 +1,82 @@
+// The ROS domain a soak program runs on, held for the program's life. A soak runs for minutes
+// beside test suites and other runs on the same host; it claims its domain with the same
+// exclusive flock() on /tmp/orchard_nav_domain_<id>.lock that test/ros/domain_lease.hpp takes,
+// so no test lease lands on the soak's domain while it runs, and a soak started on a domain a
+// test (or another soak) holds stops at once with a clear message instead of mixing two graphs.
+// The kernel drops the lock when the process ends, also on kill -9. The descriptor is
+// close-on-exec: the nodes the soak starts get the id in their environment, not the lock.
+#pragma once
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+
+namespace orchard_nav::reliability {
+
+class SoakDomain {
+ public:
+  /// Ids tried when ROS_DOMAIN_ID is not set: [kFirst, kFirst + kCount), as the test leases.
+  static constexpr int kFirst = 10;
+  static constexpr int kCount = 200;
+
+  /// Claims ROS_DOMAIN_ID when it is set (0–232), else the first free id of the range, and
+  /// exports ROS_DOMAIN_ID=<id> to this process, so a ros::Context made afterwards with domain
+  /// -1 joins it.
+  /// @throws std::runtime_error if ROS_DOMAIN_ID is not a domain id, if its lock is held, or if
+  /// every id of the range is held.
+  SoakDomain() {
+    const char* given = std::getenv("ROS_DOMAIN_ID");
+    if (given != nullptr && *given != '\0') {
+      char* end = nullptr;
+      const long id = std::strtol(given, &end, 10);
+      if (*end != '\0' || id < 0 || id > 232) {
+        throw std::runtime_error(std::string("ROS_DOMAIN_ID=") + given +
+                                 ": expected an integer in [0, 232]");
+      }
+      if (!tryLock(static_cast<int>(id))) {
+        throw std::runtime_error("ROS domain " + std::to_string(id) +
+                                 " is held by another orchard_nav test or soak on this host (" +
+                                 lockPath(static_cast<int>(id)) +
+                                 "): export another ROS_DOMAIN_ID or unset it");
+      }
+    } else {
+      for (int i = 0; i < kCount && fd_ < 0; ++i) tryLock(kFirst + i);
+      if (fd_ < 0) throw std::runtime_error("every ROS domain id in [10, 210) is held");
+    }
+    ::setenv("ROS_DOMAIN_ID", std::to_string(id_).c_str(), 1);
+  }
+  ~SoakDomain() {
+    if (fd_ >= 0) ::close(fd_);  // releases the lock
+  }
+  SoakDomain(const SoakDomain&) = delete;
+  SoakDomain& operator=(const SoakDomain&) = delete;
+
+  int id() const { return id_; }
+  /// "ROS_DOMAIN_ID=<id>", for a child's environment (replaces an inherited one).
+  std::string env() const { return "ROS_DOMAIN_ID=" + std::to_string(id_); }
+
+ private:
+  static std::string lockPath(int id) {
+    return "/tmp/orchard_nav_domain_" + std::to_string(id) + ".lock";
+  }
+  bool tryLock(int id) {
+    const int fd = ::open(lockPath(id).c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+    if (fd < 0) return false;
+    if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+      ::close(fd);
+      return false;
+    }
+    fd_ = fd;
+    id_ = id;
+    return true;
+  }
+
+  int fd_ = -1;
+  int id_ = -1;
+};
+
+}  // namespace orchard_nav::reliability
