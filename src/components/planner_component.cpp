@@ -99,9 +99,12 @@ void PlannerComponent::createEndpoints() {
 }
 
 void PlannerComponent::onWatchdog() {
-  if (!node_.clock().started() || !has_task_ || !cloud_received_ || !last_cycle_) return;
-  const double stale_at = *cloud_received_ + settings_.cloud_timeout;
-  if (*last_cycle_ <= stale_at && now() > stale_at) planCycle();
+  if (!node_.clock().started()) return;
+  const double t = now();
+  cloud_.noteRunning(t);
+  if (!has_task_ || !cloud_.everReceived() || !last_cycle_) return;
+  const double stale_at = cloud_.staleAt(settings_.cloud_timeout);
+  if (*last_cycle_ <= stale_at && t > stale_at) planCycle();
 }
 
 double PlannerComponent::now() const { return node_.clock().nowSeconds(); }
@@ -147,7 +150,7 @@ void PlannerComponent::onCloud(const sensor_msgs::msg::PointCloud2& msg) {
   last_cloud_ = cloud.points;
   last_sensor_origin_ = origin;
   const double t = now();
-  cloud_received_ = t;
+  cloud_.received(t);
   if (!last_cloud_cycle_ || t - *last_cloud_cycle_ >= kMinCycleFraction / settings_.rate_hz) {
     last_cloud_cycle_ = t;
     planCycle();
@@ -216,15 +219,15 @@ void PlannerComponent::planCycle() {
                                     node_.resolve("waypoints"));
     return;
   }
-  if (!cloud_received_) {
+  if (!cloud_.everReceived()) {
     publishStop(t, "no cloud", "no valid " + node_.resolve("obstacle_points") + " yet");
     return;
   }
-  const double cloud_age = t - *cloud_received_;
-  if (cloud_age > settings_.cloud_timeout) {
+  if (cloud_.stale(t, settings_.cloud_timeout)) {
     publishStop(t, "stale cloud",
-                node_.resolve("obstacle_points") + " is " + fixed(cloud_age) +
-                    " s old (cloud_timeout " + fixed(settings_.cloud_timeout) + " s)");
+                node_.resolve("obstacle_points") + " is " + fixed(cloud_.age(t)) +
+                    " s old (cloud_timeout " + fixed(settings_.cloud_timeout) + " s + " +
+                    fixed(cloud_.grace()) + " s for this node's own stall)");
     return;
   }
 

@@ -120,14 +120,14 @@ void TrackControllerComponent::onOdometry(const nav_msgs::msg::Odometry& msg) {
     warnings_.reject("odom", e.what());
     return;
   }
-  odom_received_ = now();
+  odom_.received(now());
   applyPendingMission();
 }
 
 void TrackControllerComponent::onLocalPlan(const nav_msgs::msg::Path& msg) {
   try {
     auto mission = conv::missionFromPath(msg, settings_.max_waypoints);
-    plan_received_ = now();
+    plan_.received(now());
     followMission(mission, Source::kLocalPlan);
   } catch (const std::invalid_argument& e) {
     warnings_.reject("local_plan", e.what());
@@ -262,13 +262,16 @@ controller::ServiceResult TrackControllerComponent::onService(Command command) {
 }
 
 bool TrackControllerComponent::inputsFresh(double t) const {
-  return t - odom_received_ <= settings_.odom_timeout &&
-         (source_ != Source::kLocalPlan || t - plan_received_ <= settings_.plan_timeout);
+  return !odom_.stale(t, settings_.odom_timeout) &&
+         (source_ != Source::kLocalPlan || !plan_.stale(t, settings_.plan_timeout));
 }
 
 void TrackControllerComponent::onWatchdog() {
-  if (!node_.clock().started() || !pose_) return;
-  if (last_cycle_fresh_ && !inputsFresh(now())) onTimer();
+  if (!node_.clock().started()) return;
+  const double t = now();
+  odom_.noteRunning(t);
+  plan_.noteRunning(t);
+  if (pose_ && last_cycle_fresh_ && !inputsFresh(t)) onTimer();
 }
 
 void TrackControllerComponent::onTimer() {
@@ -285,20 +288,21 @@ void TrackControllerComponent::onTimer() {
     publishCommand(0.0, 0.0);
     return;
   }
-  if (t - odom_received_ > settings_.odom_timeout) {
+  if (odom_.stale(t, settings_.odom_timeout)) {
     if (driving()) {
-      warnings_.warn("stale odom", node_.resolve("odom") + " is " + fixed(t - odom_received_) +
+      warnings_.warn("stale odom", node_.resolve("odom") + " is " + fixed(odom_.age(t)) +
                                        " s old (odom_timeout " + fixed(settings_.odom_timeout) +
                                        " s): zero command");
     }
     publishCommand(0.0, 0.0);
     return;
   }
-  if (source_ == Source::kLocalPlan && t - plan_received_ > settings_.plan_timeout) {
+  if (source_ == Source::kLocalPlan && plan_.stale(t, settings_.plan_timeout)) {
     if (driving()) {
-      warnings_.warn("stale plan", node_.resolve("local_plan") + " is " +
-                                       fixed(t - plan_received_) + " s old (plan_timeout " +
-                                       fixed(settings_.plan_timeout) + " s): zero command");
+      warnings_.warn("stale plan", node_.resolve("local_plan") + " is " + fixed(plan_.age(t)) +
+                                       " s old (plan_timeout " + fixed(settings_.plan_timeout) +
+                                       " s + " + fixed(plan_.grace()) +
+                                       " s for this node's own stall): zero command");
     }
     publishCommand(0.0, 0.0);
     return;

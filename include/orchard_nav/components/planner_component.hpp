@@ -21,11 +21,13 @@
 // offsets between hosts do not matter.
 //   - odometry missing or older than odom_timeout: nothing is published (the track controller
 //     stops on its own plan_timeout); throttled warning.
-//   - obstacle cloud missing or older than cloud_timeout: a plan that holds the robot where it
-//     is (zero speed) is published, with the reason logged: a robot that has lost its view of
-//     the obstacles stops at once rather than braking blind along its heading. A watchdog checks
-//     the cloud's age every kWatchdogPeriod between planning cycles, so the stop goes out
-//     within cloud_timeout + kWatchdogPeriod of the last cloud (docs/reliability.md), and the
+//   - obstacle cloud missing or older than cloud_timeout (+ a grace of at most one cloud period
+//     for the time this node itself was stalled, input_freshness.hpp): a plan that holds the
+//     robot where it is (zero speed) is published, with the reason logged: a robot that has
+//     lost its view of the obstacles stops at once rather than braking blind along its heading.
+//     A watchdog checks the cloud's age every kWatchdogPeriod between planning cycles, so the
+//     stop goes out within cloud_timeout + kWatchdogPeriod of the last cloud while the node
+//     runs normally (docs/reliability.md), and the
 //     first fresh cloud resumes planning by itself.
 //   - every other fallback of the planner (blocked, start in collision, unresolved collision,
 //     invalid input) is published as the planner's stopping trajectory and logged with its
@@ -42,6 +44,7 @@
 #include <string>
 #include <vector>
 
+#include "orchard_nav/components/input_freshness.hpp"
 #include "orchard_nav/components/throttled_warnings.hpp"
 #include "orchard_nav/components/waypoint_pairing.hpp"
 #include "orchard_nav/parameters/schema.hpp"
@@ -122,8 +125,10 @@ class PlannerComponent {
   std::vector<Eigen::Vector2d> task_points_;  ///< the task path as received
   std::vector<double> task_speeds_;
   bool has_task_ = false;
-  std::optional<double> odom_received_;     ///< node-clock time of the latest valid odometry [s]
-  std::optional<double> cloud_received_;    ///< node-clock time of the latest valid cloud [s]
+  std::optional<double> odom_received_;  ///< node-clock time of the latest valid odometry [s]
+  /// Receipts of valid clouds on the node clock: lost after cloud_timeout (+ grace).
+  InputFreshness cloud_{
+      std::chrono::duration<double>(PlannerNodeSettings::kWatchdogPeriod).count()};
   std::optional<double> last_cycle_;        ///< node-clock time of the latest planning cycle [s]
   std::optional<double> last_cloud_cycle_;  ///< ... of the latest cycle a cloud triggered [s]
   /// The latest fused cloud and its sensor origin: a planner rebuilt by a live parameter change

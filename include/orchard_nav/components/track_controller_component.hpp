@@ -34,8 +34,9 @@
 // reception on the node clock, so clock offsets between hosts do not matter). Between control
 // ticks a watchdog checks those ages every kWatchdogPeriod, so an input that goes stale stops
 // the robot within its timeout + kWatchdogPeriod rather than + 1 / rate_hz (docs/reliability.md:
-// the fail-safe times). Every wire input is validated; a bad one is counted, warned about
-// (throttled) and ignored. onShutdown() publishes a zero Twist.
+// the fail-safe times); a grace of at most one stream period is added for the time this node
+// itself was stalled since the last sample (input_freshness.hpp). Every wire input is validated; a
+// bad one is counted, warned about (throttled) and ignored. onShutdown() publishes a zero Twist.
 #pragma once
 
 #include <chrono>
@@ -46,6 +47,7 @@
 #include <optional>
 #include <string>
 
+#include "orchard_nav/components/input_freshness.hpp"
 #include "orchard_nav/components/throttled_warnings.hpp"
 #include "orchard_nav/components/waypoint_pairing.hpp"
 #include "orchard_nav/controller/track_controller.hpp"
@@ -132,9 +134,12 @@ class TrackControllerComponent {
   std::optional<controller::TrackController> controller_;
   std::unique_ptr<Endpoints> endpoints_;
 
-  std::optional<Pose2D> pose_;     ///< latest valid odometry
-  double odom_received_ = 0.0;     ///< node-clock time of its reception [s]
-  double plan_received_ = 0.0;     ///< node-clock time of the latest valid /local_plan [s]
+  std::optional<Pose2D> pose_;  ///< latest valid odometry
+  /// Receipts of valid odometry and /local_plan on the node clock: lost after their timeout.
+  InputFreshness odom_{
+      std::chrono::duration<double>(TrackControllerSettings::kWatchdogPeriod).count()};
+  InputFreshness plan_{
+      std::chrono::duration<double>(TrackControllerSettings::kWatchdogPeriod).count()};
   bool last_cycle_fresh_ = false;  ///< the inputs were fresh at the latest control cycle
   Source source_ = Source::kNone;
   /// A trajectory that arrived before the first odometry (needs a pose to be set).
