@@ -6,8 +6,9 @@
 // (use_sim_time:=true is rejected). Sim time starts at 0 and advances by physics_dt per
 // Simulator step; a wall timer paces the steps so that sim time runs real_time_factor times
 // faster than wall time. When the steps (mostly the LiDAR ray casting, tens of ms per scan)
-// cannot keep up, the node simply runs slower than asked and logs it (throttled); it never
-// skips physics or scans. Every stamp is sim time.
+// cannot keep up, or the process stalls, the node simply runs slower than asked and logs it
+// (throttled): it never catches up in a burst (at most one step more than a normal tick,
+// sim::RealTimePacer) and never skips physics or scans. Every stamp is sim time.
 //
 // Topics (relative names are resolved in the node's namespace):
 // clang-format off
