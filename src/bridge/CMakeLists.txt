@@ -7,11 +7,17 @@ find_path(ORCHARD_NAV_WEBSOCKETPP_INCLUDE websocketpp/server.hpp REQUIRED)
 find_path(ORCHARD_NAV_ASIO_INCLUDE asio.hpp REQUIRED)
 
 add_library(orchard_nav_bridge_core STATIC protocol.cpp catalog.cpp session.cpp cdr_check.cpp
-                                           auth.cpp)
+                                           auth.cpp bridge_settings_schema.cpp)
 target_include_directories(orchard_nav_bridge_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(orchard_nav_bridge_core
-  PUBLIC orchard_nav_msgdefs
+  PUBLIC orchard_nav_msgdefs orchard_nav_parameter_schema
   PRIVATE nlohmann_json::nlohmann_json orchard_nav_warnings)
+# The bridge's table in docs/parameters.md: the tool (src/components) prints it when built with
+# the bridge.
+if(TARGET orchard_nav_parameter_tables)
+  target_link_libraries(orchard_nav_parameter_tables PRIVATE orchard_nav_bridge_core)
+  target_compile_definitions(orchard_nav_parameter_tables PRIVATE ORCHARD_NAV_WITH_BRIDGE)
+endif()
 
 # Each transport's instantiation of the websocketpp server in its own file (they compile in
 # parallel, and only engine_tls.cpp needs OpenSSL's headers).

@@ -7,15 +7,18 @@
 #include <algorithm>
 #include <cctype>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <map>
 #include <stdexcept>
 
+#include "orchard_nav/bridge/bridge_settings.hpp"
 #include "orchard_nav/bridge/catalog.hpp"
 #include "orchard_nav/msgs/type_registry.hpp"
 #include "orchard_nav/ros/raw_endpoint.hpp"
+#include "orchard_nav/ros/schema_parameters.hpp"
 #include "websocket_server.hpp"
 
 #ifndef ORCHARD_NAV_WEB_ROOT
@@ -173,73 +176,36 @@ std::string readToken(const std::string& path) {
 }  // namespace
 
 void BridgeNode::Impl::declareParameters() {
-  auto& p = node.parameters();
-  server_options.port = static_cast<std::uint16_t>(p.declare<std::int64_t>(
-      "port", 8765, "TCP port of the WebSocket and HTTP server, 0 any free port", 0.0, 65535.0));
-  const std::string token_file = p.declare<std::string>(
-      "auth_token_file", "",
-      "file holding the token clients must present (>= 16 of A-Z a-z 0-9 . _ ~ -); empty: none");
-  if (!token_file.empty()) server_options.auth_token = readToken(token_file);
-  server_options.address = p.declare<std::string>(
-      "address", "",
-      "interface address to listen on (0.0.0.0 all IPv4, :: all IPv6); empty: 0.0.0.0 with "
-      "a token, 127.0.0.1 without");
+  BridgeSettings settings;
+  ros::declareSchema(node.parameters(), bridgeSettingsSchema(), settings);
+  try {
+    validateBridgeSettings(settings);
+  } catch (const parameters::ParameterValueError& e) {
+    throw ros::ParameterError(node.fullyQualifiedName() + ": " + e.what());
+  }
+  server_options.port = static_cast<std::uint16_t>(settings.port);
+  if (!settings.auth_token_file.empty()) {
+    server_options.auth_token = readToken(settings.auth_token_file);
+  }
+  server_options.address = settings.address;
   if (server_options.address.empty()) {
     server_options.address = server_options.auth_token.empty() ? "127.0.0.1" : "0.0.0.0";
   }
-  server_options.max_clients = static_cast<std::size_t>(p.declare<std::int64_t>(
-      "max_clients", 8, "WebSocket clients at once; one more is refused (503)", 1.0, 256.0));
-  server_options.tls_certificate_file = p.declare<std::string>(
-      "tls_certificate_file", "",
-      "PEM certificate (chain) of the server; with tls_private_key_file: wss:// and https:// "
-      "only; empty: ws:// and http://");
-  server_options.tls_private_key_file = p.declare<std::string>(
-      "tls_private_key_file", "", "PEM private key of tls_certificate_file; empty: no TLS");
-  if (server_options.tls_certificate_file.empty() != server_options.tls_private_key_file.empty()) {
-    throw ros::ParameterError(node.fullyQualifiedName() +
-                              ": tls_certificate_file and tls_private_key_file go together: set "
-                              "both for TLS, or neither");
-  }
-  parameters.topics = p.declare<Strings>(
-      "topics",
-      {"/odom", "/sim/ground_truth", "/tf", "/obstacle_points", "/ouster/points", "/local_plan",
-       "/guide_path", "/plan", "/waypoints", "/waypoint_speeds", "/cmd_vel"},
-      "topics relayed to clients (subscribed while a client wants them)");
-  parameters.topic_types = p.declare<Strings>(
-      "topic_types",
-      {"nav_msgs/msg/Odometry", "nav_msgs/msg/Odometry", "tf2_msgs/msg/TFMessage",
-       "sensor_msgs/msg/PointCloud2", "sensor_msgs/msg/PointCloud2", "nav_msgs/msg/Path",
-       "nav_msgs/msg/Path", "nav_msgs/msg/Path", "geometry_msgs/msg/PoseArray",
-       "std_msgs/msg/Float32MultiArray", "geometry_msgs/msg/Twist"},
-      "ROS type of each entry of topics");
-  parameters.topic_qos =
-      p.declare<Strings>("topic_qos",
-                         {"best_effort", "best_effort", "best_effort", "best_effort", "best_effort",
-                          "reliable", "reliable", "latched", "latched", "latched", "best_effort"},
-                         "QoS of each entry of topics: best_effort, reliable or latched");
-  parameters.client_publish_topics =
-      p.declare<Strings>("client_publish_topics", {"/waypoints", "/waypoint_speeds"},
-                         "topics clients may publish (latched writers)");
-  parameters.client_publish_types = p.declare<Strings>(
-      "client_publish_types", {"geometry_msgs/msg/PoseArray", "std_msgs/msg/Float32MultiArray"},
-      "ROS type of each entry of client_publish_topics");
-  parameters.trigger_services = p.declare<Strings>(
-      "trigger_services",
-      {"/track_controller/start", "/track_controller/stop", "/track_controller/reset"},
-      "std_srvs/srv/Trigger services clients may call");
-  parameters.max_message_bytes = static_cast<std::size_t>(p.declare<std::int64_t>(
-      "max_message_bytes", 4 * 1024 * 1024,
-      "largest client message handled; larger: error status [bytes]", 1024.0, 256.0 * 1024 * 1024));
-  server_options.send_buffer_limit_bytes = static_cast<std::size_t>(
-      p.declare<std::int64_t>("send_buffer_limit_bytes", 16 * 1024 * 1024,
-                              "per-client send backlog above which message data is dropped [bytes]",
-                              1024.0, 1024.0 * 1024 * 1024));
-  server_options.service_timeout_ms = static_cast<std::uint32_t>(
-      1000.0 * p.declare<double>("service_timeout", 5.0,
-                                 "a service call without a reply after this fails [s]", 0.1,
-                                 600.0));
-  server_options.web_root =
-      p.declare<std::string>("web_root", "", "folder of the mission page; empty: the built-in one");
+  server_options.max_clients = static_cast<std::size_t>(settings.max_clients);
+  server_options.tls_certificate_file = settings.tls_certificate_file;
+  server_options.tls_private_key_file = settings.tls_private_key_file;
+  parameters.topics = settings.topics;
+  parameters.topic_types = settings.topic_types;
+  parameters.topic_qos = settings.topic_qos;
+  parameters.client_publish_topics = settings.client_publish_topics;
+  parameters.client_publish_types = settings.client_publish_types;
+  parameters.trigger_services = settings.trigger_services;
+  parameters.max_message_bytes = static_cast<std::size_t>(settings.max_message_bytes);
+  server_options.send_buffer_limit_bytes =
+      static_cast<std::size_t>(settings.send_buffer_limit_bytes);
+  server_options.service_timeout_ms =
+      static_cast<std::uint32_t>(std::lround(1000.0 * settings.service_timeout));
+  server_options.web_root = settings.web_root;
   if (server_options.web_root.empty()) {
     server_options.web_root = defaultWebRoot();
     if (server_options.web_root.empty()) {

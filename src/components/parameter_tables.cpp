@@ -2,6 +2,7 @@
 
 #include "orchard_nav/components/perception_component.hpp"
 #include "orchard_nav/components/planner_component.hpp"
+#include "orchard_nav/components/sim_component.hpp"
 #include "orchard_nav/components/track_controller_component.hpp"
 #include "orchard_nav/controller/parameter_schema.hpp"
 #include "orchard_nav/perception/parameter_schema.hpp"
@@ -17,15 +18,21 @@ void append(std::vector<parameters::DocumentedField>& rows,
 }
 
 std::string limits(const parameters::FieldSpec& spec) {
+  std::string text;
+  if (parameters::isArray(spec.type) && spec.size) {
+    text = std::to_string(*spec.size) + " elements, ";
+  }
+  if (parameters::isArray(spec.type) &&
+      (parameters::isNumeric(spec.type) || !spec.choices.empty())) {
+    text += "each ";
+  }
   if (!spec.choices.empty()) {
-    std::string text;
-    for (const auto& c : spec.choices) text += (text.empty() ? "" : ", ") + ("`" + c + "`");
-    return text;
+    std::string list;
+    for (const auto& c : spec.choices) list += (list.empty() ? "" : ", ") + ("`" + c + "`");
+    return text + list;
   }
-  if (spec.type == parameters::Type::kInteger || spec.type == parameters::Type::kDouble) {
-    return spec.range.text();
-  }
-  return "";
+  if (parameters::isNumeric(spec.type)) return text + spec.range.text();
+  return text.empty() ? "" : text.substr(0, text.size() - 2);
 }
 
 /// `text` as a Markdown table cell ("|" escaped).
@@ -42,17 +49,41 @@ std::string cell(const std::string& text) {
 
 std::vector<NodeParameterTable> parameterTables() {
   std::vector<NodeParameterTable> tables;
-  tables.push_back({"planner", {}, ""});
+  tables.push_back({"planner",
+                    {},
+                    "",
+                    "from the next planning cycle, which starts cold (no hot start) with its "
+                    "fused map rebuilt from the latest cloud"});
   append(tables.back().rows, planner::parameterSchema());
   append(tables.back().rows, plannerSettingsSchema());
-  tables.push_back({"perception", {}, ""});
+  tables.push_back({"perception", {}, "", "from the next cloud"});
   append(tables.back().rows, perception::parameterSchema());
   append(tables.back().rows, perception::poseBufferSchema());
   append(tables.back().rows, perceptionSettingsSchema());
-  tables.push_back({"track_controller", {}, ""});
+  tables.push_back({"track_controller",
+                    {},
+                    "",
+                    "from the next control cycle; the mission, FSM state and a running pause are "
+                    "kept (`TrackController::setParameters`)"});
   append(tables.back().rows, controller::parameterSchema());
   append(tables.back().rows, trackControllerSettingsSchema());
+  tables.push_back({"sim", {}, "", "from the next physics step (the command watchdog)"});
+  append(tables.back().rows, simSettingsSchema());
   return tables;
+}
+
+std::string dynamicParametersMarkdown(const std::vector<NodeParameterTable>& tables) {
+  std::string text = "| node | dynamic parameters | applied |\n|---|---|---|\n";
+  for (const auto& table : tables) {
+    std::string names;
+    for (const auto& row : table.rows) {
+      if (row.spec.dynamic())
+        names += (names.empty() ? "`" : ", `") + std::string(row.spec.name) + "`";
+    }
+    text += "| " + table.node + " | " + (names.empty() ? "none" : names) + " | " +
+            (names.empty() ? "—" : cell(table.applied)) + " |\n";
+  }
+  return text;
 }
 
 std::string parameterTablesMarkdown(const std::vector<NodeParameterTable>& tables) {

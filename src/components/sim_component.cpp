@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "message_conversions.hpp"
+#include "orchard_nav/ros/schema_parameters.hpp"
 #include "orchard_nav/ros/time.hpp"
 #include "orchard_nav/sim/simulator.hpp"
 #include "sim_conversions.hpp"
@@ -34,41 +35,12 @@ constexpr auto kLagLogPeriod = std::chrono::seconds(5);
 
 SimNodeSettings declareSettings(ros::ParameterStore& p) {
   SimNodeSettings s;
-  s.world_file = p.declare<std::string>(
-      "world_file", s.world_file,
-      "scenario/world YAML with 'world:' and/or 'sim:' sections; empty = default world");
-  s.seed = p.declare<std::int64_t>("seed", s.seed,
-                                   "seed of the noise streams (localisation, LiDAR, slip)", 0.0);
-  s.world_seed = p.declare<std::int64_t>(
-      "world_seed", s.world_seed, "seed of the world (tree jitter, missing plants, ground)", 0.0);
-  s.real_time_factor = p.declare<double>("real_time_factor", s.real_time_factor,
-                                         "sim seconds per wall second", 0.01, 100.0);
-  s.physics_dt =
-      p.declare<double>("physics_dt", s.physics_dt, "sim time per physics step [s]", 0.001, 0.1);
-  s.lidar_columns =
-      p.declare<std::int64_t>("lidar_columns", s.lidar_columns,
-                              "LiDAR azimuth samples per turn: 1024 or 2048", 1024.0, 2048.0);
-  if (s.lidar_columns != 1024 && s.lidar_columns != 2048) {
-    throw ros::ParameterError("lidar_columns: expected 1024 or 2048, got " +
-                              std::to_string(s.lidar_columns));
+  ros::declareSchema(p, simSettingsSchema(), s);
+  try {
+    validateSimSettings(s);
+  } catch (const parameters::ParameterValueError& e) {
+    throw ros::ParameterError(e.what());
   }
-  s.lidar_enabled =
-      p.declare<bool>("lidar_enabled", s.lidar_enabled, "publish ouster/points (costly)");
-  s.odom_rate_hz =
-      p.declare<double>("odom_rate_hz", s.odom_rate_hz,
-                        "odom, /tf and ground-truth rate [Hz] of sim time", 1.0, 1000.0);
-  s.clock_rate_hz = p.declare<double>("clock_rate_hz", s.clock_rate_hz,
-                                      "/clock rate [Hz] of sim time", 1.0, 1000.0);
-  s.initial_pose = p.declare<std::vector<double>>("initial_pose", s.initial_pose,
-                                                  "initial [x m, y m, yaw rad] in odom");
-  if (s.initial_pose.size() != 3 || !std::all_of(s.initial_pose.begin(), s.initial_pose.end(),
-                                                 [](double v) { return std::isfinite(v); })) {
-    throw ros::ParameterError("initial_pose: expected 3 finite numbers [x, y, yaw], got " +
-                              std::to_string(s.initial_pose.size()) + " values");
-  }
-  s.cmd_timeout =
-      p.declare<double>("cmd_timeout", s.cmd_timeout,
-                        "sim seconds without cmd_vel before the command is zeroed", 0.001, 60.0);
   return s;
 }
 
@@ -168,6 +140,19 @@ SimComponent::State::State(ros::Context& context, ros::NodeOptions options)
   }
   odom_noise = conv::odometryNoise(sp.localisation);
   exact.unmeasured_variance = 0.0;
+  // Live tuning (cmd_timeout): a request runs on the executor between two ticks.
+  node.parameters().setChangeHandler([this](const ros::ParameterChanges& changes) {
+    SimNodeSettings next = settings;
+    for (const auto& [name, value] : changes)
+      ros::applyChange(simSettingsSchema(), next, name, value);
+    try {
+      validateSimSettings(next);
+    } catch (const parameters::ParameterValueError& e) {
+      return std::string(e.what());
+    }
+    settings = next;
+    return std::string();
+  });
   node.finishParameters();
 
   clock_pub = node.createPublisher<rosgraph_msgs::msg::Clock>("/clock", ros::Qos::sensorData(1));

@@ -1,6 +1,7 @@
 #include "orchard_nav/parameters/schema.hpp"
 
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 namespace orchard_nav::parameters {
@@ -14,8 +15,24 @@ std::string number(double x, int digits) {
   return text.str();
 }
 
-/// A bound of a range, as people write it.
-std::string bound(double x) { return number(x, 6); }
+/// A bound of a range, as people write it: 6 significant digits (`0.01`, `3.14159`), but an
+/// integer exactly in its shortest form (`1e+09`, and `268435456`, not `2.68435e+08`).
+std::string bound(double x) {
+  if (x != std::floor(x) || std::abs(x) >= 1e15) return number(x, 6);
+  for (int digits = 6; digits < 16; ++digits) {
+    const std::string text = number(x, digits);
+    if (std::stod(text) == x) return text;
+  }
+  return number(x, 16);
+}
+
+/// `[a, b]`, each element as format() writes it.
+template <class T>
+std::string list(const std::vector<T>& elements) {
+  std::string text = "[";
+  for (const T& element : elements) text += (text.size() > 1 ? ", " : "") + format(Value(element));
+  return text + "]";
+}
 
 }  // namespace
 
@@ -29,8 +46,23 @@ const char* typeName(Type type) {
       return "double";
     case Type::kString:
       return "string";
+    case Type::kIntegerArray:
+      return "integer array";
+    case Type::kDoubleArray:
+      return "double array";
+    case Type::kStringArray:
+      return "string array";
   }
   return "unknown";
+}
+
+bool isNumeric(Type type) {
+  return type == Type::kInteger || type == Type::kDouble || type == Type::kIntegerArray ||
+         type == Type::kDoubleArray;
+}
+
+bool isArray(Type type) {
+  return type == Type::kIntegerArray || type == Type::kDoubleArray || type == Type::kStringArray;
 }
 
 bool Range::contains(double x) const {
@@ -85,10 +117,74 @@ std::string format(const Value& value) {
     if (text.find_first_of(".en") == std::string::npos) text += ".0";
     return text;
   }
-  return "\"" + std::get<std::string>(value) + "\"";
+  if (const auto* s = std::get_if<std::string>(&value)) return "\"" + *s + "\"";
+  if (const auto* is = std::get_if<std::vector<std::int64_t>>(&value)) return list(*is);
+  if (const auto* xs = std::get_if<std::vector<double>>(&value)) return list(*xs);
+  return list(std::get<std::vector<std::string>>(value));
 }
 
+namespace {
+
+/// The elements of `[a, b, c]` (spaces around each trimmed); nullopt when not bracketed.
+std::optional<std::vector<std::string>> splitArray(const std::string& text) {
+  const auto first = text.find_first_not_of(' ');
+  const auto last = text.find_last_not_of(' ');
+  if (first == std::string::npos || text[first] != '[' || text[last] != ']') return std::nullopt;
+  const std::string inner = text.substr(first + 1, last - first - 1);
+  std::vector<std::string> elements;
+  if (inner.find_first_not_of(' ') == std::string::npos) return elements;
+  std::size_t begin = 0;
+  while (true) {
+    const auto comma = inner.find(',', begin);
+    std::string element = inner.substr(begin, comma == std::string::npos ? comma : comma - begin);
+    const auto b = element.find_first_not_of(' ');
+    const auto e = element.find_last_not_of(' ');
+    elements.push_back(b == std::string::npos ? "" : element.substr(b, e - b + 1));
+    if (comma == std::string::npos) break;
+    begin = comma + 1;
+  }
+  return elements;
+}
+
+Type elementType(Type type) {
+  switch (type) {
+    case Type::kIntegerArray:
+      return Type::kInteger;
+    case Type::kDoubleArray:
+      return Type::kDouble;
+    case Type::kStringArray:
+      return Type::kString;
+    default:
+      return type;
+  }
+}
+
+}  // namespace
+
 Value parse(Type type, const std::string& key, const std::string& text) {
+  if (isArray(type)) {
+    const auto elements = splitArray(text);
+    if (!elements) {
+      throw std::invalid_argument(key + ": expected " +
+                                  (type == Type::kIntegerArray ? "an " : "a ") + typeName(type) +
+                                  " [a, b, ...], got '" + text + "'");
+    }
+    std::vector<Value> parsed;
+    for (const auto& element : *elements) parsed.push_back(parse(elementType(type), key, element));
+    if (type == Type::kStringArray) {
+      std::vector<std::string> out;
+      for (const auto& v : parsed) out.push_back(std::get<std::string>(v));
+      return out;
+    }
+    if (type == Type::kIntegerArray) {
+      std::vector<std::int64_t> out;
+      for (const auto& v : parsed) out.push_back(std::get<std::int64_t>(v));
+      return out;
+    }
+    std::vector<double> out;
+    for (const auto& v : parsed) out.push_back(std::get<double>(v));
+    return out;
+  }
   const auto fail = [&]() {
     return std::invalid_argument(key + ": expected " + (type == Type::kInteger ? "an " : "a ") +
                                  typeName(type) + ", got '" + text + "'");
@@ -114,39 +210,70 @@ Value parse(Type type, const std::string& key, const std::string& text) {
     }
     case Type::kString:
       return text;
+    default:
+      break;
   }
   throw fail();
 }
 
 std::string FieldSpec::refusal(const Value& value) const {
   const bool integer = std::holds_alternative<std::int64_t>(value);
+  const bool integers = std::holds_alternative<std::vector<std::int64_t>>(value);
   const bool type_ok =
       (type == Type::kBool && std::holds_alternative<bool>(value)) ||
       (type == Type::kInteger && integer) ||
       (type == Type::kDouble && (integer || std::holds_alternative<double>(value))) ||
-      (type == Type::kString && std::holds_alternative<std::string>(value));
+      (type == Type::kString && std::holds_alternative<std::string>(value)) ||
+      (type == Type::kIntegerArray && integers) ||
+      (type == Type::kDoubleArray &&
+       (integers || std::holds_alternative<std::vector<double>>(value))) ||
+      (type == Type::kStringArray && std::holds_alternative<std::vector<std::string>>(value));
   if (!type_ok) return "expected " + expectation();
-  if ((type == Type::kInteger || type == Type::kDouble) &&
-      !range.contains(detail::asDouble(value))) {
-    return "expected " + expectation();
-  }
-  if (type == Type::kString && !choices.empty()) {
+  const auto chosen = [this](const std::string& s) {
+    if (choices.empty()) return true;
     for (const auto& c : choices) {
-      if (c == std::get<std::string>(value)) return "";
+      if (c == s) return true;
     }
-    return "expected " + expectation();
+    return false;
+  };
+  if (type == Type::kInteger || type == Type::kDouble) {
+    if (!range.contains(detail::asDouble(value))) return "expected " + expectation();
+  } else if (type == Type::kString) {
+    if (!chosen(std::get<std::string>(value))) return "expected " + expectation();
+  } else if (type == Type::kIntegerArray || type == Type::kDoubleArray) {
+    const std::vector<double> xs = detail::asDoubles(value);
+    if (size && xs.size() != *size) return "expected " + expectation();
+    for (double x : xs) {
+      if (!range.contains(x)) return "expected " + expectation();
+    }
+  } else if (type == Type::kStringArray) {
+    const auto& strings = std::get<std::vector<std::string>>(value);
+    if (size && strings.size() != *size) return "expected " + expectation();
+    for (const auto& s : strings) {
+      if (!chosen(s)) return "expected " + expectation();
+    }
   }
   return "";
 }
 
 std::string FieldSpec::expectation() const {
-  if (!choices.empty()) {
+  if (!choices.empty() && type == Type::kString) {
     std::string text = "one of";
     for (const auto& c : choices) text += " " + c;
     return text;
   }
-  std::string text = std::string(type == Type::kInteger ? "an " : "a ") + typeName(type);
-  if (type == Type::kInteger || type == Type::kDouble) text += " " + range.text();
+  const bool an = type == Type::kInteger || type == Type::kIntegerArray;
+  std::string text = std::string(an ? "an " : "a ") + typeName(type);
+  if (isArray(type)) {
+    if (size) text += " of " + std::to_string(*size) + " elements";
+    if (isNumeric(type)) text += ", each " + range.text();
+    if (!choices.empty()) {
+      text += ", each one of";
+      for (const auto& c : choices) text += " " + c;
+    }
+  } else if (isNumeric(type)) {
+    text += " " + range.text();
+  }
   return text;
 }
 
@@ -155,6 +282,13 @@ namespace detail {
 double asDouble(const Value& value) {
   if (const auto* i = std::get_if<std::int64_t>(&value)) return static_cast<double>(*i);
   return std::get<double>(value);
+}
+
+std::vector<double> asDoubles(const Value& value) {
+  if (const auto* is = std::get_if<std::vector<std::int64_t>>(&value)) {
+    return std::vector<double>(is->begin(), is->end());
+  }
+  return std::get<std::vector<double>>(value);
 }
 
 }  // namespace detail

@@ -77,27 +77,36 @@ msg::ParameterDescriptor describe(const ParameterDescriptor& d) {
   out.type(wireType(d.default_value));
   out.description(d.description);
   out.read_only(!d.dynamic);
-  if (!d.choices.empty()) {
-    std::string text = "one of:";
-    for (const auto& c : d.choices) text += " " + c;
-    out.additional_constraints(text);
-  }
+  out.additional_constraints(additionalConstraints(d));
   const bool real = std::holds_alternative<double>(d.default_value) ||
                     std::holds_alternative<std::vector<double>>(d.default_value);
   const bool integer = std::holds_alternative<std::int64_t>(d.default_value) ||
                        std::holds_alternative<std::vector<std::int64_t>>(d.default_value);
-  if ((d.min || d.max) && real) {
+  // rcl's ranges are closed: an open bound is served as the bound (its refusal is stated in
+  // additional_constraints, as rclcpp users write "> 0"), and a "0 = off" value widens the range.
+  std::optional<double> lo = d.min;
+  std::optional<double> hi = d.max;
+  if (d.zero_allowed && lo && *lo > 0.0) lo = 0.0;
+  if (d.zero_allowed && hi && *hi < 0.0) hi = 0.0;
+  if ((lo || hi) && real) {
     msg::FloatingPointRange range;
-    range.from_value(d.min.value_or(std::numeric_limits<double>::lowest()));
-    range.to_value(d.max.value_or(std::numeric_limits<double>::max()));
+    range.from_value(lo.value_or(std::numeric_limits<double>::lowest()));
+    range.to_value(hi.value_or(std::numeric_limits<double>::max()));
     range.step(0.0);
     out.floating_point_range().push_back(range);
-  } else if ((d.min || d.max) && integer) {
+  } else if ((lo || hi) && integer) {
+    // An integer range is exact: an open bound is the next integer inside it.
     constexpr auto kLowest = std::numeric_limits<std::int64_t>::lowest();
     constexpr auto kMax = std::numeric_limits<std::int64_t>::max();
+    const bool lo_open = d.min_open && !(d.zero_allowed && lo != d.min);
+    const bool hi_open = d.max_open && !(d.zero_allowed && hi != d.max);
     msg::IntegerRange range;
-    range.from_value(d.min ? static_cast<std::int64_t>(std::ceil(*d.min)) : kLowest);
-    range.to_value(d.max && *d.max < 9.2e18 ? static_cast<std::int64_t>(std::floor(*d.max)) : kMax);
+    range.from_value(!lo       ? kLowest
+                     : lo_open ? static_cast<std::int64_t>(std::floor(*lo)) + 1
+                               : static_cast<std::int64_t>(std::ceil(*lo)));
+    range.to_value(!hi || *hi >= 9.2e18 ? kMax
+                   : hi_open            ? static_cast<std::int64_t>(std::ceil(*hi)) - 1
+                                        : static_cast<std::int64_t>(std::floor(*hi)));
     range.step(0);
     out.integer_range().push_back(range);
   }

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <regex>
 #include <sstream>
@@ -100,21 +101,27 @@ void flatten(const YAML::Node& map, const std::string& prefix, const std::string
   }
 }
 
+bool isNumber(const ParameterValue& v) {
+  return std::holds_alternative<std::int64_t>(v) || std::holds_alternative<double>(v) ||
+         std::holds_alternative<std::vector<std::int64_t>>(v) ||
+         std::holds_alternative<std::vector<double>>(v);
+}
+
+// " in (0, 5]", " of 3 elements, each finite", " (one of 'a' 'b')", ", each one of 'a' 'b'":
+// what follows the type name in a refusal.
 std::string rangeText(const ParameterDescriptor& d) {
-  std::ostringstream out;
-  if (d.min && d.max) {
-    out << " in [" << *d.min << ", " << *d.max << "]";
-  } else if (d.min) {
-    out << " >= " << *d.min;
-  } else if (d.max) {
-    out << " <= " << *d.max;
+  const bool array = d.default_value.index() >= 4;
+  std::string text;
+  if (array && d.size) text += " of " + std::to_string(*d.size) + " elements";
+  if (isNumber(d.default_value) && (d.min || d.max || d.zero_allowed)) {
+    text += (array ? ", each " : " ") + rangeOf(d).text();
   }
   if (!d.choices.empty()) {
-    out << " (one of";
-    for (const auto& c : d.choices) out << " '" << c << "'";
-    out << ")";
+    text += array ? ", each one of" : " (one of";
+    for (const auto& c : d.choices) text += " '" + c + "'";
+    text += array ? "" : ")";
   }
-  return out.str();
+  return text;
 }
 
 // Converts a given value to the declared type where that loses nothing (integer → double).
@@ -141,33 +148,64 @@ std::optional<ParameterValue> coerce(const ParameterValue& given, bool empty_arr
   return std::nullopt;
 }
 
-bool inRange(double x, const ParameterDescriptor& d) {
-  return std::isfinite(x) && (!d.min || x >= *d.min) && (!d.max || x <= *d.max);
+bool chosen(const std::string& s, const ParameterDescriptor& d) {
+  if (d.choices.empty()) return true;
+  for (const auto& c : d.choices) {
+    if (c == s) return true;
+  }
+  return false;
 }
 
 bool valueInRange(const ParameterValue& v, const ParameterDescriptor& d) {
-  if (const auto* i = std::get_if<std::int64_t>(&v)) return inRange(static_cast<double>(*i), d);
-  if (const auto* x = std::get_if<double>(&v)) return inRange(*x, d);
+  const parameters::Range range = rangeOf(d);
+  if (const auto* i = std::get_if<std::int64_t>(&v)) return range.contains(static_cast<double>(*i));
+  if (const auto* x = std::get_if<double>(&v)) return range.contains(*x);
+  if (const auto* s = std::get_if<std::string>(&v)) return chosen(*s, d);
+  const auto sized = [&d](std::size_t n) { return !d.size || n == *d.size; };
   if (const auto* xs = std::get_if<std::vector<double>>(&v)) {
-    for (double x : *xs) {
-      if (!inRange(x, d)) return false;
-    }
+    return sized(xs->size()) &&
+           std::all_of(xs->begin(), xs->end(), [&](double x) { return range.contains(x); });
   }
   if (const auto* is = std::get_if<std::vector<std::int64_t>>(&v)) {
-    for (auto i : *is) {
-      if (!inRange(static_cast<double>(i), d)) return false;
-    }
+    return sized(is->size()) && std::all_of(is->begin(), is->end(), [&](std::int64_t i) {
+             return range.contains(static_cast<double>(i));
+           });
   }
-  if (const auto* s = std::get_if<std::string>(&v); s && !d.choices.empty()) {
-    for (const auto& c : d.choices) {
-      if (c == *s) return true;
-    }
-    return false;
+  if (const auto* ss = std::get_if<std::vector<std::string>>(&v)) {
+    return sized(ss->size()) &&
+           std::all_of(ss->begin(), ss->end(), [&](const std::string& s) { return chosen(s, d); });
   }
   return true;
 }
 
 }  // namespace
+
+parameters::Range rangeOf(const ParameterDescriptor& d) {
+  parameters::Range range;
+  range.lo = d.min;
+  range.hi = d.max;
+  range.lo_open = d.min_open;
+  range.hi_open = d.max_open;
+  range.zero_allowed = d.zero_allowed;
+  return range;
+}
+
+std::string additionalConstraints(const ParameterDescriptor& d) {
+  std::vector<std::string> parts;
+  const bool array = d.default_value.index() >= 4;
+  if (isNumber(d.default_value) && (d.min_open || d.max_open || d.zero_allowed)) {
+    parts.push_back((array ? "each " : "") + rangeOf(d).text());
+  }
+  if (!d.choices.empty()) {
+    std::string text = array ? "each one of:" : "one of:";
+    for (const auto& c : d.choices) text += " " + c;
+    parts.push_back(text);
+  }
+  if (array && d.size) parts.push_back(std::to_string(*d.size) + " elements");
+  std::string text;
+  for (const auto& part : parts) text += (text.empty() ? "" : "; ") + part;
+  return text;
+}
 
 std::string typeName(const ParameterValue& value) {
   static const char* kNames[] = {"bool",          "integer",      "double",      "string",
@@ -288,8 +326,12 @@ ParameterValue ParameterStore::declare(const ParameterDescriptor& d) {
 std::string ParameterStore::declareChoice(const std::string& name, const std::string& default_value,
                                           const std::vector<std::string>& choices,
                                           const std::string& description) {
-  return std::get<std::string>(
-      declare(ParameterDescriptor{name, default_value, description, {}, {}, choices}));
+  ParameterDescriptor d;
+  d.name = name;
+  d.default_value = default_value;
+  d.description = description;
+  d.choices = choices;
+  return std::get<std::string>(declare(d));
 }
 
 void ParameterStore::checkAllDeclared() const {

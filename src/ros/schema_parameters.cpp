@@ -7,11 +7,7 @@ ParameterValue toParameterValue(const parameters::Value& value) {
 }
 
 parameters::Value fromParameterValue(const ParameterValue& value) {
-  if (const auto* b = std::get_if<bool>(&value)) return *b;
-  if (const auto* i = std::get_if<std::int64_t>(&value)) return *i;
-  if (const auto* d = std::get_if<double>(&value)) return *d;
-  if (const auto* s = std::get_if<std::string>(&value)) return *s;
-  throw ParameterError("an array value where the schema expects a bool, integer, double or string");
+  return std::visit([](const auto& x) { return parameters::Value(x); }, value);
 }
 
 }  // namespace orchard_nav::ros

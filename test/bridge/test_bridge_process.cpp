@@ -58,7 +58,9 @@ TEST(BridgeProcess, BadParametersExitWithCode2NamingTheKey) {
   } cases[] = {
       {{"--params-file", dir + "/unknown.yaml"}, "prot"},
       {{"-p", "topics:=[/odom]"}, "topic_types has 11 entries but topics has 1"},
-      {{"-p", "topic_qos:=[a,b,c,d,e,f,g,h,i,j,k]"}, "topic_qos: 'a'"},
+      {{"-p", "topic_qos:=[a,b,c,d,e,f,g,h,i,j,k]"},
+       "parameter 'topic_qos' of node '/bridge': expected string array, each one of "
+       "'best_effort' 'reliable' 'latched'"},
       {{"-p", "client_publish_types:=[nav_msgs/msg/Nope, std_msgs/msg/Float32MultiArray]"},
        "nav_msgs/msg/Nope"},
       {{"-p", "port:=70000"}, "port"},

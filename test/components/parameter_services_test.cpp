@@ -97,7 +97,7 @@ TEST_F(ParameterServicesTest, Ros2ParamVerbsOnATrackControllerProcess) {
   ASSERT_TRUE(out_of_range.has_value());
   EXPECT_FALSE(out_of_range->successful());
   EXPECT_TRUE(contains(out_of_range->reason(), "v_nom")) << out_of_range->reason();
-  EXPECT_TRUE(contains(out_of_range->reason(), "[0, 10]")) << out_of_range->reason();
+  EXPECT_TRUE(contains(out_of_range->reason(), "(0, 10]")) << out_of_range->reason();
   const auto cross_field = setOne(client, doubleParameter("v_min", 0.55));  // v_min > v_nom
   ASSERT_TRUE(cross_field.has_value());
   EXPECT_FALSE(cross_field->successful());
@@ -142,6 +142,123 @@ TEST_F(ParameterServicesTest, Ros2ParamVerbsOnATrackControllerProcess) {
   EXPECT_TRUE(empty->values().empty());
   EXPECT_EQ(node.stop(), 0);
 }
+
+// rcl's ranges are closed: an open bound is served as the closed range with the open side in
+// additional_constraints (what rclcpp users write), and the bound itself is refused on set.
+TEST_F(ParameterServicesTest, AnOpenBoundIsServedClosedWithItsOpenSideStatedAndRefused) {
+  RawParticipant participant(lease_.id());
+  Ros2ParamClient client(participant, "/track_controller");
+  ChildProcess node({TRACK_CONTROLLER_PATH}, {});
+  ASSERT_TRUE(client.waitForServices(seconds(20))) << "all six parameter services";
+  srv::DescribeParameters_Request describe_request;
+  describe_request.names({"local_plan_lookahead", "odom_timeout"});
+  const auto described = client.describe.call(describe_request, kCallTimeout);
+  ASSERT_TRUE(described.has_value());
+  ASSERT_EQ(described->descriptors().size(), 2u);
+  const auto& lookahead = described->descriptors()[0];  // (0, 100] m
+  ASSERT_EQ(lookahead.floating_point_range().size(), 1u);
+  EXPECT_DOUBLE_EQ(lookahead.floating_point_range()[0].from_value(), 0.0);
+  EXPECT_DOUBLE_EQ(lookahead.floating_point_range()[0].to_value(), 100.0);
+  EXPECT_EQ(lookahead.additional_constraints(), "in (0, 100]");
+  EXPECT_EQ(described->descriptors()[1].additional_constraints(), "") << "[0.001, 60] says it all";
+
+  const double before = getOne(client, "local_plan_lookahead")->double_value();
+  const auto at_bound = setOne(client, doubleParameter("local_plan_lookahead", 0.0));
+  ASSERT_TRUE(at_bound.has_value());
+  EXPECT_FALSE(at_bound->successful());
+  EXPECT_EQ(at_bound->reason(),
+            "parameter 'local_plan_lookahead': expected double in (0, 100], got double 0");
+  EXPECT_DOUBLE_EQ(getOne(client, "local_plan_lookahead")->double_value(), before);
+  const auto closed_side = setOne(client, doubleParameter("local_plan_lookahead", 100.0));
+  ASSERT_TRUE(closed_side.has_value());
+  EXPECT_TRUE(closed_side->successful()) << closed_side->reason();
+  EXPECT_DOUBLE_EQ(getOne(client, "local_plan_lookahead")->double_value(), 100.0);
+  EXPECT_EQ(node.stop(), 0);
+}
+
+// The sim's parameters come from its schema: initial_pose is a double array of 3 elements,
+// cmd_timeout is tunable at run time.
+TEST_F(ParameterServicesTest, TheSimServesItsSchemaWithAnArrayRow) {
+  RawParticipant participant(lease_.id());
+  Ros2ParamClient client(participant, "/sim");
+  ChildProcess container({CONTAINER_PATH, "--nodes", "sim", "--ros-args", "-p",
+                          "sim:initial_pose:=[1.0, 2.0, 0.5]", "-p", "sim:lidar_enabled:=false"},
+                         {});
+  ASSERT_TRUE(client.waitForServices(seconds(30))) << "all six parameter services";
+  constexpr std::uint8_t kDoubleArray = 8;
+  srv::DescribeParameters_Request describe_request;
+  describe_request.names({"initial_pose", "cmd_timeout", "lidar_columns"});
+  const auto described = client.describe.call(describe_request, kCallTimeout);
+  ASSERT_TRUE(described.has_value());
+  ASSERT_EQ(described->descriptors().size(), 3u);
+  const auto& pose = described->descriptors()[0];
+  EXPECT_EQ(pose.type(), kDoubleArray);
+  EXPECT_TRUE(pose.read_only());
+  EXPECT_EQ(pose.additional_constraints(), "3 elements");
+  EXPECT_FALSE(described->descriptors()[1].read_only()) << "cmd_timeout is dynamic";
+  ASSERT_EQ(described->descriptors()[2].integer_range().size(), 1u);
+  EXPECT_EQ(described->descriptors()[2].integer_range()[0].from_value(), 1024);
+  EXPECT_EQ(described->descriptors()[2].integer_range()[0].to_value(), 2048);
+  const auto given = getOne(client, "initial_pose");
+  ASSERT_TRUE(given.has_value());
+  EXPECT_EQ(given->type(), kDoubleArray);
+  EXPECT_EQ(given->double_array_value(), (std::vector<double>{1.0, 2.0, 0.5}));
+
+  msg::Parameter moved;
+  moved.name("initial_pose");
+  moved.value().type(kDoubleArray);
+  moved.value().double_array_value({0.0, 0.0, 0.0});
+  const auto read_only = setOne(client, moved);
+  ASSERT_TRUE(read_only.has_value());
+  EXPECT_FALSE(read_only->successful());
+  EXPECT_TRUE(contains(read_only->reason(), "read-only")) << read_only->reason();
+  const auto tuned = setOne(client, doubleParameter("cmd_timeout", 1.5));
+  ASSERT_TRUE(tuned.has_value());
+  EXPECT_TRUE(tuned->successful()) << tuned->reason();
+  EXPECT_DOUBLE_EQ(getOne(client, "cmd_timeout")->double_value(), 1.5);
+  const auto out_of_range = setOne(client, doubleParameter("cmd_timeout", 0.0));
+  ASSERT_TRUE(out_of_range.has_value());
+  EXPECT_FALSE(out_of_range->successful());
+  EXPECT_TRUE(contains(out_of_range->reason(), "[0.001, 60]")) << out_of_range->reason();
+  EXPECT_DOUBLE_EQ(getOne(client, "cmd_timeout")->double_value(), 1.5);
+  EXPECT_EQ(container.stop(), 0);
+}
+
+#ifdef BRIDGE_PATH
+// The bridge's parameters come from its schema: string arrays with their choices, read-only.
+TEST_F(ParameterServicesTest, TheBridgeServesItsSchemaWithStringArrays) {
+  RawParticipant participant(lease_.id());
+  Ros2ParamClient client(participant, "/bridge");
+  ChildProcess bridge({BRIDGE_PATH, "--ros-args", "--params-file", BRIDGE_PARAMS, "-p", "port:=0"},
+                      {});
+  ASSERT_TRUE(client.waitForServices(seconds(30))) << "all six parameter services";
+  constexpr std::uint8_t kStringArray = 9;
+  srv::DescribeParameters_Request describe_request;
+  describe_request.names({"topic_qos", "port", "service_timeout"});
+  const auto described = client.describe.call(describe_request, kCallTimeout);
+  ASSERT_TRUE(described.has_value());
+  ASSERT_EQ(described->descriptors().size(), 3u);
+  const auto& qos = described->descriptors()[0];
+  EXPECT_EQ(qos.type(), kStringArray);
+  EXPECT_TRUE(qos.read_only());
+  EXPECT_EQ(qos.additional_constraints(), "each one of: best_effort reliable latched");
+  ASSERT_EQ(described->descriptors()[1].integer_range().size(), 1u);
+  EXPECT_EQ(described->descriptors()[1].integer_range()[0].to_value(), 65535);
+  ASSERT_EQ(described->descriptors()[2].floating_point_range().size(), 1u);
+  EXPECT_DOUBLE_EQ(described->descriptors()[2].floating_point_range()[0].from_value(), 0.1);
+  const auto topics = getOne(client, "topics");
+  ASSERT_TRUE(topics.has_value());
+  EXPECT_EQ(topics->type(), kStringArray);
+  const YAML::Node file = YAML::LoadFile(BRIDGE_PARAMS);
+  EXPECT_EQ(topics->string_array_value(),
+            file["bridge"]["ros__parameters"]["topics"].as<std::vector<std::string>>());
+  const auto read_only = setOne(client, doubleParameter("service_timeout", 1.0));
+  ASSERT_TRUE(read_only.has_value());
+  EXPECT_FALSE(read_only->successful());
+  EXPECT_TRUE(contains(read_only->reason(), "read-only")) << read_only->reason();
+  EXPECT_EQ(bridge.stop(), 0);
+}
+#endif
 
 TEST_F(ParameterServicesTest, ADrivingControllerTakesALowerSpeedLimitOnTheNextCycles) {
   RawParticipant participant(lease_.id());

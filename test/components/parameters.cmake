@@ -15,6 +15,12 @@ if(TARGET orchard_nav_track_controller AND TARGET orchard_nav_container
     SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(test_components_parameter_services orchard_nav_track_controller
     orchard_nav_container orchard_nav_perception_node)
+  if(TARGET orchard_nav_bridge)
+    target_compile_definitions(test_components_parameter_services PRIVATE
+      BRIDGE_PATH="$<TARGET_FILE:orchard_nav_bridge>"
+      BRIDGE_PARAMS="${PROJECT_SOURCE_DIR}/params/bridge.yaml")
+    add_dependencies(test_components_parameter_services orchard_nav_bridge)
+  endif()
   gtest_discover_tests(test_components_parameter_services DISCOVERY_TIMEOUT 120
     PROPERTIES TIMEOUT 120 LABELS dds)
 endif()
@@ -37,8 +43,9 @@ if(TARGET orchard_nav_perception_node AND TARGET orchard_nav_planner_node)
     PROPERTIES TIMEOUT 120 LABELS dds)
 endif()
 
-# The schemas, docs/parameters.md's generated tables and params/<node>.yaml agree (no DDS).
-if(TARGET orchard_nav_parameter_tables)
+# The schemas, docs/parameters.md's generated tables and params/<node>.yaml agree (no DDS); the
+# docs hold the bridge's table, so only where the bridge is built.
+if(TARGET orchard_nav_parameter_tables AND TARGET orchard_nav_bridge_core)
   add_test(NAME ParameterTables.DocsAndParameterFilesMatchTheSchemas
     COMMAND orchard_nav_parameter_tables --check ${PROJECT_SOURCE_DIR}/docs/parameters.md
             --check-params ${PROJECT_SOURCE_DIR}/params)

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "orchard_nav/parameters/schema.hpp"
 
@@ -54,6 +55,9 @@ TEST(Range, BoundsOpenClosedAndZero) {
   EXPECT_EQ(openClosed(0, 5).text(), "in (0, 5]");
   EXPECT_EQ(atLeast(1).text(), ">= 1");
   EXPECT_EQ(zeroOr(closed(0.01, 100)).text(), "0 or in [0.01, 100]");
+  EXPECT_EQ(closed(1024, 268435456).text(), "in [1024, 268435456]") << "integers exactly";
+  EXPECT_EQ(closed(1, 1e9).text(), "in [1, 1e+09]");
+  EXPECT_EQ(closed(-3.14159265358979, 0.1).text(), "in [-3.14159, 0.1]");
 }
 
 TEST(Schema, RowsReadDefaultsOfPlainAndNestedMembers) {
@@ -124,6 +128,70 @@ TEST(Schema, ParseReadsOverrideTextByTheRowType) {
   EXPECT_THROW(parse(Type::kInteger, "k", "1.5"), std::invalid_argument);
   EXPECT_THROW(parse(Type::kDouble, "k", "fast"), std::invalid_argument);
   EXPECT_THROW(parse(Type::kBool, "k", "yes please"), std::invalid_argument);
+}
+
+struct Arrays {
+  std::vector<double> pose{0.0, 0.0, 0.0};
+  std::vector<std::int64_t> ids{1, 2};
+  std::vector<std::string> qos{"reliable"};
+};
+
+const Schema<Arrays>& arraySchema() {
+  static const Schema<Arrays> kSchema{
+      "arrays",
+      {
+          array<&Arrays::pose>("pose", "m", finite(), 3, Mutability::kReadOnly, "pose"),
+          array<&Arrays::ids>("ids", "", above(0), std::nullopt, Mutability::kReadOnly, "ids"),
+          choice<&Arrays::qos>("qos", {"reliable", "best_effort"}, Mutability::kReadOnly, "qos"),
+      }};
+  return kSchema;
+}
+
+TEST(Schema, ArrayRowsCheckSizeAndEveryElement) {
+  const auto& schema = arraySchema();
+  const auto& pose = *schema.find("pose");
+  EXPECT_EQ(pose.type, Type::kDoubleArray);
+  EXPECT_EQ(pose.refusal(std::vector<double>{1.0, 2.0, 0.5}), "");
+  EXPECT_EQ(pose.refusal(std::vector<std::int64_t>{1, 2, 3}), "");  // integers fit a double array
+  EXPECT_EQ(pose.refusal(std::vector<double>{1.0, 2.0}),
+            "expected a double array of 3 elements, each finite");
+  EXPECT_NE(pose.refusal(std::vector<double>{1.0, std::nan(""), 0.0}), "");
+  EXPECT_NE(pose.refusal(1.0), "");
+  const auto& ids = *schema.find("ids");
+  EXPECT_EQ(ids.type, Type::kIntegerArray);
+  EXPECT_EQ(ids.refusal(std::vector<std::int64_t>{}), "");
+  EXPECT_EQ(ids.refusal(std::vector<std::int64_t>{3, 0}), "expected an integer array, each > 0");
+  EXPECT_NE(ids.refusal(std::vector<double>{1.0}), "");  // a double array is no integer array
+  const auto& qos = *schema.find("qos");
+  EXPECT_EQ(qos.type, Type::kStringArray);
+  EXPECT_EQ(qos.refusal(std::vector<std::string>{"best_effort", "reliable"}), "");
+  EXPECT_EQ(qos.refusal(std::vector<std::string>{"reliable", "latched"}),
+            "expected a string array, each one of reliable best_effort");
+
+  Arrays a;
+  schema.set(a, "pose", std::vector<std::int64_t>{4, 5, 6});
+  EXPECT_EQ(a.pose, (std::vector<double>{4.0, 5.0, 6.0}));
+  a.pose = {1.0};
+  try {
+    schema.validate(a);
+    FAIL() << "a pose of one element";
+  } catch (const ParameterValueError& error) {
+    EXPECT_EQ(error.parameter(), "pose");
+    EXPECT_EQ(error.got(), "[1.0]");
+  }
+}
+
+TEST(Schema, ArraysFormatAndParseAsOverridesWriteThem) {
+  EXPECT_EQ(format(std::vector<double>{0.0, 1.5}), "[0.0, 1.5]");
+  EXPECT_EQ(format(std::vector<std::string>{"a", "b"}), "[\"a\", \"b\"]");
+  EXPECT_EQ(format(std::vector<std::int64_t>{}), "[]");
+  EXPECT_EQ(std::get<std::vector<double>>(parse(Type::kDoubleArray, "k", "[1, -2.5, 3e2]")),
+            (std::vector<double>{1.0, -2.5, 300.0}));
+  EXPECT_EQ(std::get<std::vector<std::string>>(parse(Type::kStringArray, "k", "[/odom, /tf]")),
+            (std::vector<std::string>{"/odom", "/tf"}));
+  EXPECT_TRUE(std::get<std::vector<std::int64_t>>(parse(Type::kIntegerArray, "k", "[ ]")).empty());
+  EXPECT_THROW(parse(Type::kDoubleArray, "k", "1, 2"), std::invalid_argument);
+  EXPECT_THROW(parse(Type::kIntegerArray, "k", "[1, 2.5]"), std::invalid_argument);
 }
 
 }  // namespace

@@ -160,6 +160,73 @@ TEST(ParameterSet, RefusalsNameTheParameterAndChangeNothing) {
   EXPECT_EQ(std::get<std::string>(store.find("mode")->second), "pure_pursuit");
 }
 
+TEST(ParameterSet, AnOpenBoundIsRefusedItselfAndStatedAsAConstraint) {
+  ParameterStore store("/controller", RosArgs{});
+  ParameterDescriptor speed;
+  speed.name = "speed";
+  speed.default_value = 0.5;
+  speed.description = "speed";
+  speed.min = 0.0;
+  speed.max = 2.0;
+  speed.min_open = true;
+  speed.dynamic = true;
+  store.declare(speed);
+  EXPECT_EQ(additionalConstraints(speed), "in (0, 2]");
+  const auto at_bound = store.set({{"speed", 0.0}});
+  EXPECT_FALSE(at_bound.successful);
+  EXPECT_EQ(at_bound.reason, "parameter 'speed': expected double in (0, 2], got double 0");
+  EXPECT_EQ(valueOf(store, "speed"), 0.5);
+  EXPECT_TRUE(store.set({{"speed", 2.0}}).successful) << "the closed side takes its bound";
+  EXPECT_TRUE(store.set({{"speed", 1e-9}}).successful);
+
+  ParameterDescriptor period = speed;
+  period.name = "period";
+  period.min = 0.01;
+  period.max = 1.0;
+  period.min_open = false;
+  period.zero_allowed = true;
+  store.declare(period);
+  EXPECT_EQ(additionalConstraints(period), "0 or in [0.01, 1]");
+  EXPECT_TRUE(store.set({{"period", 0.0}}).successful);
+  EXPECT_FALSE(store.set({{"period", 0.005}}).successful);
+
+  RosArgs args;
+  args.params.push_back({"", "speed", "0.0"});
+  ParameterStore given("/controller", args);
+  EXPECT_NE(errorOf([&] { given.declare(speed); }).find("expected double in (0, 2], got 0"),
+            std::string::npos);
+}
+
+TEST(ParameterSet, ArraySizeAndElementsAreChecked) {
+  ParameterStore store("/sim", RosArgs{});
+  ParameterDescriptor pose;
+  pose.name = "pose";
+  pose.default_value = std::vector<double>{0.0, 0.0, 0.0};
+  pose.description = "pose";
+  pose.size = 3;
+  pose.dynamic = true;
+  store.declare(pose);
+  EXPECT_EQ(additionalConstraints(pose), "3 elements");
+  const auto short_pose = store.set({{"pose", std::vector<double>{1.0, 2.0}}});
+  EXPECT_FALSE(short_pose.successful);
+  EXPECT_NE(short_pose.reason.find("double array of 3 elements"), std::string::npos)
+      << short_pose.reason;
+  EXPECT_TRUE(store.set({{"pose", std::vector<std::int64_t>{1, 2, 3}}}).successful);
+  EXPECT_EQ(std::get<std::vector<double>>(store.find("pose")->second),
+            (std::vector<double>{1.0, 2.0, 3.0}));
+
+  ParameterDescriptor qos;
+  qos.name = "qos";
+  qos.default_value = std::vector<std::string>{"reliable"};
+  qos.description = "qos";
+  qos.choices = {"reliable", "latched"};
+  qos.dynamic = true;
+  store.declare(qos);
+  EXPECT_EQ(additionalConstraints(qos), "each one of: reliable latched");
+  EXPECT_FALSE(store.set({{"qos", std::vector<std::string>{"latched", "fast"}}}).successful);
+  EXPECT_TRUE(store.set({{"qos", std::vector<std::string>{"latched", "reliable"}}}).successful);
+}
+
 TEST(ParameterSet, TheChangeHandlerSeesTheWholeChangeAndMayRefuseIt) {
   ParameterStore store("/planner", RosArgs{});
   declarePlanner(store);

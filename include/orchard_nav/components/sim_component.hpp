@@ -40,6 +40,7 @@
 #include <string>
 #include <vector>
 
+#include "orchard_nav/parameters/schema.hpp"
 #include "orchard_nav/ros/node.hpp"
 
 namespace orchard_nav::components {
@@ -56,8 +57,16 @@ struct SimNodeSettings {
   double odom_rate_hz = 50.0;         ///< /odom, /tf and ground-truth rate [Hz], [1, 1000]
   double clock_rate_hz = 100.0;       ///< /clock rate in sim time [Hz], [1, 1000]
   std::vector<double> initial_pose{0.0, 0.0, 0.0};  ///< x [m], y [m], yaw [rad] in odom
-  double cmd_timeout = 0.5;  ///< [s] of sim time without cmd_vel → zero command, (0, 60]
+  double cmd_timeout = 0.5;  ///< [s] of sim time without cmd_vel → zero command, [0.001, 60]
 };
+
+/// The rows of SimNodeSettings, in declaration order (cmd_timeout is dynamic: the watchdog reads
+/// it every physics step).
+const parameters::Schema<SimNodeSettings>& simSettingsSchema();
+
+/// The schema's rows and the cross-field rules (lidar_columns is 1024 or 2048).
+/// @throws parameters::ParameterValueError naming the first parameter that breaks one.
+void validateSimSettings(const SimNodeSettings& settings);
 
 class SimComponent {
  public:

@@ -22,7 +22,8 @@ parameters::Field<Struct> modeField(const char* name, parameters::Mutability mut
                                  parameters::Range{},
                                  {"clipped_p2p", "unclipped_p2p", "pure_pursuit"},
                                  mutability,
-                                 description},
+                                 description,
+                                 std::nullopt},
                                 nullptr,
                                 nullptr};
   row.get = [](const Struct& p) -> parameters::Value { return toString(p.*Member); };

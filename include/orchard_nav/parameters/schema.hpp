@@ -8,6 +8,7 @@
 // generate_parameter_library's YAML, but a C++ table, so no code is generated; no DDS inside.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <stdexcept>
@@ -18,12 +19,18 @@
 
 namespace orchard_nav::parameters {
 
-/// A parameter's value as a node serves it (ROS 2 types: bool, integer, double, string).
-using Value = std::variant<bool, std::int64_t, double, std::string>;
+/// A parameter's value as a node serves it: the ROS 2 types bool, integer, double, string and
+/// the integer, double and string arrays (rclcpp's byte and bool arrays: no parameter is one).
+using Value = std::variant<bool, std::int64_t, double, std::string, std::vector<std::int64_t>,
+                           std::vector<double>, std::vector<std::string>>;
 
-enum class Type { kBool, kInteger, kDouble, kString };
-/// "bool", "integer", "double", "string".
+enum class Type { kBool, kInteger, kDouble, kString, kIntegerArray, kDoubleArray, kStringArray };
+/// "bool", "integer", "double", "string", "integer array", "double array", "string array".
 const char* typeName(Type type);
+/// Whether values of `type` are numbers (an integer or double, or an array of them).
+bool isNumeric(Type type);
+/// Whether `type` is one of the array types.
+bool isArray(Type type);
 
 /// Whether set_parameters may change a parameter between two cycles of a running node.
 enum class Mutability { kReadOnly, kDynamic };
@@ -69,7 +76,7 @@ class ParameterValueError : public std::invalid_argument {
   std::string got_;
 };
 
-/// The value as text: `0.6`, `500000`, `true`, `"text"`.
+/// The value as text: `0.6`, `500000`, `true`, `"text"`, `[0.0, 1.5]`, `["a", "b"]`.
 std::string format(const Value& value);
 
 /// What a schema row says about its parameter, independent of the struct it sets.
@@ -77,16 +84,18 @@ struct FieldSpec {
   const char* name;  ///< the ROS parameter name, e.g. "max_speed" or "crop.min_x"
   Type type;
   const char* unit;                  ///< SI unit, e.g. "m/s"; "" for none
-  Range range;                       ///< numbers only
-  std::vector<std::string> choices;  ///< strings: allowed values, empty = any
+  Range range;                       ///< numbers (each element of a number array)
+  std::vector<std::string> choices;  ///< strings (each element of a string array), empty = any
   Mutability mutability;
   const char* description;
+  std::optional<std::size_t> size;  ///< arrays: the number of elements, absent = any
 
   bool dynamic() const { return mutability == Mutability::kDynamic; }
-  /// Why `value` does not fit this row (wrong type, out of range, not a choice), or "" if it does.
-  /// An integer fits a double row.
+  /// Why `value` does not fit this row (wrong type or size, out of range, not a choice), or ""
+  /// if it does. An integer fits a double row (an integer array a double array row).
   std::string refusal(const Value& value) const;
-  /// The expectation, e.g. "a double in (0, 5]" or "one of clipped_p2p pure_pursuit".
+  /// The expectation, e.g. "a double in (0, 5]", "one of clipped_p2p pure_pursuit" or
+  /// "a double array of 3 elements, each finite".
   std::string expectation() const;
 };
 
@@ -153,7 +162,8 @@ struct Schema {
   }
 };
 
-/// Parses `text` (a scenario override, `-p` style) as a value of `type`.
+/// Parses `text` (a scenario override, `-p` style) as a value of `type`; an array is written
+/// `[a, b, c]` (elements without commas).
 /// @throws std::invalid_argument naming `key` when it is not one.
 Value parse(Type type, const std::string& key, const std::string& text);
 
@@ -182,13 +192,23 @@ constexpr Type typeOf() {
     return Type::kInteger;
   } else if constexpr (std::is_floating_point_v<T>) {
     return Type::kDouble;
+  } else if constexpr (std::is_same_v<T, std::vector<std::int64_t>>) {
+    return Type::kIntegerArray;
+  } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+    return Type::kDoubleArray;
+  } else if constexpr (std::is_same_v<T, std::vector<std::string>>) {
+    return Type::kStringArray;
   } else {
-    static_assert(std::is_same_v<T, std::string>, "a parameter is bool, integer, double or string");
+    static_assert(std::is_same_v<T, std::string>,
+                  "a parameter is bool, integer, double, string or an array of int64, double or "
+                  "string");
     return Type::kString;
   }
 }
 
 double asDouble(const Value& value);
+/// The double array of a double or integer array value.
+std::vector<double> asDoubles(const Value& value);
 
 }  // namespace detail
 
@@ -201,7 +221,8 @@ Field<typename detail::MemberPath<Path...>::Owner> field(const char* name, const
   using Owner = typename M::Owner;
   using T = std::decay_t<decltype(M::in(std::declval<Owner&>()))>;
   constexpr Type type = detail::typeOf<T>();
-  Field<Owner> row{{name, type, unit, range, {}, mutability, description}, nullptr, nullptr};
+  Field<Owner> row{
+      {name, type, unit, range, {}, mutability, description, std::nullopt}, nullptr, nullptr};
   row.get = [](const Owner& p) -> Value {
     const T& x = M::in(p);
     if constexpr (type == Type::kInteger) {
@@ -217,16 +238,28 @@ Field<typename detail::MemberPath<Path...>::Owner> field(const char* name, const
       M::in(p) = static_cast<T>(std::get<std::int64_t>(v));
     } else if constexpr (type == Type::kDouble) {
       M::in(p) = static_cast<T>(detail::asDouble(v));
-    } else if constexpr (type == Type::kBool) {
-      M::in(p) = std::get<bool>(v);
+    } else if constexpr (type == Type::kDoubleArray) {
+      M::in(p) = detail::asDoubles(v);
     } else {
-      M::in(p) = std::get<std::string>(v);
+      M::in(p) = std::get<T>(v);
     }
   };
   return row;
 }
 
-/// The row of a string member restricted to `choices` (empty: any string).
+/// The row of an array member of `size` elements (absent: any number), each in `each` (numbers).
+template <auto... Path>
+Field<typename detail::MemberPath<Path...>::Owner> array(const char* name, const char* unit,
+                                                         Range each,
+                                                         std::optional<std::size_t> size,
+                                                         Mutability mutability,
+                                                         const char* description) {
+  auto row = field<Path...>(name, unit, each, mutability, description);
+  row.size = size;
+  return row;
+}
+
+/// The row of a string (or string array) member restricted to `choices` (empty: any string).
 template <auto... Path>
 Field<typename detail::MemberPath<Path...>::Owner> choice(const char* name,
                                                           std::vector<std::string> choices,

@@ -4,6 +4,7 @@
 // where it came from, the key and what was expected.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -13,6 +14,7 @@
 #include <variant>
 #include <vector>
 
+#include "orchard_nav/parameters/schema.hpp"
 #include "orchard_nav/ros/ros_args.hpp"
 
 namespace orchard_nav::ros {
@@ -38,7 +40,14 @@ struct ParameterDescriptor {
   std::string description;
   std::optional<double> min;  ///< numbers (and each element of numeric arrays)
   std::optional<double> max;
-  std::vector<std::string> choices;  ///< strings: allowed values, empty = any
+  /// The bound itself is refused (x > min, x < max): served as the closed range
+  /// floating_point_range with the open side stated in additional_constraints (e.g. "> 0"),
+  /// since rcl's ranges are closed.
+  bool min_open = false;
+  bool max_open = false;
+  bool zero_allowed = false;         ///< 0 is also accepted ("0 = off"), outside [min, max]
+  std::vector<std::string> choices;  ///< strings (each element of a string array), empty = any
+  std::optional<std::size_t> size;   ///< arrays: the number of elements, absent = any
   /// Whether set_parameters may change it while the node runs (between cycles); otherwise it
   /// is read_only in its rcl_interfaces descriptor.
   bool dynamic = false;
@@ -68,8 +77,13 @@ class ParameterStore {
   template <typename T>
   T declare(const std::string& name, T default_value, const std::string& description,
             std::optional<double> min = std::nullopt, std::optional<double> max = std::nullopt) {
-    return std::get<T>(declare(ParameterDescriptor{
-        name, ParameterValue(std::move(default_value)), description, min, max, {}}));
+    ParameterDescriptor d;
+    d.name = name;
+    d.default_value = ParameterValue(std::move(default_value));
+    d.description = description;
+    d.min = min;
+    d.max = max;
+    return std::get<T>(declare(d));
   }
   std::string declareChoice(const std::string& name, const std::string& default_value,
                             const std::vector<std::string>& choices,
@@ -116,6 +130,15 @@ class ParameterStore {
   std::vector<std::pair<ParameterDescriptor, ParameterValue>> declared_;
   ChangeHandler change_handler_;
 };
+
+/// The values `d` accepts for a number (or each element of a number array), as the schema
+/// writes ranges: its text ("in (0, 5]", "> 0") and membership test.
+parameters::Range rangeOf(const ParameterDescriptor& d);
+
+/// What describe_parameters states in additional_constraints: the open side of a range or the
+/// 0 also allowed ("> 0", "in (0, 5]", "0 or in [0.01, 1]"), the choices and an array's size;
+/// "" when the ranges and type say it all.
+std::string additionalConstraints(const ParameterDescriptor& d);
 
 /// Whether a parameter-file node key (`/**`, `planner`, `/ns/planner`, `/**/planner`) applies
 /// to the node with this fully qualified name.

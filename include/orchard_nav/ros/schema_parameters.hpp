@@ -11,14 +11,14 @@
 
 namespace orchard_nav::ros {
 
-/// The schema value as a ROS parameter value, and back.
+/// The schema value as a ROS parameter value, and back (the same seven types).
 ParameterValue toParameterValue(const parameters::Value& value);
-/// @throws ParameterError for an array value (no schema row is an array).
 parameters::Value fromParameterValue(const ParameterValue& value);
 
 /// The descriptor of `field` with `default_value`: its description reads
-/// "<description> [<unit>], <range or choices>"; min/max hold the closed hull of the range (an
-/// open bound is refused by the core's validate(), with the schema's expectation).
+/// "<description> [<unit>], <range or choices>"; min/max and their openness are the row's range
+/// (each element's for an array), so the store refuses an open bound itself and
+/// describe_parameters states it in additional_constraints.
 template <class Struct>
 ParameterDescriptor descriptorOf(const parameters::Field<Struct>& field,
                                  const parameters::Value& default_value) {
@@ -27,23 +27,24 @@ ParameterDescriptor descriptorOf(const parameters::Field<Struct>& field,
   d.default_value = toParameterValue(default_value);
   d.description = field.description;
   if (*field.unit != '\0') d.description += std::string(" [") + field.unit + "]";
-  const bool number =
-      field.type == parameters::Type::kInteger || field.type == parameters::Type::kDouble;
-  if (number) {
-    d.description += ", " + field.range.text();
+  if (parameters::isNumeric(field.type)) {
+    d.description +=
+        std::string(", ") + (parameters::isArray(field.type) ? "each " : "") + field.range.text();
     d.min = field.range.lo;
     d.max = field.range.hi;
-    if (field.range.zero_allowed && d.min && *d.min > 0.0) d.min = 0.0;
-    if (field.range.zero_allowed && d.max && *d.max < 0.0) d.max = 0.0;
+    d.min_open = field.range.lo_open;
+    d.max_open = field.range.hi_open;
+    d.zero_allowed = field.range.zero_allowed;
   }
   d.choices = field.choices;
+  d.size = field.size;
   d.dynamic = field.dynamic();
   return d;
 }
 
 /// Declares every row of `schema` in `store`, with the current `values` as defaults, and writes
 /// the declared values (given by parameter files and -p, else the defaults) into `values`.
-/// Call `schema.validate` (the core's validate()) afterwards for open bounds and cross-field rules.
+/// Call the core's validate() afterwards for the cross-field rules.
 /// @throws ParameterError as ParameterStore::declare.
 template <class Struct>
 void declareSchema(ParameterStore& store, const parameters::Schema<Struct>& schema,
@@ -64,7 +65,7 @@ std::vector<std::string> dynamicNames(const parameters::Schema<Struct>& schema) 
 }
 
 /// Writes the change `name` = `value` into `values` if `name` is a row of `schema`.
-/// @pre the store has checked the value against the row's declaration (type, closed range).
+/// @pre the store has checked the value against the row's declaration (type, range, size).
 /// @return whether `name` is a row of `schema`.
 template <class Struct>
 bool applyChange(const parameters::Schema<Struct>& schema, Struct& values, const std::string& name,

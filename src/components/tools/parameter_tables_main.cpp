@@ -2,8 +2,9 @@
 // that keep docs/parameters.md and params/<node>.yaml in step with the schemas.
 //
 //   orchard_nav_parameter_tables                    print the tables
-//   orchard_nav_parameter_tables --update DOC       rewrite the generated section of DOC
-//   orchard_nav_parameter_tables --check DOC        exit 1 if DOC's section differs
+//   orchard_nav_parameter_tables --update DOC       rewrite the generated sections of DOC (the
+//                                                   reference tables, the live-tuning table)
+//   orchard_nav_parameter_tables --check DOC        exit 1 if one of DOC's sections differs
 //   orchard_nav_parameter_tables --check-params DIR exit 1 if a DIR/<node>.yaml key is not a
 //                                                   schema row, or its value does not fit it
 #include <yaml-cpp/yaml.h>
@@ -14,15 +15,20 @@
 #include <string>
 
 #include "orchard_nav/components/parameter_tables.hpp"
+#ifdef ORCHARD_NAV_WITH_BRIDGE
+#include "orchard_nav/bridge/bridge_settings.hpp"
+#endif
 
 namespace {
 
 using orchard_nav::components::NodeParameterTable;
 
-const std::string kBegin =
-    "<!-- parameter tables: generated from the schemas by orchard_nav_parameter_tables "
-    "--update docs/parameters.md; do not edit by hand -->\n";
-const std::string kEnd = "<!-- end of parameter tables -->\n";
+/// A generated section of the docs: between its two marker lines.
+struct Section {
+  std::string begin;
+  std::string end;
+  std::string text;
+};
 
 bool readFile(const std::string& path, std::string& text) {
   std::ifstream in(path);
@@ -33,34 +39,49 @@ bool readFile(const std::string& path, std::string& text) {
   return true;
 }
 
-/// The text between the markers of `doc`; false when they are missing.
-bool section(const std::string& doc, std::size_t& begin, std::size_t& end) {
-  const auto b = doc.find(kBegin);
-  const auto e = doc.find(kEnd);
-  if (b == std::string::npos || e == std::string::npos || e < b) return false;
-  begin = b + kBegin.size();
-  end = e;
-  return true;
-}
-
-int checkOrUpdateDoc(const std::string& path, const std::string& tables, bool update) {
+/// Checks (or, with `update`, rewrites) every section of the doc at `path`.
+int checkOrUpdateDoc(const std::string& path, const std::vector<Section>& sections, bool update) {
   std::string doc;
-  std::size_t begin = 0, end = 0;
-  if (!readFile(path, doc) || !section(doc, begin, end)) {
-    std::cerr << path << ": cannot read it, or it lacks the markers\n  " << kBegin << "  " << kEnd;
+  if (!readFile(path, doc)) {
+    std::cerr << path << ": cannot read it\n";
     return 1;
   }
-  const std::string current = doc.substr(begin, end - begin);
-  if (current == "\n" + tables) return 0;
-  if (update) {
-    std::ofstream(path) << doc.substr(0, begin) << "\n" << tables << doc.substr(end);
-    std::cout << path << ": parameter tables updated\n";
-    return 0;
+  bool changed = false;
+  for (const Section& s : sections) {
+    const auto b = doc.find(s.begin);
+    const auto e = doc.find(s.end);
+    if (b == std::string::npos || e == std::string::npos || e < b) {
+      std::cerr << path << ": lacks the markers\n  " << s.begin << "  " << s.end;
+      return 1;
+    }
+    const std::size_t begin = b + s.begin.size();
+    if (doc.substr(begin, e - begin) == "\n" + s.text) continue;
+    if (!update) {
+      std::cerr << path << ": a generated table differs from the schemas; run "
+                << "orchard_nav_parameter_tables --update " << path << "\nexpected after\n  "
+                << s.begin << ":\n"
+                << s.text;
+      return 1;
+    }
+    doc = doc.substr(0, begin) + "\n" + s.text + doc.substr(e);
+    changed = true;
   }
-  std::cerr << path << ": the parameter tables differ from the schemas; run "
-            << "orchard_nav_parameter_tables --update " << path << "\nexpected:\n"
-            << tables;
-  return 1;
+  if (changed) {
+    std::ofstream(path) << doc;
+    std::cout << path << ": parameter tables updated\n";
+  }
+  return 0;
+}
+
+/// A YAML scalar as its text, a sequence of scalars as `[a, b]` (what parameters::parse reads).
+std::string text(const YAML::Node& node) {
+  if (node.IsScalar()) return node.Scalar();
+  if (!node.IsSequence()) return "<not a scalar or a list>";
+  std::string list;
+  for (const auto& element : node) {
+    list += (list.empty() ? "" : ", ") + (element.IsScalar() ? element.Scalar() : "<not a scalar>");
+  }
+  return "[" + list + "]";
 }
 
 /// Checks every `ros__parameters` key of `node` (dotted for nested maps) against the table.
@@ -83,8 +104,7 @@ int checkNode(const std::string& file, const YAML::Node& node, const std::string
       continue;
     }
     try {
-      const auto value = orchard_nav::parameters::parse(
-          spec->type, key, entry.second.IsScalar() ? entry.second.Scalar() : "<not a scalar>");
+      const auto value = orchard_nav::parameters::parse(spec->type, key, text(entry.second));
       const std::string refusal = spec->refusal(value);
       if (!refusal.empty()) {
         std::cerr << file << ": " << key << ": " << refusal << ", got "
@@ -123,8 +143,19 @@ int checkParams(const std::string& dir, const std::vector<NodeParameterTable>& t
 }  // namespace
 
 int main(int argc, char** argv) {
-  const auto tables = orchard_nav::components::parameterTables();
+  auto tables = orchard_nav::components::parameterTables();
+#ifdef ORCHARD_NAV_WITH_BRIDGE
+  tables.push_back({"bridge", orchard_nav::bridge::bridgeSettingsSchema().documented(), "", ""});
+#endif
   const std::string markdown = orchard_nav::components::parameterTablesMarkdown(tables);
+  const std::vector<Section> sections = {
+      {"<!-- parameter tables: generated from the schemas by orchard_nav_parameter_tables "
+       "--update docs/parameters.md; do not edit by hand -->\n",
+       "<!-- end of parameter tables -->\n", markdown},
+      {"<!-- dynamic parameters: generated from the schemas by orchard_nav_parameter_tables "
+       "--update docs/parameters.md; do not edit by hand -->\n",
+       "<!-- end of dynamic parameters -->\n",
+       orchard_nav::components::dynamicParametersMarkdown(tables)}};
   if (argc == 1) {
     std::cout << markdown;
     return 0;
@@ -133,7 +164,7 @@ int main(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string option = argv[i];
     if (option == "--check" || option == "--update") {
-      status |= checkOrUpdateDoc(argv[i + 1], markdown, option == "--update");
+      status |= checkOrUpdateDoc(argv[i + 1], sections, option == "--update");
     } else if (option == "--check-params") {
       status |= checkParams(argv[i + 1], tables);
     } else {
