@@ -9,6 +9,6 @@ if ! command -v shellcheck >/dev/null 2>&1; then
   exit 77
 fi
 shopt -s nullglob
-files=("$root"/scripts/*.sh "$root"/docker/*.sh "$root"/.ci/run "$root"/test/interop/*.sh)
+files=("$root"/scripts/*.sh "$root"/docker/*.sh "$root"/.ci/run "$root"/test/interop/*.sh "$root"/test/ros/*.sh)
 echo "shellcheck $(shellcheck --version | sed -n 's/^version: //p') on ${#files[@]} files"
 shellcheck --shell=bash "${files[@]}"

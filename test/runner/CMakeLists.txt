@@ -11,12 +11,13 @@ gtest_discover_tests(test_runner_scenario DISCOVERY_TIMEOUT 120)
 # =OFF leaves it out, e.g. for a partial build).
 option(ORCHARD_NAV_RUNNER_E2E "Register the ci_smoke end-to-end runner test" ON)
 if(TARGET orchard_nav AND ORCHARD_NAV_RUNNER_E2E)
+  # On a leased domain (with_domain_lease.sh), as every test that starts nodes.
   add_test(NAME runner_ci_smoke_end_to_end
-           COMMAND ${CMAKE_COMMAND} -DORCHARD_NAV=$<TARGET_FILE:orchard_nav>
+           COMMAND bash ${PROJECT_SOURCE_DIR}/test/ros/with_domain_lease.sh
+                   ${CMAKE_COMMAND} -DORCHARD_NAV=$<TARGET_FILE:orchard_nav>
                    -DSCENARIO=${PROJECT_SOURCE_DIR}/params/scenarios/ci_smoke.yaml
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/ci_smoke_out
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_ci_smoke.cmake)
-  set_tests_properties(runner_ci_smoke_end_to_end PROPERTIES TIMEOUT 120
-                       ENVIRONMENT "ROS_DOMAIN_ID=77" RUN_SERIAL TRUE)
+  set_tests_properties(runner_ci_smoke_end_to_end PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
   orchard_nav_isolate_script_test(runner_ci_smoke_end_to_end)
 endif()
