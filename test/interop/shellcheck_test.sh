@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs shellcheck on every shell script of the project: scripts/*.sh, docker/*.sh, .ci/run and the
-# test scripts of test/interop. Exit 77 (CTest: skipped) when shellcheck is not installed.
+# test scripts of test/interop and test/ros. Exit 77 (CTest: skipped) when shellcheck is not installed.
 # Usage: shellcheck_test.sh REPO_ROOT
 set -uo pipefail
 root=${1:?usage: shellcheck_test.sh REPO_ROOT}
