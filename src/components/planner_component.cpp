@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <stdexcept>
-#include <string>
 
 #include "orchard_nav/planner/parameter_schema.hpp"
 #include "orchard_nav/planner/trajectory_output.hpp"
