@@ -332,7 +332,8 @@ TEST(LocalPlanner, CurvatureExtensionLowersThePolygonCurvature) {
     }
     return k;
   };
-  Parameters paper;
+  // Unbounded solve time: under load the 20 ms wall-time budget once cut the solve short here.
+  Parameters paper = unboundedSolveTime();
   const PlanningResult off = LocalPlanner(paper).plan(req);
   ASSERT_TRUE(off.ok()) << off.reason;
   const double k_off = maxCurvature(*off.trajectory);
