@@ -44,8 +44,8 @@ planner:
     # --- Optimiser (L-BFGS) ---
     max_iterations: 200            # iteration cap per L-BFGS solve, [1, 100000]
     max_solve_time: 0.02           # wall-time cap of one cycle's optimisation, retries included [s], (0, 10]
-    gradient_tolerance: 1.0e-3     # stop when ||grad J|| <= this * max(1, ||x||), (0, 1)
-    relative_cost_tolerance: 1.0e-3  # stop when the cost fell by less than this over 3 iterations, [0, 1)
+    gradient_tolerance: 1.0e-2     # stop when ||grad J|| <= this * max(1, ||x||), (0, 1)
+    relative_cost_tolerance: 1.0e-2  # stop when the cost fell by less than this over 3 iterations, [0, 1)
     # --- Post-check and retries ---
     max_retries: 2                 # extra optimisations when the dense post-check finds a collision, [0, 10]
     retry_collision_gain: 4.0      # factor on lambda_c at each retry, [1, 100]

@@ -113,15 +113,14 @@ struct Parameters {
   /// Wall-time cap of the whole optimisation of one cycle, retries included [s]. Default 0.02.
   /// Range (0, 10].
   double max_solve_time = 0.02;
-  /// Stop when ||grad J|| <= gradient_tolerance * max(1, ||x||). Default 1e-3: on the
+  /// Stop when ||grad J|| <= gradient_tolerance * max(1, ||x||). Default 1e-2: on the
   /// benchmark's drive (bench_planner_replan, BM_ReplanStoppingRule) 1e-5 / 1e-6 took 45 hot
-  /// iterations and 1e-3 / 1e-3 takes 13 for the same plans (smallest clearance 0.744 m both,
-  /// peak curvature 0.665 vs 0.652 1/m, length 8.311 vs 8.311 m); the dense post-check, not the
-  /// gradient, guarantees clearance. Range (0, 1).
-  double gradient_tolerance = 1e-3;
+  /// iterations, 1e-3 / 1e-3 13 and 1e-2 / 1e-2 7 for the same plans (see docs/design.md
+  /// §4); the dense post-check, not the gradient, guarantees clearance. Range (0, 1).
+  double gradient_tolerance = 1e-2;
   /// Stop when the cost decreased by less than this fraction over 3 iterations (the plan stops
-  /// improving). Default 1e-3 (with gradient_tolerance). Range [0, 1).
-  double relative_cost_tolerance = 1e-3;
+  /// improving). Default 1e-2 (with gradient_tolerance). Range [0, 1).
+  double relative_cost_tolerance = 1e-2;
 
   // --- Post-check and retries --------------------------------------------------------------------
   /// Extra optimisations when the dense post-check still finds a collision. Default 2. [0, 10].
