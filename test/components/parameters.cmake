@@ -49,4 +49,14 @@ if(TARGET orchard_nav_parameter_tables AND TARGET orchard_nav_bridge_core)
   add_test(NAME ParameterTables.DocsAndParameterFilesMatchTheSchemas
     COMMAND orchard_nav_parameter_tables --check ${PROJECT_SOURCE_DIR}/docs/parameters.md
             --check-params ${PROJECT_SOURCE_DIR}/params)
+  # ... and names what a parameter file gets wrong (the other nodes' files are absent there).
+  set(bad_params ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_params)
+  add_test(NAME ParameterTables.ABadArrayInAParameterFileIsNamed
+    COMMAND orchard_nav_parameter_tables --check-params ${bad_params})
+  set_tests_properties(ParameterTables.ABadArrayInAParameterFileIsNamed PROPERTIES
+    PASS_REGULAR_EXPRESSION "sim.yaml: initial_pose: expected a double array of 3 elements, each finite, got \\[0.0, 0.0\\]")
+  add_test(NAME ParameterTables.ABadChoiceInAStringArrayIsNamed
+    COMMAND orchard_nav_parameter_tables --check-params ${bad_params})
+  set_tests_properties(ParameterTables.ABadChoiceInAStringArrayIsNamed PROPERTIES
+    PASS_REGULAR_EXPRESSION "bridge.yaml: topic_qos: expected a string array, each one of best_effort reliable latched, got \\[\"fastest\"\\]")
 endif()
