@@ -18,9 +18,13 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 #include "orchard_nav/ros/context.hpp"
+#include "orchard_nav/ros/domain_lock.hpp"
 #include "orchard_nav/ros/signal_watcher.hpp"
 #include "orchard_nav/runner/scenario_runner.hpp"
 #include "orchard_nav/runner/waypoint_trial.hpp"
@@ -33,6 +37,19 @@ namespace {
 std::string binDir() { return fs::canonical("/proc/self/exe").parent_path().string(); }
 
 // params/ of the source tree: next to the build directory, or the working directory's.
+// The run's closed world (sim and nodes) keeps its domain to itself on this host: a test, soak or
+// other run holding it would mix its messages with ours (missions from elsewhere, another sim's
+// odometry), so the run refuses to start instead.
+ros::DomainLock claimDomain(int domain_id) {
+  std::optional<ros::DomainLock> lock = ros::DomainLock::tryClaim(domain_id);
+  if (!lock) {
+    throw std::runtime_error("ROS domain " + std::to_string(domain_id) +
+                             " is in use by another orchard_nav run, test or soak on this host (" +
+                             ros::DomainLock::path(domain_id) + "): export another ROS_DOMAIN_ID");
+  }
+  return std::move(*lock);
+}
+
 std::string defaultParamsDir() {
   for (fs::path p = binDir(); !p.empty() && p != p.root_path(); p = p.parent_path()) {
     if (fs::exists(p / "params" / "sim.yaml")) return (p / "params").string();
@@ -110,6 +127,7 @@ int runScenarioCommand(const std::string& file, int trials, const std::string& o
   options.params_dir = fs::canonical(params_dir).string();
   options.command_line = command_line;
   options.domain_id = ros::resolveDomainId(-1);
+  const ros::DomainLock domain_lock = claimDomain(options.domain_id);
   options.trials_override = trials;
   options.stop_requested = &stop;
   const bool tty = isatty(STDOUT_FILENO) != 0;
@@ -189,6 +207,7 @@ int main(int argc, char** argv) {
     config.bin_dir = binDir();
     config.params_dir = defaultParamsDir();
     config.domain_id = ros::resolveDomainId(-1);
+    const ros::DomainLock domain_lock = claimDomain(config.domain_id);
     fs::create_directories(out);
     config.log_dir = fs::canonical(out).string();
     config.mcap_path = config.log_dir + "/trial.mcap";

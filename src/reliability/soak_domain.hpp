@@ -7,13 +7,12 @@
 // close-on-exec: the nodes the soak starts get the id in their environment, not the lock.
 #pragma once
 
-#include <fcntl.h>
-#include <sys/file.h>
-#include <unistd.h>
-
 #include <cstdlib>
+#include <optional>
 #include <stdexcept>
 #include <string>
+
+#include "orchard_nav/ros/domain_lock.hpp"
 
 namespace orchard_nav::reliability {
 
@@ -37,46 +36,26 @@ class SoakDomain {
         throw std::runtime_error(std::string("ROS_DOMAIN_ID=") + given +
                                  ": expected an integer in [0, 232]");
       }
-      if (!tryLock(static_cast<int>(id))) {
+      lock_ = ros::DomainLock::tryClaim(static_cast<int>(id));
+      if (!lock_) {
         throw std::runtime_error("ROS domain " + std::to_string(id) +
                                  " is held by another orchard_nav test or soak on this host (" +
-                                 lockPath(static_cast<int>(id)) +
+                                 ros::DomainLock::path(static_cast<int>(id)) +
                                  "): export another ROS_DOMAIN_ID or unset it");
       }
     } else {
-      for (int i = 0; i < kCount && fd_ < 0; ++i) tryLock(kFirst + i);
-      if (fd_ < 0) throw std::runtime_error("every ROS domain id in [10, 210) is held");
+      for (int i = 0; i < kCount && !lock_; ++i) lock_ = ros::DomainLock::tryClaim(kFirst + i);
+      if (!lock_) throw std::runtime_error("every ROS domain id in [10, 210) is held");
     }
-    ::setenv("ROS_DOMAIN_ID", std::to_string(id_).c_str(), 1);
+    ::setenv("ROS_DOMAIN_ID", std::to_string(lock_->id()).c_str(), 1);
   }
-  ~SoakDomain() {
-    if (fd_ >= 0) ::close(fd_);  // releases the lock
-  }
-  SoakDomain(const SoakDomain&) = delete;
-  SoakDomain& operator=(const SoakDomain&) = delete;
 
-  int id() const { return id_; }
+  int id() const { return lock_->id(); }
   /// "ROS_DOMAIN_ID=<id>", for a child's environment (replaces an inherited one).
-  std::string env() const { return "ROS_DOMAIN_ID=" + std::to_string(id_); }
+  std::string env() const { return "ROS_DOMAIN_ID=" + std::to_string(id()); }
 
  private:
-  static std::string lockPath(int id) {
-    return "/tmp/orchard_nav_domain_" + std::to_string(id) + ".lock";
-  }
-  bool tryLock(int id) {
-    const int fd = ::open(lockPath(id).c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
-    if (fd < 0) return false;
-    if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
-      ::close(fd);
-      return false;
-    }
-    fd_ = fd;
-    id_ = id;
-    return true;
-  }
-
-  int fd_ = -1;
-  int id_ = -1;
+  std::optional<ros::DomainLock> lock_;
 };
 
 }  // namespace orchard_nav::reliability

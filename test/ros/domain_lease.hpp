@@ -49,6 +49,9 @@ class DomainLease {
   int id() const { return id_; }
   /// "ROS_DOMAIN_ID=<id>", for a child's environment.
   std::string env() const { return "ROS_DOMAIN_ID=" + std::to_string(id_); }
+  /// "ORCHARD_NAV_DOMAIN_LOCK_HELD=<id>", for a child that claims its domain itself
+  /// (`orchard_nav run`, the soak programs: orchard_nav/ros/domain_lock.hpp): this lease holds it.
+  std::string heldEnv() const { return "ORCHARD_NAV_DOMAIN_LOCK_HELD=" + std::to_string(id_); }
 
  private:
   int fd_ = -1;

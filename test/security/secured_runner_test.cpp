@@ -56,7 +56,7 @@ TEST(SecuredRunner, AvoidanceSmokeScenarioPassesWithEveryNodeInItsEnclave) {
   const fs::path out = root / "run";
   ChildProcess run({CLI_PATH, "run", SOURCE_DIR "/params/scenarios/ci_smoke.yaml", "--out",
                     out.string(), "--keystore", keystore.string()},
-                   {lease.env()}, (root / "run.log").string());
+                   {lease.env(), lease.heldEnv()}, (root / "run.log").string());
   const int status = run.wait(240s);
   const std::string report = readFile(out / "report.md");
   const std::string logs = readFile(root / "run.log") + nodeLogs(out / "trial_01");
@@ -79,7 +79,7 @@ TEST(SecuredRunner, KeystoreWithoutTheRunnersEnclaveIsRefused) {
   fs::create_directories(root / "keystore" / "enclaves");
   ChildProcess run({CLI_PATH, "run", SOURCE_DIR "/params/scenarios/ci_smoke.yaml", "--out",
                     (root / "run").string(), "--keystore", (root / "keystore").string()},
-                   {lease.env()}, (root / "run.log").string());
+                   {lease.env(), lease.heldEnv()}, (root / "run.log").string());
   EXPECT_EQ(run.wait(60s), 1);
   const std::string log = readFile(root / "run.log");
   EXPECT_NE(log.find("no enclaves/orchard_nav/runner"), std::string::npos) << log;
