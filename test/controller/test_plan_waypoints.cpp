@@ -166,7 +166,10 @@ TEST(AimDistance, ProgressIsTheProjectionAndTheLastPoseStops) {
   EXPECT_EQ(mid.state, State::kGoto);
   EXPECT_GT(mid.v, 0.0);
   EXPECT_NEAR(mid.kappa, 0.0, 1e-12);
-  EXPECT_EQ(c.update({0.95, 0.0, 0.0}, 0.2).state, State::kFinished);
+  // finish_abeam (the default): inside reach_radius of the end it holds its heading until the
+  // end is abeam, then stops.
+  EXPECT_EQ(c.update({0.95, 0.0, 0.0}, 0.2).state, State::kGoto);
+  EXPECT_EQ(c.update({1.01, 0.0, 0.0}, 0.3).state, State::kFinished);
   EXPECT_THROW(c.setSteering(Mode::kClippedP2P, 0.8, 0.01), std::invalid_argument);
   EXPECT_EQ(c.parameters().aim_distance, 0.4) << "a bad aim distance changes nothing";
 }

@@ -82,7 +82,7 @@ TEST(TypeHash, MatchesRos2JazzyRclInterfaces) {
 }
 
 // type_description_interfaces (~/get_type_description): the hashes in Jazzy's rosidl_runtime_c
-// (src/type_description/*__description.c, copied from rosidl_generator_c's output for
+// (its type_description folder's *__description.c, copied from rosidl_generator_c's output for
 // type_description_interfaces) and in the generated get_type_description__description.c.
 TEST(TypeHash, MatchesRos2JazzyTypeDescriptionInterfaces) {
   const TypeRegistry& types = builtinTypes();

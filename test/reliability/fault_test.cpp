@@ -153,7 +153,7 @@ TEST_F(FaultTest, ANodeWithABadParameterFileExitsNamingFileKeyAndExpectationWhil
     std::string node, key, text, expected;
   };
   const std::vector<Case> cases = {
-      {"planner", "rate_hz", "    rate_hz: \"fast\"\n", "expected double in [0, 100], got string"},
+      {"planner", "rate_hz", "    rate_hz: \"fast\"\n", "expected double in (0, 100], got string"},
       {"perception", "voxel_size", "    voxel_size: 50.0\n",
        "expected double in [0.02, 2], got 50"},
       {"track_controller", "plan_timeout", "    plan_timeout: [1, 2]\n",
