@@ -15,35 +15,6 @@
 
 #ifndef CYCLONE_PROGRAM_NAME
 #error "define CYCLONE_PROGRAM_NAME before including cyclone_program.h"
-/* QoS as a ROS 2 endpoint sends it: the given reliability, durability and keep-last depth, and
- * classic CDR (XCDR1), which rmw implementations use on the wire. The caller deletes it. */
-static inline dds_qos_t* create_ros_qos(dds_reliability_kind_t reliability,
-                                        dds_durability_kind_t durability, int32_t depth) {
-  dds_qos_t* qos = dds_create_qos();
-  const dds_data_representation_id_t xcdr1 = DDS_DATA_REPRESENTATION_XCDR1;
-  dds_qset_data_representation(qos, 1, &xcdr1);
-  dds_qset_reliability(qos, reliability, DDS_SECS(1));
-  dds_qset_durability(qos, durability);
-  dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, depth);
-  return qos;
-}
-
-/* A reader of DDS topic `name` (e.g. "rt/odom"); exits with 1 when a create call fails. */
-static inline dds_entity_t create_ros_reader(dds_entity_t participant,
-                                             const dds_topic_descriptor_t* type, const char* name,
-                                             const dds_qos_t* qos) {
-  const dds_entity_t topic = check(dds_create_topic(participant, type, name, NULL, NULL), name);
-  return check(dds_create_reader(participant, topic, qos, NULL), name);
-}
-
-/* A writer of DDS topic `name`; exits with 1 when a create call fails. */
-static inline dds_entity_t create_ros_writer(dds_entity_t participant,
-                                             const dds_topic_descriptor_t* type, const char* name,
-                                             const dds_qos_t* qos) {
-  const dds_entity_t topic = check(dds_create_topic(participant, type, name, NULL, NULL), name);
-  return check(dds_create_writer(participant, topic, qos, NULL), name);
-}
-
 #endif
 
 static volatile sig_atomic_t stop_requested = 0;
