@@ -29,12 +29,15 @@ class DomainLock {
   }
 
   /// Claims `id`, or returns nothing when another process holds it. An id whose lock the
-  /// caller's parent declared held (kHeldByCallerVariable = id) counts as claimed.
+  /// caller's parent declared held (kHeldByCallerVariable = id) counts as claimed, and so does
+  /// one whose lock file cannot be opened at all (no writable /tmp): coordination is then not
+  /// possible, and refusing to run would be wrong. The file is opened read-only (flock needs no
+  /// write access), so a file another user created still serves.
   static std::optional<DomainLock> tryClaim(int id) {
     const char* held = std::getenv(kHeldByCallerVariable);
     if (held != nullptr && std::to_string(id) == held) return DomainLock(id, -1);
-    const int fd = ::open(path(id).c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
-    if (fd < 0) return std::nullopt;
+    const int fd = ::open(path(id).c_str(), O_RDONLY | O_CREAT | O_CLOEXEC, 0666);
+    if (fd < 0) return DomainLock(id, -1);
     if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
       ::close(fd);
       return std::nullopt;
