@@ -84,7 +84,11 @@ TEST_F(AnyDurability, AVolatilePublisherIsHeard) {
   subscribe();
   auto plain =
       publisher_node_->createPublisher<std_msgs::msg::String>("/any_durability", Qos::defaults());
-  ASSERT_TRUE(spinUntil([&] { return subscription_->matchedPublishers() == 1; }, seconds(10)));
+  // Matching is discovered on each side on its own: a volatile writer drops what it writes
+  // before it has matched the reader, so both sides are waited for.
+  ASSERT_TRUE(spinUntil(
+      [&] { return subscription_->matchedPublishers() == 1 && plain->matchedSubscriptions() == 1; },
+      seconds(10)));
   EXPECT_EQ(subscription_->matchedLatchedPublishers(), 0);  // DDS: TL reader ≠ volatile writer
   for (const char* s : {"one", "two", "three"}) ASSERT_TRUE(plain->publish(text(s)));
   ASSERT_TRUE(spinUntil([&] { return received().size() >= 3; }, seconds(10)));
@@ -129,7 +133,11 @@ TEST_F(AnyDurability, BothKindsOfPublisherAtOnce) {
   ASSERT_TRUE(latched->publish(text("latched")));
   subscribe();
   ASSERT_TRUE(spinUntil(
-      [&] { return subscription_->matchedPublishers() == 2 && !received().empty(); }, seconds(10)));
+      [&] {
+        return subscription_->matchedPublishers() == 2 && plain->matchedSubscriptions() == 1 &&
+               !received().empty();
+      },
+      seconds(10)));
   ASSERT_TRUE(plain->publish(text("volatile")));
   ASSERT_TRUE(latched->publish(text("latched again")));
   ASSERT_TRUE(spinUntil([&] { return received().size() >= 3; }, seconds(10)));
