@@ -1,4 +1,5 @@
-# Cyclone DDS test programs: the types they need and the programs themselves.
+# Cyclone DDS test programs: the types they need, the programs themselves, and the GoogleTests that
+# start them (with our nodes).
 
 # orchard_nav_add_cyclone_types(<target> TYPES pkg/msg/Name ...)
 #
@@ -52,4 +53,24 @@ function(orchard_nav_add_cyclone_program target)
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/test/ros/cyclone)
   set_target_properties(${target} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON)
   target_link_libraries(${target} PRIVATE ${arg_TYPES} orchard_nav_warnings m)
+endfunction()
+
+# orchard_nav_add_program_test(<target> <source> TIMEOUT <s> PATHS NAME=<executable target> ...)
+# A GoogleTest that starts executables (our nodes, the Cyclone programs): each NAME is defined
+# as the path of its target's file and the target built first; the shipped params/ is PARAMS_DIR.
+function(orchard_nav_add_program_test target source)
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "TIMEOUT" "PATHS")
+  add_executable(${target} ${source})
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/test/ros)
+  target_link_libraries(${target} PRIVATE orchard_nav_ros orchard_nav_warnings GTest::gtest_main)
+  target_compile_definitions(${target} PRIVATE PARAMS_DIR="${PROJECT_SOURCE_DIR}/params")
+  foreach(path IN LISTS arg_PATHS)
+    string(REPLACE "=" ";" name_and_target ${path})
+    list(GET name_and_target 0 name)
+    list(GET name_and_target 1 program)
+    target_compile_definitions(${target} PRIVATE ${name}="$<TARGET_FILE:${program}>")
+    add_dependencies(${target} ${program})
+  endforeach()
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 120
+                       PROPERTIES TIMEOUT ${arg_TIMEOUT} LABELS dds)
 endfunction()

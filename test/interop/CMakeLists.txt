@@ -67,29 +67,9 @@ orchard_nav_add_cyclone_types(orchard_nav_test_interop_types TYPES
   geometry_msgs/msg/Transform geometry_msgs/msg/TransformStamped tf2_msgs/msg/TFMessage
   rcl_interfaces/msg/Log)
 
-# interop_node_test(<target> <source> TIMEOUT <s> PATHS NAME=<executable target> ...)
-# A GoogleTest that starts executables (our nodes, the Cyclone programs): each NAME is defined
-# as the path of its target's file and the target built first; the shipped params/ is PARAMS_DIR.
-function(interop_node_test target source)
-  cmake_parse_arguments(PARSE_ARGV 2 arg "" "TIMEOUT" "PATHS")
-  add_executable(${target} ${source})
-  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/test/ros)
-  target_link_libraries(${target} PRIVATE orchard_nav_ros orchard_nav_warnings GTest::gtest_main)
-  target_compile_definitions(${target} PRIVATE PARAMS_DIR="${PROJECT_SOURCE_DIR}/params")
-  foreach(path IN LISTS arg_PATHS)
-    string(REPLACE "=" ";" name_and_target ${path})
-    list(GET name_and_target 0 name)
-    list(GET name_and_target 1 program)
-    target_compile_definitions(${target} PRIVATE ${name}="$<TARGET_FILE:${program}>")
-    add_dependencies(${target} ${program})
-  endforeach()
-  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 120
-                       PROPERTIES TIMEOUT ${arg_TIMEOUT} LABELS dds)
-endfunction()
-
 orchard_nav_add_cyclone_program(orchard_nav_test_foreign_controller SOURCES foreign_controller.c
                                 TYPES orchard_nav_test_interop_types)
-interop_node_test(test_interop_node_swap node_swap_test.cpp TIMEOUT 60 PATHS
+orchard_nav_add_program_test(test_interop_node_swap node_swap_test.cpp TIMEOUT 60 PATHS
   FOREIGN_CONTROLLER_PATH=orchard_nav_test_foreign_controller SIM_PATH=orchard_nav_sim_node)
 
 # 6. A mission from volatile Cyclone DDS writers (as `ros2 topic pub`) moves our sim through our
@@ -97,7 +77,7 @@ interop_node_test(test_interop_node_swap node_swap_test.cpp TIMEOUT 60 PATHS
 if(TARGET orchard_nav_track_controller)
   orchard_nav_add_cyclone_program(orchard_nav_test_volatile_mission SOURCES volatile_mission.c
                                   TYPES orchard_nav_test_interop_types)
-  interop_node_test(test_interop_volatile_mission volatile_mission_test.cpp TIMEOUT 90 PATHS
+  orchard_nav_add_program_test(test_interop_volatile_mission volatile_mission_test.cpp TIMEOUT 90 PATHS
     VOLATILE_MISSION_PATH=orchard_nav_test_volatile_mission SIM_PATH=orchard_nav_sim_node
     TRACK_CONTROLLER_PATH=orchard_nav_track_controller)
 endif()
@@ -106,5 +86,5 @@ endif()
 # sim's /tf_static.
 orchard_nav_add_cyclone_program(orchard_nav_test_late_reader SOURCES late_reader.c
                                 TYPES orchard_nav_test_interop_types)
-interop_node_test(test_interop_late_joiner late_joiner_test.cpp TIMEOUT 60 PATHS
+orchard_nav_add_program_test(test_interop_late_joiner late_joiner_test.cpp TIMEOUT 60 PATHS
   LATE_READER_PATH=orchard_nav_test_late_reader SIM_PATH=orchard_nav_sim_node)

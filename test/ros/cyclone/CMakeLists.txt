@@ -35,15 +35,8 @@ orchard_nav_add_cyclone_program(orchard_nav_test_cyclone_discovery_peer
                                 TYPES orchard_nav_test_cyclone_types)
 
 # 4. The test, on our Fast DDS layer.
-add_executable(test_ros_cyclone_interop cyclone_interop_test.cpp)
-target_include_directories(test_ros_cyclone_interop PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(test_ros_cyclone_interop
-  PRIVATE orchard_nav_ros orchard_nav_warnings GTest::gtest_main)
-target_compile_definitions(test_ros_cyclone_interop PRIVATE
-  CYCLONE_PEER_PATH="$<TARGET_FILE:orchard_nav_test_cyclone_peer>")
-add_dependencies(test_ros_cyclone_interop orchard_nav_test_cyclone_peer)
-gtest_discover_tests(test_ros_cyclone_interop DISCOVERY_TIMEOUT 120
-                     PROPERTIES TIMEOUT 120 LABELS dds)
+orchard_nav_add_program_test(test_ros_cyclone_interop cyclone_interop_test.cpp TIMEOUT 120
+  PATHS CYCLONE_PEER_PATH=orchard_nav_test_cyclone_peer)
 
 # 5. Discovery with multicast off: our probe (test/ros/discovery_probe.cpp) and a Cyclone
 # participant find each other through ROS_STATIC_PEERS / Cyclone's Peers across two network
@@ -64,12 +57,6 @@ gtest_discover_tests(test_ros_cyclone_discovery DISCOVERY_TIMEOUT 120
 orchard_nav_add_cyclone_program(orchard_nav_test_cyclone_type_description_client
                                 SOURCES cyclone_type_description_client.c
                                 TYPES orchard_nav_test_cyclone_types)
-add_executable(test_ros_cyclone_type_description cyclone_type_description_test.cpp)
-target_include_directories(test_ros_cyclone_type_description PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(test_ros_cyclone_type_description
-  PRIVATE orchard_nav_ros orchard_nav_warnings GTest::gtest_main)
-target_compile_definitions(test_ros_cyclone_type_description PRIVATE
-  CYCLONE_TYPE_DESCRIPTION_CLIENT_PATH="$<TARGET_FILE:orchard_nav_test_cyclone_type_description_client>")
-add_dependencies(test_ros_cyclone_type_description orchard_nav_test_cyclone_type_description_client)
-gtest_discover_tests(test_ros_cyclone_type_description DISCOVERY_TIMEOUT 120
-                     PROPERTIES TIMEOUT 120 LABELS dds)
+orchard_nav_add_program_test(test_ros_cyclone_type_description cyclone_type_description_test.cpp
+  TIMEOUT 120 PATHS
+  CYCLONE_TYPE_DESCRIPTION_CLIENT_PATH=orchard_nav_test_cyclone_type_description_client)
