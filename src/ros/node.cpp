@@ -11,6 +11,15 @@
 namespace orchard_nav::ros {
 namespace {
 
+constexpr const char* kStartTypeDescriptionService = "start_type_description_service";
+
+bool startsTypeDescriptionService(const ParameterStore& parameters) {
+  for (const auto& [descriptor, value] : parameters.declared()) {
+    if (descriptor.name == kStartTypeDescriptionService) return std::get<bool>(value);
+  }
+  return true;
+}
+
 std::string remappedNodeName(const NodeOptions& options) {
   std::string name = options.name;
   for (const RemapRule& r : options.args.remaps) {
@@ -59,6 +68,9 @@ Node::Node(Context& context, NodeOptions options)
   const bool use_sim_time =
       parameters_.declare<bool>("use_sim_time", false, "follow /clock instead of the system clock");
   clock_ = std::make_unique<Clock>(use_sim_time);
+  // rclcpp's NodeOptions::start_type_description_service, a read-only parameter as in Jazzy.
+  parameters_.declare<bool>(kStartTypeDescriptionService, true,
+                            "serve ~/get_type_description (read only, as rclcpp declares it)");
 }
 
 Node::~Node() {
@@ -81,7 +93,9 @@ void Node::finishParameters() {
     logger_.setSink(rosout_);
   }
   parameter_services_ = std::make_unique<ParameterServices>(*this, parameters_);
-  type_description_service_ = std::make_unique<TypeDescriptionService>(*this, types_);
+  if (startsTypeDescriptionService(parameters_)) {
+    type_description_service_ = std::make_unique<TypeDescriptionService>(*this, types_);
+  }
   if (clock_->isSimTime()) {
     clock_subscription_ = createSubscription<rosgraph_msgs::msg::Clock>(
         "/clock", Qos::bestEffortLatest(),

@@ -38,13 +38,15 @@ TEST_F(ParameterServicesTest, Ros2ParamVerbsOnATrackControllerProcess) {
   EXPECT_EQ(v_nom_entry->value().type(), kDouble);
   EXPECT_DOUBLE_EQ(v_nom_entry->value().double_value(), 0.6);
 
-  // list: every parameter, use_sim_time among them.
+  // list: every parameter, the layer's use_sim_time and start_type_description_service among
+  // them, as rclcpp lists them.
   srv::ListParameters_Request list_request;
   list_request.depth(0);
   const auto list = client.list.call(list_request, kCallTimeout);
   ASSERT_TRUE(list.has_value());
   const auto& names = list->result().names();
-  for (const char* name : {"use_sim_time", "v_nom", "rate_hz", "mode", "max_waypoints"}) {
+  for (const char* name : {"use_sim_time", "start_type_description_service", "v_nom", "rate_hz",
+                           "mode", "max_waypoints"}) {
     EXPECT_NE(std::find(names.begin(), names.end(), name), names.end()) << name;
   }
   EXPECT_EQ(names.size(), initial.size());
@@ -61,10 +63,13 @@ TEST_F(ParameterServicesTest, Ros2ParamVerbsOnATrackControllerProcess) {
 
   // describe: ranges, read_only, choices.
   srv::DescribeParameters_Request describe_request;
-  describe_request.names({"v_nom", "rate_hz", "mode", "max_waypoints"});
+  describe_request.names(
+      {"v_nom", "rate_hz", "mode", "max_waypoints", "start_type_description_service"});
   const auto described = client.describe.call(describe_request, kCallTimeout);
   ASSERT_TRUE(described.has_value());
-  ASSERT_EQ(described->descriptors().size(), 4u);
+  ASSERT_EQ(described->descriptors().size(), 5u);
+  EXPECT_EQ(described->descriptors()[4].type(), kBool);
+  EXPECT_TRUE(described->descriptors()[4].read_only()) << "as rclcpp declares it";
   const auto& d_v_nom = described->descriptors()[0];
   EXPECT_EQ(d_v_nom.name(), "v_nom");
   EXPECT_EQ(d_v_nom.type(), kDouble);
@@ -386,7 +391,9 @@ TEST_F(ParameterServicesTest, ParameterFilesDeclarationsAndTheDocsTableAgree) {
     ASSERT_EQ(described->descriptors().size(), names.size()) << node;
     std::set<std::string> declared, dynamic;
     for (const auto& d : described->descriptors()) {
-      if (d.name() != "use_sim_time") declared.insert(d.name());
+      if (d.name() != "use_sim_time" && d.name() != "start_type_description_service") {
+        declared.insert(d.name());
+      }
       if (!d.read_only()) dynamic.insert(d.name());
       EXPECT_FALSE(d.description().empty()) << node << " " << d.name();
     }

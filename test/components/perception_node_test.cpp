@@ -317,7 +317,8 @@ TEST(PerceptionParameterFile, HoldsEveryParameterAndTheSimulatorMount) {
   std::size_t in_file = 0;
   for (std::size_t i = 0; i < a.size(); ++i) {
     const std::string& name = a[i].first.name;
-    if (name == "use_sim_time") continue;  // the layer's own
+    if (name == "use_sim_time" || name == "start_type_description_service")
+      continue;  // the layer's
     ++in_file;
     YAML::Node value = YAML::Clone(file);
     std::string rest = name;

@@ -267,11 +267,11 @@ TEST(PlannerParameterFile, HoldsEveryParameterWithItsDefault) {
   for (std::size_t i = 0; i < a.size(); ++i) {
     const std::string& name = a[i].first.name;
     EXPECT_EQ(ros::toYaml(a[i].second), ros::toYaml(b[i].second)) << name;
-    if (name != "use_sim_time") {
+    if (name != "use_sim_time" && name != "start_type_description_service") {
       EXPECT_TRUE(file[name].IsDefined()) << name << " missing";
     }
   }
-  EXPECT_EQ(file.size() + 1, a.size());
+  EXPECT_EQ(file.size() + 2, a.size());  // + the layer's own two
 }
 
 }  // namespace

@@ -232,5 +232,32 @@ TEST_F(TypeDescriptionTest, AnswersUnusedAndMalformedHashesAsRclDoes) {
   EXPECT_TRUE(reply->successful()) << reply->failure_reason();
 }
 
+// rclcpp's read-only start_type_description_service: false at start-up leaves the service out.
+// The node with the service, made after it on the same participant, is the control: once its
+// service is discovered, the other node's would be too.
+TEST(TypeDescriptionParameter, FalseAtStartUpLeavesTheServiceOut) {
+  test::DomainLease lease;
+  Context context{ContextOptions{lease.id(), false, 1u << 20}};
+  RosArgs args;
+  args.params.push_back({"", "start_type_description_service", "false"});
+  Node without(context, NodeOptions{"without_types", "/", args});
+  without.finishParameters();
+  Node with(context, NodeOptions{"with_types", "/", {}});
+  with.finishParameters();
+  std::thread spinner([&] { context.executor().spin(); });
+  test::RawParticipant participant{lease.id()};
+  Client control{participant, "/with_types/get_type_description"};
+  Client absent{participant, "/without_types/get_type_description"};
+  const auto deadline = std::chrono::steady_clock::now() + seconds(20);
+  while (!control.available() && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(milliseconds(20));
+  }
+  EXPECT_TRUE(control.available()) << "the control node's service";
+  std::this_thread::sleep_for(milliseconds(1000));
+  EXPECT_FALSE(absent.available()) << "start_type_description_service:=false";
+  context.executor().shutdown();
+  spinner.join();
+}
+
 }  // namespace
 }  // namespace orchard_nav::ros
