@@ -4,15 +4,17 @@
 // runs one waypoint-following trial of the controller paper over Fast DDS: orchard_nav_sim and
 // orchard_nav_track_controller as separate processes, the mission published by this process,
 // progress while it runs, and the waypoint-error table at the end.
-//   orchard_nav run SCENARIO.yaml [--trials N] [--out DIR] [--keystore KEYSTORE]
+//   orchard_nav run SCENARIO.yaml [--trials N] [--out DIR] [--keystore KEYSTORE] [--check]
 // runs a scenario (params/scenarios/, docs/scenarios.md): every trial with fresh node
 // processes, then DIR/report.md with the tables beside the papers' values and the plots; the
 // summary table is printed at the end. Exit status 0 only when every check of the report passed.
+// --check only loads the scenario and checks its node parameters against the nodes' schemas.
 // With --keystore (an SROS2 keystore, scripts/make_keystore.sh) every node runs secured in
 // Enforce mode in its enclave /orchard_nav/<node>, and this process in /orchard_nav/runner.
 #include <unistd.h>
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
@@ -23,6 +25,7 @@
 #include <string>
 #include <utility>
 
+#include "orchard_nav/components/parameter_tables.hpp"
 #include "orchard_nav/ros/context.hpp"
 #include "orchard_nav/ros/domain_lock.hpp"
 #include "orchard_nav/ros/signal_watcher.hpp"
@@ -100,10 +103,39 @@ void secureThisProcess(const std::string& keystore) {
   unsetenv("ROS_SECURITY_ENCLAVE_OVERRIDE");
 }
 
+// Every `nodes.<node>.<key>` of the scenario and its variants against the node's schema, before
+// a process starts: a misspelt or out-of-range override is named here, rather than found as a
+// node that exits in every trial of a long run.
+void checkNodeOverrides(const runner::Scenario& scenario) {
+  const auto tables = components::parameterTables();
+  std::string errors;
+  const auto check = [&](const runner::NodeOverrides& overrides, const std::string& path) {
+    for (const auto& [node, list] : overrides) {
+      const components::NodeParameterTable* table = components::findTable(tables, node);
+      for (const auto& [key, value] : list) {
+        const std::string refusal =
+            table == nullptr ? "no such node" : components::overrideRefusal(*table, key, value);
+        if (!refusal.empty()) {
+          errors += "\n  " + path + "." + node + "." + key + ": " + refusal;
+        }
+      }
+    }
+  };
+  check(scenario.node_parameters, "nodes");
+  for (const auto& variant : scenario.variants) {
+    check(variant.node_parameters, "variants." + variant.name + ".nodes");
+  }
+  if (!errors.empty()) {
+    throw std::invalid_argument(scenario.file + ": node parameters the nodes would refuse (see " +
+                                "docs/parameters.md); nothing was started:" + errors);
+  }
+}
+
 int runScenarioCommand(const std::string& file, int trials, const std::string& out,
                        const std::string& keystore, const std::string& command_line,
                        const std::atomic<bool>& stop) {
   const runner::Scenario scenario = runner::loadScenario(file);
+  checkNodeOverrides(scenario);
   runner::RunOptions options;
   if (!keystore.empty()) {
     options.keystore = fs::canonical(keystore).string();
@@ -189,8 +221,25 @@ int main(int argc, char** argv) {
   run->add_option("--keystore", keystore,
                   "SROS2 keystore: every node secured (Enforce) in its enclave /orchard_nav/<node>")
       ->check(CLI::ExistingDirectory);
+  bool check_only = false;
+  run->add_flag("--check", check_only,
+                "load the scenario and check its node parameters against the nodes' schemas, then "
+                "exit (0: it would start)");
   CLI11_PARSE(app, argc, argv);
 
+  if (run->parsed() && check_only) {
+    try {
+      const runner::Scenario scenario = runner::loadScenario(scenario_file);
+      checkNodeOverrides(scenario);
+      std::printf("%s: %s, %zu variant(s): the scenario and its node parameters are valid\n",
+                  scenario_file.c_str(), runner::toString(scenario.kind).c_str(),
+                  std::max<std::size_t>(1, scenario.variants.size()));
+      return 0;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "orchard_nav: %s\n", e.what());
+      return 1;
+    }
+  }
   if (run->parsed()) {
     std::string command_line;
     for (int i = 0; i < argc; ++i) command_line += (i ? " " : "") + std::string(argv[i]);

@@ -7,6 +7,7 @@
 #include "orchard_nav/controller/parameter_schema.hpp"
 #include "orchard_nav/perception/parameter_schema.hpp"
 #include "orchard_nav/planner/parameter_schema.hpp"
+#include "orchard_nav/ros/layer_parameters.hpp"
 
 namespace orchard_nav::components {
 namespace {
@@ -70,6 +71,33 @@ std::vector<NodeParameterTable> parameterTables() {
   tables.push_back({"sim", {}, "", "from the next physics step (the command watchdog)"});
   append(tables.back().rows, simSettingsSchema());
   return tables;
+}
+
+const NodeParameterTable* findTable(const std::vector<NodeParameterTable>& tables,
+                                    const std::string& node) {
+  for (const auto& table : tables) {
+    if (table.node == node) return &table;
+  }
+  return nullptr;
+}
+
+std::string overrideRefusal(const NodeParameterTable& table, const std::string& key,
+                            const std::string& text) {
+  try {
+    if (key == ros::kUseSimTime || key == ros::kStartTypeDescriptionService) {
+      parameters::parse(parameters::Type::kBool, key, text);
+      return "";
+    }
+    for (const auto& row : table.rows) {
+      if (key != row.spec.name) continue;
+      const parameters::Value value = parameters::parse(row.spec.type, key, text);
+      const std::string refusal = row.spec.refusal(value);
+      return refusal.empty() ? "" : key + ": " + refusal + ", got " + parameters::format(value);
+    }
+    return key + " is not a parameter of " + table.node;
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
 }
 
 std::string dynamicParametersMarkdown(const std::vector<NodeParameterTable>& tables) {

@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "orchard_nav/ros/layer_parameters.hpp"
 #include "orchard_nav/ros/time.hpp"
 
 #include "orchard_nav/ros/parameter_services.hpp"
@@ -10,8 +11,6 @@
 
 namespace orchard_nav::ros {
 namespace {
-
-constexpr const char* kStartTypeDescriptionService = "start_type_description_service";
 
 bool startsTypeDescriptionService(const ParameterStore& parameters) {
   for (const auto& [descriptor, value] : parameters.declared()) {
@@ -66,7 +65,7 @@ Node::Node(Context& context, NodeOptions options)
               options_.args.stdout_logs),
       parameters_(fqName(ns_, name_), options_.args) {
   const bool use_sim_time =
-      parameters_.declare<bool>("use_sim_time", false, "follow /clock instead of the system clock");
+      parameters_.declare<bool>(kUseSimTime, false, "follow /clock instead of the system clock");
   clock_ = std::make_unique<Clock>(use_sim_time);
   // rclcpp's NodeOptions::start_type_description_service, a read-only parameter as in Jazzy.
   parameters_.declare<bool>(kStartTypeDescriptionService, true,

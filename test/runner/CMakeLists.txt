@@ -21,3 +21,25 @@ if(TARGET orchard_nav AND ORCHARD_NAV_RUNNER_E2E)
   set_tests_properties(runner_ci_smoke_end_to_end PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
   orchard_nav_isolate_script_test(runner_ci_smoke_end_to_end)
 endif()
+
+# A scenario with node parameters the nodes would refuse stops before any process starts, each bad
+# override named (no DDS: the check runs before the domain is claimed).
+if(TARGET orchard_nav AND TARGET orchard_nav_components)
+  add_test(NAME runner_refuses_bad_node_overrides
+           COMMAND ${CMAKE_COMMAND} -DORCHARD_NAV=$<TARGET_FILE:orchard_nav>
+                   -DSCENARIO=${CMAKE_CURRENT_SOURCE_DIR}/data/bad_node_overrides.yaml
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/bad_overrides_out
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_bad_overrides.cmake)
+  set_tests_properties(runner_refuses_bad_node_overrides PROPERTIES TIMEOUT 60)
+endif()
+
+# Every shipped scenario loads and its node parameters fit the nodes' schemas (`run --check`).
+if(TARGET orchard_nav AND TARGET orchard_nav_components)
+  file(GLOB shipped_scenarios ${PROJECT_SOURCE_DIR}/params/scenarios/*.yaml)
+  foreach(scenario IN LISTS shipped_scenarios)
+    get_filename_component(stem ${scenario} NAME_WE)
+    add_test(NAME runner_check_scenario_${stem} COMMAND orchard_nav run --check ${scenario})
+    set_tests_properties(runner_check_scenario_${stem} PROPERTIES TIMEOUT 60
+      PASS_REGULAR_EXPRESSION "node parameters are valid")
+  endforeach()
+endif()

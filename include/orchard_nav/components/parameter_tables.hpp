@@ -24,6 +24,19 @@ struct NodeParameterTable {
 /// The tables of the nodes whose parameters come from schemas.
 std::vector<NodeParameterTable> parameterTables();
 
+/// The table of `node` in `tables`, or nullptr.
+const NodeParameterTable* findTable(const std::vector<NodeParameterTable>& tables,
+                                    const std::string& node);
+
+/// Why the node of `table` would refuse `key:=text` on its command line (a scenario's
+/// `nodes.<node>.<key>`, a parameter file's entry): "<key> is not a parameter of <node>", or the
+/// value's type, size, range or choice against its row; "" when the row takes it. The layer's
+/// parameters every node declares (ros/layer_parameters.hpp: ros::kUseSimTime,
+/// ros::kStartTypeDescriptionService) take a bool. A value its row takes may still break a
+/// cross-field rule: the node checks those when it starts.
+std::string overrideRefusal(const NodeParameterTable& table, const std::string& key,
+                            const std::string& text);
+
 /// The live-tuning table as Markdown: per node its dynamic parameters and when a change applies.
 std::string dynamicParametersMarkdown(const std::vector<NodeParameterTable>& tables);
 

@@ -94,25 +94,9 @@ int checkNode(const std::string& file, const YAML::Node& node, const std::string
       errors += checkNode(file, entry.second, key + ".", table);
       continue;
     }
-    const orchard_nav::parameters::FieldSpec* spec = nullptr;
-    for (const auto& row : table.rows) {
-      if (key == row.spec.name) spec = &row.spec;
-    }
-    if (spec == nullptr) {
-      std::cerr << file << ": " << key << " is not a parameter of " << table.node << "\n";
-      ++errors;
-      continue;
-    }
-    try {
-      const auto value = orchard_nav::parameters::parse(spec->type, key, text(entry.second));
-      const std::string refusal = spec->refusal(value);
-      if (!refusal.empty()) {
-        std::cerr << file << ": " << key << ": " << refusal << ", got "
-                  << orchard_nav::parameters::format(value) << "\n";
-        ++errors;
-      }
-    } catch (const std::invalid_argument& e) {
-      std::cerr << file << ": " << e.what() << "\n";
+    const std::string refusal = overrideRefusal(table, key, text(entry.second));
+    if (!refusal.empty()) {
+      std::cerr << file << ": " << refusal << "\n";
       ++errors;
     }
   }
