@@ -56,7 +56,7 @@ const BoundaryInverses& boundarySolve(int degree) {
   static const std::vector<BoundaryInverses> kByDegree = [] {
     std::vector<BoundaryInverses> table(8);
     for (int p = 2; p <= 7; ++p) {
-      const Eigen::MatrixXd basis = uniformBasisMatrix(p);
+      const Eigen::MatrixXd& basis = uniformBasisMatrix(p);
       // Derivatives 0..p-1 at u = 0 do not involve Q_p, those at u = 1 not the first point of
       // the last segment: the p x p blocks are invertible.
       const Eigen::MatrixXd at_start = derivativeWeights(basis, p, 0.0).topLeftCorner(p, p);
@@ -86,6 +86,52 @@ Eigen::Matrix2Xd endControlPoints(const BoundaryState& s, int degree, double dt)
   return (boundarySolve(degree).end_inverse * stateRhs(s, degree, dt)).transpose();
 }
 
+namespace {
+
+/// The normal equations' matrix H = A^T A + w_r R^T R, and each target's segment and basis
+/// weights (the rows of A), depend only on the target times, the number of control points, the
+/// degree, dt and whether the end is fixed; the data (target positions, boundary states) enter
+/// only the right-hand side. A replan fits twice (Phi_0, the hot start) with the same times cycle
+/// after cycle while the robot drives at the path's speed, so a thread keeps the systems of its
+/// last kCachedFitSystems fits, factorised, and a fit with equal structure and times (within
+/// kSameTime) only assembles the right-hand side and back-substitutes: the same floating-point
+/// operations as a fresh fit, hence the same result, without the assembly of H and the
+/// factorisation.
+constexpr std::size_t kCachedFitSystems = 2;
+constexpr double kSameTime = 1e-12;
+
+struct FitSystem {
+  int control_points = 0;
+  int degree = 0;
+  double dt = 0.0;
+  bool fixed_end = false;
+  std::vector<double> times;
+  /// Per target: the segment j (its control points are Q_j..Q_{j+p}) and p + 1 basis weights.
+  std::vector<int> segment;
+  std::vector<double> weights;
+  Eigen::LDLT<Eigen::MatrixXd> factor;
+
+  bool matches(const std::vector<FitTarget>& targets, int n, int p, double knot_interval,
+               bool end) const {
+    if (n != control_points || p != degree || knot_interval != dt || end != fixed_end ||
+        targets.size() != times.size()) {
+      return false;
+    }
+    for (std::size_t k = 0; k < targets.size(); ++k) {
+      if (!(std::abs(targets[k].t - times[k]) <= kSameTime)) return false;
+    }
+    return true;
+  }
+};
+
+/// The thread's cached systems, most recently used first.
+std::vector<FitSystem>& cachedFitSystems() {
+  thread_local std::vector<FitSystem> systems;
+  return systems;
+}
+
+}  // namespace
+
 UniformBSpline fitUniformBSpline(const std::vector<FitTarget>& targets, int num_control_points,
                                  int degree, double dt, const BoundaryState& start,
                                  const std::optional<BoundaryState>& end) {
@@ -103,12 +149,58 @@ UniformBSpline fitUniformBSpline(const std::vector<FitTarget>& targets, int num_
   const int n_free = end_free - first_free;
   if (n_free <= 0) return UniformBSpline(q, p, dt);
 
-  const Eigen::MatrixXd basis = uniformBasisMatrix(p);
   const double duration = (n - p) * dt;
-  Eigen::MatrixXd h = Eigen::MatrixXd::Zero(n_free, n_free);
+  for (const FitTarget& target : targets) {
+    if (!std::isfinite(target.t) || !target.position.allFinite() || target.t < -1e-9 ||
+        target.t > duration + 1e-9) {
+      throw std::invalid_argument("fitUniformBSpline: target outside [0, duration] or not finite");
+    }
+  }
+
+  std::vector<FitSystem>& cache = cachedFitSystems();
+  auto hit = std::find_if(cache.begin(), cache.end(), [&](const FitSystem& s) {
+    return s.matches(targets, n, p, dt, end.has_value());
+  });
+  const bool reuse = hit != cache.end();
+  if (reuse) {
+    std::rotate(cache.begin(), hit, hit + 1);
+  } else {
+    if (cache.size() < kCachedFitSystems) cache.emplace_back();
+    std::rotate(cache.begin(), cache.end() - 1, cache.end());
+  }
+  FitSystem& system = cache.front();
+
+  Eigen::MatrixXd h;
+  if (!reuse) {
+    system.control_points = n;
+    system.degree = p;
+    system.dt = dt;
+    system.fixed_end = end.has_value();
+    system.times.resize(targets.size());
+    system.segment.resize(targets.size());
+    system.weights.resize(targets.size() * (p + 1));
+    const Eigen::MatrixXd& basis = uniformBasisMatrix(p);
+    double powers[8];
+    for (std::size_t k = 0; k < targets.size(); ++k) {
+      system.times[k] = targets[k].t;
+      const double x = std::clamp(targets[k].t, 0.0, duration) / dt;
+      const int j = std::clamp(static_cast<int>(std::floor(x)), 0, n - p - 1);
+      const double u = std::clamp(x - j, 0.0, 1.0);
+      powers[0] = 1.0;
+      for (int i = 1; i <= p; ++i) powers[i] = powers[i - 1] * u;
+      system.segment[k] = j;
+      for (int c = 0; c <= p; ++c) {
+        double w = 0.0;
+        for (int i = 0; i <= p; ++i) w += basis(i, c) * powers[i];
+        system.weights[k * (p + 1) + c] = w;
+      }
+    }
+    h = Eigen::MatrixXd::Zero(n_free, n_free);
+  }
   Eigen::MatrixXd g = Eigen::MatrixXd::Zero(n_free, 2);
-  // Accumulates the normal equations of one residual row sum_k c[k] Q_{idx[k]} - y (plain arrays:
-  // this runs for every target and regulariser row of every fit, twice per replan).
+  // Accumulates the normal equations of one residual row sum_k c[k] Q_{idx[k]} - y (plain
+  // arrays: this runs for every target and regulariser row of every fit, twice per replan); H
+  // only when it is not cached.
   auto addRow = [&](const int* idx, const double* c, int count, const Eigen::Vector2d& y,
                     double weight) {
     Eigen::Vector2d rhs = y;
@@ -119,6 +211,7 @@ UniformBSpline fitUniformBSpline(const std::vector<FitTarget>& targets, int num_
       const int i = idx[a];
       if (i < first_free || i >= end_free) continue;
       g.row(i - first_free) += weight * c[a] * rhs.transpose();
+      if (reuse) continue;
       for (int b = 0; b < count; ++b) {
         const int jj = idx[b];
         if (jj < first_free || jj >= end_free) continue;
@@ -128,32 +221,17 @@ UniformBSpline fitUniformBSpline(const std::vector<FitTarget>& targets, int num_
   };
 
   int idx[8];
-  double coeff[8];
-  double powers[8];
-  for (const FitTarget& target : targets) {
-    if (!std::isfinite(target.t) || !target.position.allFinite() || target.t < -1e-9 ||
-        target.t > duration + 1e-9) {
-      throw std::invalid_argument("fitUniformBSpline: target outside [0, duration] or not finite");
-    }
-    const double x = std::clamp(target.t, 0.0, duration) / dt;
-    const int j = std::clamp(static_cast<int>(std::floor(x)), 0, n - p - 1);
-    const double u = std::clamp(x - j, 0.0, 1.0);
-    powers[0] = 1.0;
-    for (int i = 1; i <= p; ++i) powers[i] = powers[i - 1] * u;
-    for (int k = 0; k <= p; ++k) {
-      double w = 0.0;
-      for (int i = 0; i <= p; ++i) w += basis(i, k) * powers[i];
-      idx[k] = j + k;
-      coeff[k] = w;
-    }
-    addRow(idx, coeff, p + 1, target.position, 1.0);
+  for (std::size_t k = 0; k < targets.size(); ++k) {
+    for (int c = 0; c <= p; ++c) idx[c] = system.segment[k] + c;
+    addRow(idx, &system.weights[k * (p + 1)], p + 1, targets[k].position, 1.0);
   }
   const double second_difference[3] = {1.0, -2.0, 1.0};
   for (int i = 1; i + 1 < n; ++i) {
     const int rows[3] = {i - 1, i, i + 1};
     addRow(rows, second_difference, 3, Eigen::Vector2d::Zero(), kRegulariserWeight);
   }
-  const Eigen::MatrixXd sol = h.ldlt().solve(g);
+  if (!reuse) system.factor.compute(h);
+  const Eigen::MatrixXd sol = system.factor.solve(g);
   q.middleCols(first_free, n_free) = sol.transpose();
   return UniformBSpline(q, p, dt);
 }

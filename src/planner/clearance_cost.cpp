@@ -21,7 +21,7 @@ ClearanceCost::ClearanceCost(const ObstacleIndex& obstacles, int degree, double 
   if (samples_per_segment < 1) {
     throw std::invalid_argument("ClearanceCost: samples_per_segment must be >= 1");
   }
-  const Eigen::MatrixXd basis = uniformBasisMatrix(degree);
+  const Eigen::MatrixXd& basis = uniformBasisMatrix(degree);
   weights_.resize(degree + 1, samples_);
   for (int s = 0; s < samples_; ++s) {
     const double u = static_cast<double>(s) / samples_;

@@ -78,7 +78,11 @@ std::optional<std::vector<Eigen::Vector2d>> FrontEnd::reusableGuide(
       if (along > 0.0 && along < 1.0) guide.push_back(v);
     }
     guide.push_back(b);
-    if (guide.size() >= 3 && GridAStar::polylineClear(grid, guide, grid.inflationRadius())) {
+    // Half a cell of slack: clearance is taken at cell centres, and the window's grid moves
+    // with the robot, so the same guide measures up to half a cell differently cycle to cycle.
+    const double bound =
+        std::max(safe_distance_, std::min(d.clearance, grid.inflationRadius()) - 0.5 * resolution_);
+    if (guide.size() >= 3 && GridAStar::polylineClear(grid, guide, bound)) {
       return guide;
     }
   }
@@ -168,7 +172,8 @@ FrontEndResult FrontEnd::run(const Eigen::Matrix2Xd& q, int fixed_front, int fix
     }
     std::vector<Eigen::Vector2d> in_plan_frame = *path;
     for (auto& v : in_plan_frame) v += origin_;
-    current_detours_.push_back({mid, GridAStar::sideOf(*path), std::move(in_plan_frame)});
+    current_detours_.push_back({mid, GridAStar::sideOf(*path), std::move(in_plan_frame),
+                                GridAStar::polylineClearance(grid, *path)});
     out.guide_paths.push_back(std::move(*path));
     out.runs.emplace_back(a, b);
   }

@@ -173,6 +173,26 @@ bool GridAStar::polylineClear(const InflatedOccupancy& grid,
   return true;
 }
 
+double GridAStar::polylineClearance(const InflatedOccupancy& grid,
+                                    const std::vector<Eigen::Vector2d>& path) {
+  double least = grid.inflationRadius();
+  if (path.size() < 2) return least;
+  const Eigen::Vector2i s = grid.cellOf(path.front());
+  const Eigen::Vector2i t = grid.cellOf(path.back());
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    const Eigen::Vector2d& a = path[i];
+    const Eigen::Vector2d& b = path[i + 1];
+    const int steps =
+        std::max(1, static_cast<int>(std::ceil((b - a).norm() / (0.25 * grid.resolution()))));
+    for (int k = 0; k <= steps; ++k) {
+      const Eigen::Vector2i c = grid.cellOf(a + (b - a) * (static_cast<double>(k) / steps));
+      if (c == s || c == t) continue;
+      least = std::min(least, grid.clearance(c));
+    }
+  }
+  return least;
+}
+
 int GridAStar::sideOf(const std::vector<Eigen::Vector2d>& path) {
   if (path.size() < 3) return 0;
   const Eigen::Vector2d chord = path.back() - path.front();

@@ -95,15 +95,17 @@ double InflatedOccupancy::clearance(const Eigen::Vector2i& cell) const {
   const Eigen::Vector2d c = centreOf(cell) + offset_;
   const Eigen::Vector2d b = (c - bucket_origin_) / bucket_size_;
   const int bx = static_cast<int>(std::floor(b.x())), by = static_cast<int>(std::floor(b.y()));
-  double best = std::numeric_limits<double>::infinity();
+  // Squared distances in the loop, one square root at the end: this is the inner loop of A*.
+  double best2 = std::numeric_limits<double>::infinity();
   for (int y = std::max(0, by - 1); y <= std::min(bucket_height_ - 1, by + 1); ++y) {
     for (int x = std::max(0, bx - 1); x <= std::min(bucket_width_ - 1, bx + 1); ++x) {
       const std::size_t k = static_cast<std::size_t>(y) * bucket_width_ + x;
       for (int i = bucket_start_[k]; i < bucket_start_[k + 1]; ++i) {
-        best = std::min(best, (bucket_points_[static_cast<std::size_t>(i)] - c).norm());
+        best2 = std::min(best2, (bucket_points_[static_cast<std::size_t>(i)] - c).squaredNorm());
       }
     }
   }
+  const double best = std::sqrt(best2);
   // Exact below the radius (every point within it lies in the 3 x 3 buckets); beyond, +inf.
   cached = best < inflation_radius_ ? best : std::numeric_limits<double>::infinity();
   return cached;

@@ -42,7 +42,7 @@ Eigen::MatrixXd computeBasisMatrix(int p) {
 
 }  // namespace
 
-Eigen::MatrixXd uniformBasisMatrix(int degree) {
+const Eigen::MatrixXd& uniformBasisMatrix(int degree) {
   if (degree < 1 || degree > 7) {
     throw std::invalid_argument("uniformBasisMatrix: degree must be in [1, 7]");
   }
@@ -69,7 +69,16 @@ UniformBSpline::UniformBSpline(Eigen::Matrix2Xd control_points, int degree, doub
   if (!q_.allFinite()) {
     throw std::invalid_argument("UniformBSpline: control points must be finite");
   }
-  basis_ = uniformBasisMatrix(degree);
+  // Each segment's polynomial a_0 + a_1 u + ... + a_p u^p, a_i = sum_k M(i, k) Q_{j+k}: every
+  // later evaluation (sampling, post-check, fits, hot start) is then a Horner pass instead of a
+  // (p + 1) x (p + 1) product.
+  const Eigen::MatrixXd& basis = uniformBasisMatrix(degree);
+  const int segments = numSegments();
+  coefficients_.resize(2, static_cast<Eigen::Index>(segments) * (degree + 1));
+  for (int j = 0; j < segments; ++j) {
+    coefficients_.middleCols(static_cast<Eigen::Index>(j) * (degree + 1), degree + 1) =
+        q_.middleCols(j, degree + 1) * basis.transpose();
+  }
 }
 
 void UniformBSpline::locate(double t, int* segment, double* u) const {
@@ -89,27 +98,18 @@ Eigen::Vector2d UniformBSpline::derivative(double t, int order) const {
   int j = 0;
   double u = 0.0;
   locate(t, &j, &u);
-  // d^r/du^r u^i = i!/(i-r)! u^(i-r); chain rule du/dt = 1/dt. Plain arrays and incremental
-  // powers: this is the inner loop of sampling, fitting and the post-check.
-  double powers[8] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-  double u_pow = 1.0;
-  for (int i = order; i <= degree_; ++i) {
+  // d^r/du^r u^i = i!/(i-r)! u^(i-r), by Horner over the segment's coefficients; chain rule
+  // du/dt = 1/dt.
+  const double* a = coefficients_.data() + 2 * static_cast<std::ptrdiff_t>(j) * (degree_ + 1);
+  double x = 0.0, y = 0.0;
+  for (int i = degree_; i >= order; --i) {
     double falling = 1.0;
     for (int m = 0; m < order; ++m) falling *= (i - m);
-    powers[i] = falling * u_pow;
-    u_pow *= u;
+    x = x * u + falling * a[2 * i];
+    y = y * u + falling * a[2 * i + 1];
   }
   double dt_pow = 1.0;
   for (int m = 0; m < order; ++m) dt_pow *= dt_;
-  const double* basis = basis_.data();  // column-major (p + 1) x (p + 1)
-  const double* q = q_.data() + 2 * j;
-  double x = 0.0, y = 0.0;
-  for (int k = 0; k <= degree_; ++k) {
-    double w = 0.0;
-    for (int i = order; i <= degree_; ++i) w += basis[k * (degree_ + 1) + i] * powers[i];
-    x += w * q[2 * k];
-    y += w * q[2 * k + 1];
-  }
   return Eigen::Vector2d(x, y) / dt_pow;
 }
 

@@ -205,6 +205,33 @@ TEST(Fit, CircularArcIsFittedWithinAMillimetre) {
   EXPECT_LT(worst, 1e-3);
 }
 
+TEST(Fit, ReusedSystemsServeNewDataAndOtherTimesGetTheirOwn) {
+  // Three straight lines at different speeds, each sampled at its own times, fitted in turn
+  // twice over and then with the first times but a new line: more distinct time sets than a
+  // thread keeps factorised, and data changing under equal times. Each fit must reproduce its
+  // own line (a stale system or right-hand side would not).
+  const double dt = 0.5;
+  const int n = 20;
+  const double duration = (n - 3) * dt;
+  auto fitLine = [&](const Eigen::Vector2d& v, double step) {
+    std::vector<FitTarget> targets;
+    for (double t = 0.0; t <= duration + 1e-9; t += step) targets.push_back({t, v * t});
+    const UniformBSpline s = fitUniformBSpline(targets, n, 3, dt, {{0, 0}, v, {0, 0}},
+                                               BoundaryState{v * duration, v, {0, 0}});
+    double worst = 0.0;
+    for (const auto& target : targets)
+      worst = std::max(worst, (s.value(target.t) - target.position).norm());
+    return worst;
+  };
+  const Eigen::Vector2d lines[3] = {{0.6, 0.0}, {0.3, 0.4}, {-0.2, 0.5}};
+  const double steps[3] = {0.1, 0.125, 0.2};
+  for (int round = 0; round < 2; ++round) {
+    for (int k = 0; k < 3; ++k) EXPECT_LT(fitLine(lines[k], steps[k]), 1e-6) << round << k;
+  }
+  EXPECT_LT(fitLine({0.1, -0.7}, steps[0]), 1e-6);
+  EXPECT_LT(fitLine({0.1, -0.7}, steps[0]), 1e-6);
+}
+
 TEST(Fit, RejectsTargetsOutsideTheDuration) {
   std::vector<FitTarget> targets{{100.0, {0, 0}}};
   EXPECT_THROW(fitUniformBSpline(targets, 10, 3, 0.5, {}, std::nullopt), std::invalid_argument);

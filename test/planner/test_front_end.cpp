@@ -221,6 +221,21 @@ TEST(FrontEnd, KeepsThePreviousGuideWhileItHoldsAndSearchesAgainWhenItIsBlocked)
   for (const auto& a : searched.anchors) EXPECT_GE(blocked.nearestDistance(a.anchor), d_safe);
 }
 
+TEST(GridAStar, PolylineClearanceIsTheLeastClearanceAlongThePathCappedAtTheInflation) {
+  // One obstacle point at (0, 0.5); the inflation is 0.8 m. A path along y = 0 passes it at
+  // 0.5 m (cell centres: within half a cell diagonal), one along y = -2 never comes within 0.8.
+  const std::vector<Eigen::Vector2d> points{{0.0, 0.5}};
+  InflatedOccupancy grid;
+  grid.build(points, {-5.0, -5.0}, {5.0, 5.0}, 0.1, 0.8);
+  const std::vector<Eigen::Vector2d> past{{-3.0, 0.0}, {0.0, 0.0}, {3.0, 0.0}};
+  const double near = GridAStar::polylineClearance(grid, past);
+  EXPECT_NEAR(near, 0.5, 0.5 * std::sqrt(2.0) * 0.1);
+  EXPECT_DOUBLE_EQ(GridAStar::polylineClearance(grid, {{-3.0, -2.0}, {3.0, -2.0}}), 0.8);
+  // Consistent with polylineClear: clear at the least clearance, not just above it.
+  EXPECT_TRUE(GridAStar::polylineClear(grid, past, near));
+  EXPECT_FALSE(GridAStar::polylineClear(grid, past, near + 1e-3));
+}
+
 TEST(FrontEnd, BlockedRowIsInfeasibleWithAReason) {
   const auto pts = planar(scenes::blockedRow(6.0).cloud);
   ObstacleIndex index;

@@ -80,8 +80,10 @@ class FrontEnd {
   /// within kReuseDistance) still holds keeps it instead of a new A* search (EGO-Planner likewise
   /// searches only when the trajectory collides): the guide is Q_a, the previous guide's vertices
   /// that project strictly between Q_a and Q_b, Q_b, accepted when it has a vertex besides Q_a
-  /// and Q_b and every segment keeps the full inflation (d_safe + margin) on the current
-  /// occupancy; else A* runs as usual.
+  /// and Q_b and every segment keeps, on the current occupancy, the clearance the previous guide
+  /// had when A* found it (d_safe + margin, or less where two-tier A* entered the margin: the
+  /// guide is as good as it was, so a search would not find a better one unless the map
+  /// changed around it); else A* runs as usual.
   /// @param fixed_front, fixed_back  numbers of fixed points at each end; they cannot move, so they
   ///        are never part of the collision set (the dense post-check judges the curve itself).
   /// @param anchored  per index, whether it already has an anchor (retries); may be empty.
@@ -107,11 +109,13 @@ class FrontEnd {
   Eigen::Vector2d hi_ = Eigen::Vector2d::Ones();
   bool built_ = false;
   Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();
-  /// A detour found in a cycle, in the planning frame: midpoint of its run, side, guiding path.
+  /// A detour found in a cycle, in the planning frame: midpoint of its run, side, guiding path,
+  /// and the least clearance along that path when it was found (capped at the inflation).
   struct Detour {
     Eigen::Vector2d midpoint;
     int side;
     std::vector<Eigen::Vector2d> path;
+    double clearance;
   };
   /// The previous cycle's guide for the run from a to b (cycle frame) if it still holds.
   std::optional<std::vector<Eigen::Vector2d>> reusableGuide(const InflatedOccupancy& grid,

@@ -53,6 +53,12 @@ class GridAStar {
   static bool polylineClear(const InflatedOccupancy& grid, const std::vector<Eigen::Vector2d>& path,
                             double bound);
 
+  /// The least clearance of the cells along `path` (sampled as polylineClear() does, the cells
+  /// of its first and last points excepted), capped at the grid's inflation radius; the
+  /// inflation radius for a path without such cells. @pre path.size() >= 2.
+  static double polylineClearance(const InflatedOccupancy& grid,
+                                  const std::vector<Eigen::Vector2d>& path);
+
   /// Nodes expanded by the last search.
   int lastExpansions() const { return expansions_; }
 

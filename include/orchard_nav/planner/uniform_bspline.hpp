@@ -17,7 +17,7 @@ namespace orchard_nav::planner {
 
 /// Uniform basis matrix M of degree p: row i multiplies u^i, column k multiplies Q_{j+k}.
 /// @pre 1 <= degree <= 7.
-Eigen::MatrixXd uniformBasisMatrix(int degree);
+const Eigen::MatrixXd& uniformBasisMatrix(int degree);
 
 class UniformBSpline {
  public:
@@ -55,7 +55,8 @@ class UniformBSpline {
   Eigen::Matrix2Xd q_;
   int degree_;
   double dt_;
-  Eigen::MatrixXd basis_;
+  /// Column j (p + 1) + i: the coefficient a_i of u^i on segment j.
+  Eigen::Matrix2Xd coefficients_;
 };
 
 }  // namespace orchard_nav::planner
