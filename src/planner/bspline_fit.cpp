@@ -93,10 +93,9 @@ namespace {
 /// degree, dt and whether the end is fixed; the data (target positions, boundary states) enter
 /// only the right-hand side. A replan fits twice (Phi_0, the hot start) with the same times cycle
 /// after cycle while the robot drives at the path's speed, so a thread keeps the systems of its
-/// last kCachedFitSystems fits, factorised, and a fit with equal structure and times (within
-/// kSameTime) only assembles the right-hand side and back-substitutes: the same floating-point
-/// operations as a fresh fit, hence the same result, without the assembly of H and the
-/// factorisation.
+/// last kCachedFitSystems fits, inverted, and a fit with equal structure and times (within
+/// kSameTime) only assembles the right-hand side and multiplies: the same result as a fresh fit
+/// (the same inverse) without the assembly of H and its factorisation.
 constexpr std::size_t kCachedFitSystems = 2;
 constexpr double kSameTime = 1e-12;
 
@@ -109,7 +108,9 @@ struct FitSystem {
   /// Per target: the segment j (its control points are Q_j..Q_{j+p}) and p + 1 basis weights.
   std::vector<int> segment;
   std::vector<double> weights;
-  Eigen::LDLT<Eigen::MatrixXd> factor;
+  /// H^-1, from its LDLT factorisation once per system: each fit then solves by one
+  /// n_free x n_free times n_free x 2 product.
+  Eigen::MatrixXd inverse;
 
   bool matches(const std::vector<FitTarget>& targets, int n, int p, double knot_interval,
                bool end) const {
@@ -230,9 +231,10 @@ UniformBSpline fitUniformBSpline(const std::vector<FitTarget>& targets, int num_
     const int rows[3] = {i - 1, i, i + 1};
     addRow(rows, second_difference, 3, Eigen::Vector2d::Zero(), kRegulariserWeight);
   }
-  if (!reuse) system.factor.compute(h);
-  const Eigen::MatrixXd sol = system.factor.solve(g);
-  q.middleCols(first_free, n_free) = sol.transpose();
+  if (!reuse) {
+    system.inverse = h.ldlt().solve(Eigen::MatrixXd::Identity(n_free, n_free));
+  }
+  q.middleCols(first_free, n_free).noalias() = system.inverse.lazyProduct(g).transpose();
   return UniformBSpline(q, p, dt);
 }
 

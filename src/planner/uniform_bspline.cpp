@@ -72,12 +72,20 @@ UniformBSpline::UniformBSpline(Eigen::Matrix2Xd control_points, int degree, doub
   // Each segment's polynomial a_0 + a_1 u + ... + a_p u^p, a_i = sum_k M(i, k) Q_{j+k}: every
   // later evaluation (sampling, post-check, fits, hot start) is then a Horner pass instead of a
   // (p + 1) x (p + 1) product.
-  const Eigen::MatrixXd& basis = uniformBasisMatrix(degree);
+  const double* basis = uniformBasisMatrix(degree).data();  // column-major (p + 1) x (p + 1)
   const int segments = numSegments();
-  coefficients_.resize(2, static_cast<Eigen::Index>(segments) * (degree + 1));
+  coefficients_.setZero(2, static_cast<Eigen::Index>(segments) * (degree + 1));
+  double* a = coefficients_.data();
+  const double* q = q_.data();
   for (int j = 0; j < segments; ++j) {
-    coefficients_.middleCols(static_cast<Eigen::Index>(j) * (degree + 1), degree + 1) =
-        q_.middleCols(j, degree + 1) * basis.transpose();
+    for (int i = 0; i <= degree; ++i) {
+      double* a_ji = a + 2 * (static_cast<std::ptrdiff_t>(j) * (degree + 1) + i);
+      for (int k = 0; k <= degree; ++k) {
+        const double m = basis[k * (degree + 1) + i];
+        a_ji[0] += m * q[2 * (j + k)];
+        a_ji[1] += m * q[2 * (j + k) + 1];
+      }
+    }
   }
 }
 
@@ -111,6 +119,16 @@ Eigen::Vector2d UniformBSpline::derivative(double t, int order) const {
   double dt_pow = 1.0;
   for (int m = 0; m < order; ++m) dt_pow *= dt_;
   return Eigen::Vector2d(x, y) / dt_pow;
+}
+
+Eigen::Vector2d UniformBSpline::segmentValue(int segment, double u) const {
+  const double* a = coefficients_.data() + 2 * static_cast<std::ptrdiff_t>(segment) * (degree_ + 1);
+  double x = 0.0, y = 0.0;
+  for (int i = degree_; i >= 0; --i) {
+    x = x * u + a[2 * i];
+    y = y * u + a[2 * i + 1];
+  }
+  return {x, y};
 }
 
 double UniformBSpline::speedBound() const {
@@ -148,7 +166,10 @@ std::vector<double> UniformBSpline::timesByArcLength(double spacing) const {
   Eigen::Vector2d prev = value(0.0);
   for (int k = 1; k <= steps; ++k) {
     const double t = std::min(k * h, total);
-    const Eigen::Vector2d cur = value(t);
+    // Segment and u by counting (no locate per chord): substep k lies on segment (k - 1) /
+    // substeps.
+    const int j = (k - 1) / substeps;
+    const Eigen::Vector2d cur = segmentValue(j, static_cast<double>(k - j * substeps) / substeps);
     const double ds = (cur - prev).norm();
     while (ds > 0.0 && s + ds >= next) {
       const double frac = (next - s) / ds;  // linear in the chord, exact to O(chord^2)

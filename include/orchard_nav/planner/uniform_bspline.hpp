@@ -51,6 +51,8 @@ class UniformBSpline {
  private:
   /// Segment index and local parameter u in [0, 1] of time t (clamped).
   void locate(double t, int* segment, double* u) const;
+  /// p on `segment` at local parameter u in [0, 1].
+  Eigen::Vector2d segmentValue(int segment, double u) const;
 
   Eigen::Matrix2Xd q_;
   int degree_;
