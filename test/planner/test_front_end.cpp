@@ -236,6 +236,48 @@ TEST(GridAStar, PolylineClearanceIsTheLeastClearanceAlongThePathCappedAtTheInfla
   EXPECT_FALSE(GridAStar::polylineClear(grid, past, near + 1e-3));
 }
 
+TEST(FrontEnd, KeepsAGuideThroughAGapNarrowerThanTheInflation) {
+  // The control polygon runs along y = 0 into a wall across it at x = 3; the only way on is a
+  // gap between walls at y = 0.4 and y = 2.0, 0.8 m from both at its middle: inside the
+  // inflation (0.7 + 0.2) but above d_safe, so two-tier A* takes it. Next cycle that guide is
+  // as good as when it was found and is kept (it never keeps the full inflation, so a rule
+  // asking for that would search again on every cycle).
+  std::vector<Eigen::Vector2d> pts;
+  for (double x = 2.0; x <= 4.0 + 1e-9; x += 0.05) {
+    pts.emplace_back(x, 0.4);
+    pts.emplace_back(x, 2.0);
+  }
+  for (double y = -3.0; y <= 0.4 + 1e-9; y += 0.05) pts.emplace_back(3.0, y);
+  for (double y = 2.0; y <= 5.0 + 1e-9; y += 0.05) pts.emplace_back(3.0, y);
+  ObstacleIndex index;
+  index.build(pts);
+  const double d_safe = 0.7;
+  FrontEnd fe(d_safe, 0.1, 0.2);
+  fe.setObstacles(&index.points(), {-1.0, -3.0}, {7.0, 5.0});
+  Eigen::Matrix2Xd q(2, 31);
+  for (int i = 0; i < 31; ++i) q.col(i) = Eigen::Vector2d(0.2 * i, 0.0);
+  fe.beginCycle();
+  const FrontEndResult first = fe.run(q, 3, 3, index, {});
+  ASSERT_TRUE(first.feasible) << first.reason;
+  ASSERT_EQ(first.searches, 1);
+  ASSERT_EQ(first.guide_paths.size(), 1u);
+  EXPECT_LT(GridAStar::polylineClearance(fe.occupancy(), first.guide_paths[0]), 0.9);
+
+  fe.beginCycle({0.2, 0.0});
+  index.setQueryOffset({0.2, 0.0});
+  Eigen::Matrix2Xd q_next = q;
+  for (int i = 0; i < 31; ++i) q_next.col(i).x() -= 0.2;
+  const FrontEndResult kept = fe.run(q_next, 3, 3, index, {});
+  ASSERT_TRUE(kept.feasible) << kept.reason;
+  EXPECT_EQ(kept.searches, 0);
+  EXPECT_EQ(kept.reused_guides, 1);
+  ASSERT_FALSE(kept.anchors.empty());
+  for (const auto& a : kept.anchors) {
+    EXPECT_GE(index.nearestDistance(a.anchor), d_safe - 0.1 * std::sqrt(2.0) / 2.0)
+        << a.anchor.transpose();
+  }
+}
+
 TEST(FrontEnd, BlockedRowIsInfeasibleWithAReason) {
   const auto pts = planar(scenes::blockedRow(6.0).cloud);
   ObstacleIndex index;
