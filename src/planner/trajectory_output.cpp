@@ -9,11 +9,14 @@ namespace orchard_nav::planner {
 std::vector<TrajectorySample> sampleTrajectory(const UniformBSpline& curve,
                                                const Eigen::Vector2d& origin, double start_time,
                                                double spacing, double initial_heading) {
+  const std::vector<double> times = curve.timesByArcLength(spacing);
   std::vector<TrajectorySample> out;
+  out.reserve(times.size());
   double heading = initial_heading;
-  for (double t : curve.timesByArcLength(spacing)) {
-    const Eigen::Vector2d p = curve.value(t) + origin;
-    const Eigen::Vector2d v = curve.derivative(t, 1);
+  for (double t : times) {
+    Eigen::Vector2d p, v;
+    curve.positionAndVelocity(t, &p, &v);
+    p += origin;
     const double speed = v.norm();
     if (speed > 1e-6) heading = std::atan2(v.y(), v.x());
     out.push_back({p.x(), p.y(), heading, start_time + t, speed});

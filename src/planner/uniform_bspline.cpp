@@ -121,6 +121,25 @@ Eigen::Vector2d UniformBSpline::derivative(double t, int order) const {
   return Eigen::Vector2d(x, y) / dt_pow;
 }
 
+void UniformBSpline::positionAndVelocity(double t, Eigen::Vector2d* position,
+                                         Eigen::Vector2d* velocity) const {
+  int j = 0;
+  double u = 0.0;
+  locate(t, &j, &u);
+  const double* a = coefficients_.data() + 2 * static_cast<std::ptrdiff_t>(j) * (degree_ + 1);
+  double x = 0.0, y = 0.0, vx = 0.0, vy = 0.0;
+  for (int i = degree_; i >= 0; --i) {
+    x = x * u + a[2 * i];
+    y = y * u + a[2 * i + 1];
+    if (i >= 1) {
+      vx = vx * u + i * a[2 * i];
+      vy = vy * u + i * a[2 * i + 1];
+    }
+  }
+  *position = Eigen::Vector2d(x, y);
+  *velocity = Eigen::Vector2d(vx, vy) / dt_;
+}
+
 Eigen::Vector2d UniformBSpline::segmentValue(int segment, double u) const {
   const double* a = coefficients_.data() + 2 * static_cast<std::ptrdiff_t>(segment) * (degree_ + 1);
   double x = 0.0, y = 0.0;

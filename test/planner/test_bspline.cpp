@@ -78,6 +78,10 @@ TEST(UniformBSpline, VelocityEqualsTheDerivativeSplineOfDifferences) {
   const UniformBSpline ds(v, 2, dt);
   for (double t = 0.0; t <= s.duration(); t += 0.1) {
     EXPECT_LT((s.derivative(t, 1) - ds.value(t)).norm(), 1e-9);
+    Eigen::Vector2d position, velocity;
+    s.positionAndVelocity(t, &position, &velocity);
+    EXPECT_LT((velocity - ds.value(t)).norm(), 1e-9);
+    EXPECT_LT((position - s.value(t)).norm(), 1e-12);
   }
 }
 

@@ -38,6 +38,9 @@ class UniformBSpline {
   /// d^order p / dt^order at t (clamped); order 0 is value(t). @pre order >= 0.
   Eigen::Vector2d derivative(double t, int order) const;
 
+  /// p(t) and p'(t) at once (one segment lookup); t is clamped to [0, duration()].
+  void positionAndVelocity(double t, Eigen::Vector2d* position, Eigen::Vector2d* velocity) const;
+
   /// max_i ||Q_{i+1} - Q_i|| / dt: an upper bound of the speed ||p'(t)|| on the whole curve
   /// (convex-hull property of the derivative spline).
   double speedBound() const;
