@@ -44,6 +44,9 @@ struct FitTarget {
 /// the free control points, with the first p fixed by `start` and, if given, the last p fixed by
 /// `end`. The small regulariser (w_r = 1e-6) only makes the problem well posed where targets
 /// are sparse.
+/// The normal matrix depends only on the target times (and N, p, dt, the fixed ends): each thread
+/// keeps the inverse of its last two and reuses it for a fit with the same times (to 1e-12 s),
+/// as the reference and the hot start repeat cycle after cycle; the result is the same.
 /// @pre num_control_points >= degree + 1 (>= 2 degree with `end`), targets finite, t_k inside
 ///      [0, (N - p) dt]. Violations throw std::invalid_argument.
 UniformBSpline fitUniformBSpline(const std::vector<FitTarget>& targets, int num_control_points,

@@ -48,7 +48,7 @@ class UniformBSpline {
   /// Times 0, step, 2 step, ..., with duration() always last. @pre step > 0.
   std::vector<double> timesByStep(double step) const;
   /// Times at which the arc length reaches 0, spacing, 2 spacing, ..., plus duration() last.
-  /// Arc length is integrated with chords no longer than spacing / 8. @pre spacing > 0.
+  /// Arc length is integrated with chords no longer than spacing / 2. @pre spacing > 0.
   std::vector<double> timesByArcLength(double spacing) const;
 
  private:
