@@ -104,6 +104,7 @@ struct FitSystem {
   int degree = 0;
   double dt = 0.0;
   bool fixed_end = false;
+  bool complete = false;
   std::vector<double> times;
   /// Per target: the segment j (its control points are Q_j..Q_{j+p}) and p + 1 basis weights.
   std::vector<int> segment;
@@ -114,8 +115,8 @@ struct FitSystem {
 
   bool matches(const std::vector<FitTarget>& targets, int n, int p, double knot_interval,
                bool end) const {
-    if (n != control_points || p != degree || knot_interval != dt || end != fixed_end ||
-        targets.size() != times.size()) {
+    if (!complete || n != control_points || p != degree || knot_interval != dt ||
+        end != fixed_end || targets.size() != times.size()) {
       return false;
     }
     for (std::size_t k = 0; k < targets.size(); ++k) {
@@ -177,13 +178,13 @@ UniformBSpline fitUniformBSpline(const std::vector<FitTarget>& targets, int num_
     system.degree = p;
     system.dt = dt;
     system.fixed_end = end.has_value();
-    system.times.resize(targets.size());
+    system.complete = false;  // matches nothing until its inverse is in place (below)
+    system.times.clear();
     system.segment.resize(targets.size());
     system.weights.resize(targets.size() * (p + 1));
     const Eigen::MatrixXd& basis = uniformBasisMatrix(p);
     double powers[8];
     for (std::size_t k = 0; k < targets.size(); ++k) {
-      system.times[k] = targets[k].t;
       const double x = std::clamp(targets[k].t, 0.0, duration) / dt;
       const int j = std::clamp(static_cast<int>(std::floor(x)), 0, n - p - 1);
       const double u = std::clamp(x - j, 0.0, 1.0);
@@ -233,6 +234,9 @@ UniformBSpline fitUniformBSpline(const std::vector<FitTarget>& targets, int num_
   }
   if (!reuse) {
     system.inverse = h.ldlt().solve(Eigen::MatrixXd::Identity(n_free, n_free));
+    system.times.reserve(targets.size());
+    for (const FitTarget& target : targets) system.times.push_back(target.t);
+    system.complete = true;
   }
   q.middleCols(first_free, n_free).noalias() = system.inverse.lazyProduct(g).transpose();
   return UniformBSpline(q, p, dt);
