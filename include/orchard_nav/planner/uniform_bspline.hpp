@@ -17,7 +17,7 @@ namespace orchard_nav::planner {
 
 /// Uniform basis matrix M of degree p: row i multiplies u^i, column k multiplies Q_{j+k}.
 /// @pre 1 <= degree <= 7.
-Eigen::MatrixXd uniformBasisMatrix(int degree);
+const Eigen::MatrixXd& uniformBasisMatrix(int degree);
 
 class UniformBSpline {
  public:
@@ -38,6 +38,9 @@ class UniformBSpline {
   /// d^order p / dt^order at t (clamped); order 0 is value(t). @pre order >= 0.
   Eigen::Vector2d derivative(double t, int order) const;
 
+  /// p(t) and p'(t) at once (one segment lookup); t is clamped to [0, duration()].
+  void positionAndVelocity(double t, Eigen::Vector2d* position, Eigen::Vector2d* velocity) const;
+
   /// max_i ||Q_{i+1} - Q_i|| / dt: an upper bound of the speed ||p'(t)|| on the whole curve
   /// (convex-hull property of the derivative spline).
   double speedBound() const;
@@ -45,17 +48,20 @@ class UniformBSpline {
   /// Times 0, step, 2 step, ..., with duration() always last. @pre step > 0.
   std::vector<double> timesByStep(double step) const;
   /// Times at which the arc length reaches 0, spacing, 2 spacing, ..., plus duration() last.
-  /// Arc length is integrated with chords no longer than spacing / 8. @pre spacing > 0.
+  /// Arc length is integrated with chords no longer than spacing / 2. @pre spacing > 0.
   std::vector<double> timesByArcLength(double spacing) const;
 
  private:
   /// Segment index and local parameter u in [0, 1] of time t (clamped).
   void locate(double t, int* segment, double* u) const;
+  /// p on `segment` at local parameter u in [0, 1].
+  Eigen::Vector2d segmentValue(int segment, double u) const;
 
   Eigen::Matrix2Xd q_;
   int degree_;
   double dt_;
-  Eigen::MatrixXd basis_;
+  /// Column j (p + 1) + i: the coefficient a_i of u^i on segment j.
+  Eigen::Matrix2Xd coefficients_;
 };
 
 }  // namespace orchard_nav::planner
