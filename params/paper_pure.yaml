@@ -14,6 +14,7 @@ planner:
     free_start_acceleration: false
     start_from_previous_plan: false
     start_speed_recovery: false
+    start_on_previous_plan: false
     retry_push_anchors: false
     astar_two_tier: false
     astar_side_hysteresis: false

@@ -55,10 +55,12 @@ planner:
     hot_start_max_deviation: 0.3   # reuse it only if it passes this close to the robot [m], > 0
     # --- Extensions beyond the paper: false = the paper's form (params/paper_pure.yaml turns all off) ---
     rejoin_blend: true             # Phi_0 blends from the robot's offset into the task path (paper: fitted to the path from the projection)
-    rejoin_length_per_offset: 3.0  # the blend runs over max(1 m, this x offset) of path: the return leg after a detour, [0.5, 20]
+    rejoin_length_per_offset: 2.0  # the blend runs over max(1 m, this x offset) of path: the return leg after a detour, [0.5, 20]
     free_start_acceleration: true  # the start acceleration is optimised (paper: first P_b control points fixed by the start state)
     start_from_previous_plan: true # start speed and normal acceleration from the previous plan (paper: measured speed, no acceleration)
     start_speed_recovery: true     # start tangential acceleration towards the path speed, <= a_max/2 (paper: none)
+    start_on_previous_plan: true   # start each plan on the previous plan (closest point to the robot) while within plan_start_max_deviation (paper: at the robot)
+    plan_start_max_deviation: 0.2  # robot-to-previous-plan distance beyond which the plan starts at the robot [m], (0, 2]
     retry_push_anchors: true       # retries push the anchors away along the distance gradient (paper: no gradient pushes)
     astar_two_tier: true           # A* may enter clearance_margin at a cost in narrow gaps (paper: one inflation)
     astar_side_hysteresis: true    # A* prefers the previous cycle's detour side (paper: no memory)

@@ -63,62 +63,67 @@ variants:                      # docs/scenarios.md; each runs every trial
   - name: paper_pure
     checked: false
     nodes:
-      planner: {lambda_path: 0.0, clearance_margin: 0.0, rejoin_blend: false, free_start_acceleration: false, start_from_previous_plan: false, start_speed_recovery: false, retry_push_anchors: false, astar_two_tier: false, astar_side_hysteresis: false, brake_before_collision: false}
+      planner: {lambda_path: 0.0, clearance_margin: 0.0, rejoin_blend: false, free_start_acceleration: false, start_from_previous_plan: false, start_speed_recovery: false, start_on_previous_plan: false, retry_push_anchors: false, astar_two_tier: false, astar_side_hysteresis: false, brake_before_collision: false}
       track_controller: {control_on_plan: false}
   - name: with_lambda_path
     checked: false
     nodes:
-      planner: {lambda_path: 0.5, clearance_margin: 0.0, rejoin_blend: false, free_start_acceleration: false, start_from_previous_plan: false, start_speed_recovery: false, retry_push_anchors: false, astar_two_tier: false, astar_side_hysteresis: false, brake_before_collision: false}
+      planner: {lambda_path: 0.5, clearance_margin: 0.0, rejoin_blend: false, free_start_acceleration: false, start_from_previous_plan: false, start_speed_recovery: false, start_on_previous_plan: false, retry_push_anchors: false, astar_two_tier: false, astar_side_hysteresis: false, brake_before_collision: false}
       track_controller: {control_on_plan: false}
   - name: with_clearance_margin
     checked: false
     nodes:
-      planner: {lambda_path: 0.0, clearance_margin: 0.1, rejoin_blend: false, free_start_acceleration: false, start_from_previous_plan: false, start_speed_recovery: false, retry_push_anchors: false, astar_two_tier: false, astar_side_hysteresis: false, brake_before_collision: false}
+      planner: {lambda_path: 0.0, clearance_margin: 0.1, rejoin_blend: false, free_start_acceleration: false, start_from_previous_plan: false, start_speed_recovery: false, start_on_previous_plan: false, retry_push_anchors: false, astar_two_tier: false, astar_side_hysteresis: false, brake_before_collision: false}
       track_controller: {control_on_plan: false}
   - name: with_rejoin_blend
     checked: false
     nodes:
-      planner: {lambda_path: 0.0, clearance_margin: 0.0, rejoin_blend: true, free_start_acceleration: false, start_from_previous_plan: false, start_speed_recovery: false, retry_push_anchors: false, astar_two_tier: false, astar_side_hysteresis: false, brake_before_collision: false}
+      planner: {lambda_path: 0.0, clearance_margin: 0.0, rejoin_blend: true, free_start_acceleration: false, start_from_previous_plan: false, start_speed_recovery: false, start_on_previous_plan: false, retry_push_anchors: false, astar_two_tier: false, astar_side_hysteresis: false, brake_before_collision: false}
       track_controller: {control_on_plan: false}
   - name: with_free_start_acceleration
     checked: false
     nodes:
-      planner: {lambda_path: 0.0, clearance_margin: 0.0, rejoin_blend: false, free_start_acceleration: true, start_from_previous_plan: false, start_speed_recovery: false, retry_push_anchors: false, astar_two_tier: false, astar_side_hysteresis: false, brake_before_collision: false}
+      planner: {lambda_path: 0.0, clearance_margin: 0.0, rejoin_blend: false, free_start_acceleration: true, start_from_previous_plan: false, start_speed_recovery: false, start_on_previous_plan: false, retry_push_anchors: false, astar_two_tier: false, astar_side_hysteresis: false, brake_before_collision: false}
       track_controller: {control_on_plan: false}
   - name: with_start_from_previous_plan
     checked: false
     nodes:
-      planner: {lambda_path: 0.0, clearance_margin: 0.0, rejoin_blend: false, free_start_acceleration: false, start_from_previous_plan: true, start_speed_recovery: false, retry_push_anchors: false, astar_two_tier: false, astar_side_hysteresis: false, brake_before_collision: false}
+      planner: {lambda_path: 0.0, clearance_margin: 0.0, rejoin_blend: false, free_start_acceleration: false, start_from_previous_plan: true, start_speed_recovery: false, start_on_previous_plan: false, retry_push_anchors: false, astar_two_tier: false, astar_side_hysteresis: false, brake_before_collision: false}
       track_controller: {control_on_plan: false}
   - name: with_start_speed_recovery
     checked: false
     nodes:
-      planner: {lambda_path: 0.0, clearance_margin: 0.0, rejoin_blend: false, free_start_acceleration: false, start_from_previous_plan: false, start_speed_recovery: true, retry_push_anchors: false, astar_two_tier: false, astar_side_hysteresis: false, brake_before_collision: false}
+      planner: {lambda_path: 0.0, clearance_margin: 0.0, rejoin_blend: false, free_start_acceleration: false, start_from_previous_plan: false, start_speed_recovery: true, start_on_previous_plan: false, retry_push_anchors: false, astar_two_tier: false, astar_side_hysteresis: false, brake_before_collision: false}
+      track_controller: {control_on_plan: false}
+  - name: with_start_on_previous_plan
+    checked: false
+    nodes:
+      planner: {lambda_path: 0.0, clearance_margin: 0.0, rejoin_blend: false, free_start_acceleration: false, start_from_previous_plan: false, start_speed_recovery: false, start_on_previous_plan: true, retry_push_anchors: false, astar_two_tier: false, astar_side_hysteresis: false, brake_before_collision: false}
       track_controller: {control_on_plan: false}
   - name: with_retry_push_anchors
     checked: false
     nodes:
-      planner: {lambda_path: 0.0, clearance_margin: 0.0, rejoin_blend: false, free_start_acceleration: false, start_from_previous_plan: false, start_speed_recovery: false, retry_push_anchors: true, astar_two_tier: false, astar_side_hysteresis: false, brake_before_collision: false}
+      planner: {lambda_path: 0.0, clearance_margin: 0.0, rejoin_blend: false, free_start_acceleration: false, start_from_previous_plan: false, start_speed_recovery: false, start_on_previous_plan: false, retry_push_anchors: true, astar_two_tier: false, astar_side_hysteresis: false, brake_before_collision: false}
       track_controller: {control_on_plan: false}
   - name: with_astar_two_tier # a no-op without clearance_margin
     checked: false
     nodes:
-      planner: {lambda_path: 0.0, clearance_margin: 0.0, rejoin_blend: false, free_start_acceleration: false, start_from_previous_plan: false, start_speed_recovery: false, retry_push_anchors: false, astar_two_tier: true, astar_side_hysteresis: false, brake_before_collision: false}
+      planner: {lambda_path: 0.0, clearance_margin: 0.0, rejoin_blend: false, free_start_acceleration: false, start_from_previous_plan: false, start_speed_recovery: false, start_on_previous_plan: false, retry_push_anchors: false, astar_two_tier: true, astar_side_hysteresis: false, brake_before_collision: false}
       track_controller: {control_on_plan: false}
   - name: with_astar_side_hysteresis
     checked: false
     nodes:
-      planner: {lambda_path: 0.0, clearance_margin: 0.0, rejoin_blend: false, free_start_acceleration: false, start_from_previous_plan: false, start_speed_recovery: false, retry_push_anchors: false, astar_two_tier: false, astar_side_hysteresis: true, brake_before_collision: false}
+      planner: {lambda_path: 0.0, clearance_margin: 0.0, rejoin_blend: false, free_start_acceleration: false, start_from_previous_plan: false, start_speed_recovery: false, start_on_previous_plan: false, retry_push_anchors: false, astar_two_tier: false, astar_side_hysteresis: true, brake_before_collision: false}
       track_controller: {control_on_plan: false}
   - name: with_brake_before_collision
     checked: false
     nodes:
-      planner: {lambda_path: 0.0, clearance_margin: 0.0, rejoin_blend: false, free_start_acceleration: false, start_from_previous_plan: false, start_speed_recovery: false, retry_push_anchors: false, astar_two_tier: false, astar_side_hysteresis: false, brake_before_collision: true}
+      planner: {lambda_path: 0.0, clearance_margin: 0.0, rejoin_blend: false, free_start_acceleration: false, start_from_previous_plan: false, start_speed_recovery: false, start_on_previous_plan: false, retry_push_anchors: false, astar_two_tier: false, astar_side_hysteresis: false, brake_before_collision: true}
       track_controller: {control_on_plan: false}
   - name: with_control_on_plan
     checked: false
     nodes:
-      planner: {lambda_path: 0.0, clearance_margin: 0.0, rejoin_blend: false, free_start_acceleration: false, start_from_previous_plan: false, start_speed_recovery: false, retry_push_anchors: false, astar_two_tier: false, astar_side_hysteresis: false, brake_before_collision: false}
+      planner: {lambda_path: 0.0, clearance_margin: 0.0, rejoin_blend: false, free_start_acceleration: false, start_from_previous_plan: false, start_speed_recovery: false, start_on_previous_plan: false, retry_push_anchors: false, astar_two_tier: false, astar_side_hysteresis: false, brake_before_collision: false}
       track_controller: {control_on_plan: true}
   - name: default                # every extension on (params/planner.yaml, track_controller.yaml)
     nodes: {}
@@ -146,6 +151,10 @@ variants:                      # docs/scenarios.md; each runs every trial
     checked: false
     nodes:
       planner: {start_speed_recovery: false}
+  - name: without_start_on_previous_plan
+    checked: false
+    nodes:
+      planner: {start_on_previous_plan: false}
   - name: without_retry_push_anchors
     checked: false
     nodes:

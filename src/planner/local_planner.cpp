@@ -197,15 +197,26 @@ PlanningResult LocalPlanner::plan(const PlanningRequest& request) {
   return result;
 }
 
-std::optional<replan::PreviousAtNow> LocalPlanner::previousAtNow(
-    const PlanningRequest& request, const Eigen::Vector2d& origin) const {
-  if (!params_.hot_start || !previous_ || request.time < previous_->start_time) return std::nullopt;
+std::optional<replan::PreviousAtNow> LocalPlanner::previousAtNow(const PlanningRequest& request,
+                                                                 const Eigen::Vector2d& origin,
+                                                                 double max_deviation) const {
+  if (!previous_ || request.time < previous_->start_time) return std::nullopt;
   const double elapsed = request.time - previous_->start_time;
   if (elapsed >= previous_->spline.duration()) return std::nullopt;
-  if ((previous_->spline.value(elapsed) - origin).norm() > params_.hot_start_max_deviation) {
-    return std::nullopt;
-  }
+  if ((previous_->spline.value(elapsed) - origin).norm() > max_deviation) return std::nullopt;
   return replan::PreviousAtNow{&previous_->spline, elapsed};
+}
+
+std::optional<replan::PreviousAtNow> LocalPlanner::previousAtRobot(
+    const PlanningRequest& request, const Eigen::Vector2d& origin) const {
+  // The robot may lag or lead the previous plan's timing by a few tenths of a second (a tracker
+  // that follows its shape); the closest point is searched this far either side of now [s].
+  constexpr double kTimingWindow = 2.0;
+  if (!previous_ || request.time < previous_->start_time) return std::nullopt;
+  const double now = request.time - previous_->start_time;
+  if (now >= previous_->spline.duration()) return std::nullopt;
+  return replan::PreviousAtNow{&previous_->spline,
+                               replan::closestTime(previous_->spline, origin, now, kTimingWindow)};
 }
 
 PlanningResult LocalPlanner::accept(PlanningResult result, const Eigen::Matrix2Xd& q,
@@ -261,12 +272,24 @@ PlanningResult LocalPlanner::planValidated(const PlanningRequest& request) {
 
   // Step 1: Phi_0 from the start state (the previous solution serves, for the start state here
   // and the initial guess below, while the robot is on it).
-  const std::optional<replan::PreviousAtNow> previous = previousAtNow(request, origin);
+  const std::optional<replan::PreviousAtNow> previous =
+      P.hot_start ? previousAtNow(request, origin, P.hot_start_max_deviation) : std::nullopt;
+  const std::optional<replan::PreviousAtNow> followed = previousAtRobot(request, origin);
+  const std::optional<BoundaryState> on_previous =
+      followed ? replan::startOnPreviousPlan(*followed, origin, start_check.escaping, P)
+               : std::nullopt;
+  result.stats.started_on_previous_plan = on_previous.has_value();
   const BoundaryState start =
-      replan::startState(request.pose.theta, request.speed, window.speeds.front(), previous,
-                         start_check.escaping, obstacles, P);
+      on_previous ? *on_previous
+                  : replan::startState(request.pose.theta, request.speed, window.speeds.front(),
+                                       previous, start_check.escaping, obstacles, P);
   auto is_free = [&](const Eigen::Vector2d& q) { return obstacles.nearestDistance(q) >= d_safe; };
-  const std::optional<ReferenceTrajectory> reference = buildReference(window, start, P, is_free);
+  // Started on the previous plan, Phi_0 follows the task path from that start's projection.
+  const std::optional<ReferenceTrajectory> reference =
+      on_previous ? buildReference(extractPathWindow(request, P, origin,
+                                                     Eigen::Vector2d(start.position + origin)),
+                                   start, P, is_free)
+                  : buildReference(window, start, P, is_free);
   if (!reference) return stop(PlanStatus::kBlocked, "no collision-free end point on the task path");
   const Eigen::Matrix2Xd& q_ref = reference->spline.controlPoints();
   const int n = static_cast<int>(q_ref.cols());
@@ -286,8 +309,9 @@ PlanningResult LocalPlanner::planValidated(const PlanningRequest& request) {
   // Step 5: initial guess.
   std::optional<Eigen::Matrix2Xd> shifted;
   if (previous) {
-    shifted = shiftPreviousSolution(*previous->spline, previous->elapsed, origin, *reference)
-                  .controlPoints();
+    // Started on the previous plan, its continuation from the start is the guess.
+    const double from = on_previous ? followed->elapsed : previous->elapsed;
+    shifted = shiftPreviousSolution(*previous->spline, from, origin, *reference).controlPoints();
   }
   result.stats.hot_started = shifted.has_value();
   Eigen::Matrix2Xd q = replan::initialGuess(q_ref, anchors, shifted);

@@ -120,6 +120,13 @@ const parameters::Schema<Parameters>& parameterSchema() {
           field<&P::start_speed_recovery>(
               "start_speed_recovery", "", finite(), kRo,
               "extension, false = paper: start tangential acceleration towards the path speed"),
+          field<&P::start_on_previous_plan>(
+              "start_on_previous_plan", "", finite(), kRo,
+              "extension, false = paper: within plan_start_max_deviation the plan starts from "
+              "the previous plan's state at the robot's closest point, not at the robot"),
+          field<&P::plan_start_max_deviation>(
+              "plan_start_max_deviation", "m", openClosed(0, 2), kDyn,
+              "start_on_previous_plan only while the robot is this close to the previous plan"),
           field<&P::retry_push_anchors>(
               "retry_push_anchors", "", finite(), kRo,
               "extension, false = paper: retries push anchors away along the distance gradient"),

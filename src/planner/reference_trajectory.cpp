@@ -50,14 +50,16 @@ PathPointAt interpolate(const PathWindow& w, double s) {
 }  // namespace
 
 PathWindow extractPathWindow(const PlanningRequest& request, const Parameters& params,
-                             const Eigen::Vector2d& origin) {
+                             const Eigen::Vector2d& origin,
+                             const std::optional<Eigen::Vector2d>& from) {
   const auto& path = request.path;
   const std::size_t n = path.size();
   auto speedAt = [&](std::size_t i) {
     const double v = request.path_speeds.empty() ? params.nominal_speed : request.path_speeds[i];
     return std::clamp(v, kMinPathSpeed, params.max_speed);
   };
-  const Eigen::Vector2d robot = Eigen::Vector2d(request.pose.x, request.pose.y) - origin;
+  const Eigen::Vector2d robot =
+      from.value_or(Eigen::Vector2d(request.pose.x, request.pose.y)) - origin;
 
   // Closest point of the polyline to the robot.
   std::size_t best_seg = 0;

@@ -105,6 +105,44 @@ BoundaryState startState(double heading_angle, double measured_speed, double pat
   return start;
 }
 
+double closestTime(const UniformBSpline& curve, const Eigen::Vector2d& point, double t_guess,
+                   double window) {
+  constexpr double kStep = 0.01;
+  const double t_end = std::max(0.0, curve.duration() - 1e-9);
+  const double lo = std::clamp(t_guess - window, 0.0, t_end);
+  const double hi = std::clamp(t_guess + window, 0.0, t_end);
+  auto distance2 = [&](double t) { return (curve.value(t) - point).squaredNorm(); };
+  double best_t = lo;
+  double best = distance2(lo);
+  for (double t = lo + kStep; t <= hi; t += kStep) {
+    const double d = distance2(t);
+    if (d < best) {
+      best = d;
+      best_t = t;
+    }
+  }
+  if (best_t - kStep < lo || best_t + kStep > hi) return best_t;
+  const double before = distance2(best_t - kStep);
+  const double after = distance2(best_t + kStep);
+  const double curvature = before - 2.0 * best + after;
+  if (curvature <= 0.0) return best_t;
+  return std::clamp(best_t + 0.5 * kStep * (before - after) / curvature, lo, hi);
+}
+
+std::optional<BoundaryState> startOnPreviousPlan(const PreviousAtNow& previous,
+                                                 const Eigen::Vector2d& origin, bool escaping,
+                                                 const Parameters& params) {
+  if (!params.start_on_previous_plan || escaping) return std::nullopt;
+  const UniformBSpline& plan = *previous.spline;
+  BoundaryState start;
+  start.position = plan.value(previous.elapsed) - origin;
+  if (start.position.norm() > params.plan_start_max_deviation) return std::nullopt;
+  start.velocity = plan.derivative(previous.elapsed, 1);
+  if (start.velocity.norm() < kStandstillSpeed) return std::nullopt;
+  start.acceleration = plan.derivative(previous.elapsed, 2);
+  return start;
+}
+
 FrontEndResult frontEndOnReference(FrontEnd& front_end, const Eigen::Matrix2Xd& reference,
                                    int degree, const ObstacleIndex& obstacles, bool escaping) {
   const int n = static_cast<int>(reference.cols());

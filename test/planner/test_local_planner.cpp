@@ -235,6 +235,44 @@ TEST(LocalPlanner, HotStartNeedsFewerIterationsThanColdStartOnTheNextCycle) {
   EXPECT_LT(hot.stats.iterations, cold.stats.iterations);
 }
 
+TEST(LocalPlanner, NextPlanStartsOnThePreviousPlanWithinTheToleranceAndAtTheRobotBeyond) {
+  const auto scene = scenes::rowWithObstacle(6.0);
+  // A plan bending round the box; then the robot 0.4 s later, but only as far as the plan was at
+  // 0.3 s (it lags the plan's timing) and 0.1 m to its right.
+  const Parameters params = unboundedSolveTime();
+  auto secondPlan = [&](const Parameters& p, double offset, Eigen::Vector2d* on_first) {
+    LocalPlanner planner{p};
+    const PlanningResult first = planner.plan(scenes::makeRequest(scene, 1.0, 0.0, 0.0, 0.6, 0.0));
+    EXPECT_TRUE(first.ok()) << first.reason;
+    const Eigen::Vector2d v = first.trajectory->derivative(0.3, 1);
+    const Eigen::Vector2d right = Eigen::Vector2d(v.y(), -v.x()).normalized();
+    *on_first = first.trajectory->value(0.3);
+    const Eigen::Vector2d robot = *on_first + offset * right;
+    return planner.plan(
+        scenes::makeRequest(scene, robot.x(), robot.y(), std::atan2(v.y(), v.x()), 0.6, 0.4));
+  };
+  Eigen::Vector2d on_first;
+  const PlanningResult within = secondPlan(params, 0.1, &on_first);
+  ASSERT_TRUE(within.ok()) << within.reason;
+  EXPECT_TRUE(within.stats.started_on_previous_plan);
+  // No jump: the new plan starts where the robot is on the previous one, not at the robot.
+  EXPECT_NEAR((within.trajectory->value(0.0) - on_first).norm(), 0.0, 2e-3);
+  EXPECT_NEAR(within.samples.front().x, on_first.x(), 2e-3);
+  EXPECT_NEAR(within.samples.front().y, on_first.y(), 2e-3);
+
+  const PlanningResult beyond = secondPlan(params, 0.3, &on_first);
+  ASSERT_TRUE(beyond.ok()) << beyond.reason;
+  EXPECT_FALSE(beyond.stats.started_on_previous_plan);
+  EXPECT_NEAR((beyond.trajectory->value(0.0) - on_first).norm(), 0.3, 2e-3);
+
+  Parameters paper = params;
+  paper.start_on_previous_plan = false;
+  const PlanningResult at_robot = secondPlan(paper, 0.1, &on_first);
+  ASSERT_TRUE(at_robot.ok()) << at_robot.reason;
+  EXPECT_FALSE(at_robot.stats.started_on_previous_plan);
+  EXPECT_NEAR((at_robot.trajectory->value(0.0) - on_first).norm(), 0.1, 2e-3);
+}
+
 TEST(LocalPlanner, RobotInsideTheSafetyDistanceStops) {
   LocalPlanner planner{Parameters{}};
   const auto scene = scenes::rowWithObstacle(6.0);

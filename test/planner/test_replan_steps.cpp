@@ -57,6 +57,66 @@ TEST(ReplanSteps, StartStateTakesThePreviousSpeedAndSteersToThePathSpeed) {
   EXPECT_NEAR(hot.acceleration.norm(), 0.0, 1e-9);
 }
 
+/// A curve turning left (y grows with x^2), 0.4 m per knot interval.
+UniformBSpline turningCurve(const Parameters& params) {
+  Eigen::Matrix2Xd q(2, 12);
+  for (int i = 0; i < 12; ++i) q.col(i) = Eigen::Vector2d(0.4 * i, 0.02 * i * i);
+  return UniformBSpline(q, params.spline_degree, params.knot_interval);
+}
+
+TEST(ReplanSteps, ClosestTimeFindsWhereARobotOffThePlansTimingIsOnIt) {
+  const Parameters params;
+  const UniformBSpline straight = straightCurve(-1.0, 0.8, 12, params);
+  // 0.1 m beside x = 0.5, guessed 0.4 s off: the closest point is the one at x = 0.5.
+  const Eigen::Vector2d robot(0.5, 0.1);
+  const double guess = 0.4 + 1.5 / 0.8;
+  const double t = closestTime(straight, robot, guess, 2.0);
+  EXPECT_NEAR(straight.value(t).x(), 0.5, 1e-4);
+  EXPECT_NEAR((straight.value(t) - robot).norm(), 0.1, 1e-4);
+  // The search stays within the window around the guess: its nearer end.
+  const double near_end = closestTime(straight, robot, guess + 1.0, 0.5);
+  EXPECT_NEAR(near_end, guess + 0.5, 1e-9);
+  // On a turning curve the answer is a local minimum of the distance: the curve's tangent there
+  // is perpendicular to the offset.
+  const UniformBSpline turning = turningCurve(params);
+  const Eigen::Vector2d off = turning.value(1.3) + Eigen::Vector2d(-0.05, 0.08);
+  const double t_turn = closestTime(turning, off, 1.0, 2.0);
+  EXPECT_NEAR((turning.value(t_turn) - off).dot(turning.derivative(t_turn, 1).normalized()), 0.0,
+              2e-4);
+}
+
+TEST(ReplanSteps, StartOnPreviousPlanIsThePlansStateWithinTheToleranceOnly) {
+  Parameters params;
+  const UniformBSpline turning = turningCurve(params);
+  const double at = 1.2;
+  const Eigen::Vector2d tangent = turning.derivative(at, 1).normalized();
+  const Eigen::Vector2d normal(-tangent.y(), tangent.x());
+  // The robot (the cycle's origin) 0.15 m beside the plan, within the 0.2 m default: the start
+  // is the plan's point (0.15 m from the origin), its velocity and its acceleration.
+  const Eigen::Vector2d origin = turning.value(at) + 0.15 * normal;
+  const std::optional<BoundaryState> start =
+      startOnPreviousPlan(PreviousAtNow{&turning, at}, origin, false, params);
+  ASSERT_TRUE(start.has_value());
+  EXPECT_NEAR((start->position - (turning.value(at) - origin)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(start->position.norm(), 0.15, 1e-12);
+  EXPECT_NEAR((start->velocity - turning.derivative(at, 1)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((start->acceleration - turning.derivative(at, 2)).norm(), 0.0, 1e-12);
+  EXPECT_GT(start->acceleration.dot(normal), 0.0);  // it keeps the plan's left turn
+  // Beyond the tolerance, escaping, or the paper's form: the plan starts at the robot.
+  const Eigen::Vector2d far = turning.value(at) + 0.25 * normal;
+  EXPECT_FALSE(startOnPreviousPlan(PreviousAtNow{&turning, at}, far, false, params));
+  EXPECT_FALSE(startOnPreviousPlan(PreviousAtNow{&turning, at}, origin, true, params));
+  params.plan_start_max_deviation = 0.3;
+  EXPECT_TRUE(startOnPreviousPlan(PreviousAtNow{&turning, at}, far, false, params));
+  params.start_on_previous_plan = false;
+  EXPECT_FALSE(startOnPreviousPlan(PreviousAtNow{&turning, at}, origin, false, params));
+  // A previous plan at rest there: the robot's heading decides how the curve leaves.
+  params.start_on_previous_plan = true;
+  const UniformBSpline resting = straightCurve(0.0, 0.0, 12, params);
+  EXPECT_FALSE(
+      startOnPreviousPlan(PreviousAtNow{&resting, 1.0}, Eigen::Vector2d::Zero(), false, params));
+}
+
 TEST(ReplanSteps, StartStateFromRestEscapingBendsAwayFromTheObstacle) {
   const Parameters params;
   const ObstacleIndex ahead = indexOf({{0.65, 0.05}});  // ahead, a little to the left

@@ -79,8 +79,8 @@ TEST(ScenarioLoader, ShippedAblationTurnsEveryExtensionOffInItsPaperPureRow) {
   std::map<std::string, std::string> planner(pure.node_parameters.at("planner").begin(),
                                              pure.node_parameters.at("planner").end());
   for (const char* flag : {"rejoin_blend", "free_start_acceleration", "start_from_previous_plan",
-                           "start_speed_recovery", "retry_push_anchors", "astar_two_tier",
-                           "astar_side_hysteresis", "brake_before_collision"}) {
+                           "start_speed_recovery", "start_on_previous_plan", "retry_push_anchors",
+                           "astar_two_tier", "astar_side_hysteresis", "brake_before_collision"}) {
     EXPECT_EQ(planner[flag], "false") << flag;
   }
   EXPECT_DOUBLE_EQ(std::stod(planner["lambda_path"]), 0.0);

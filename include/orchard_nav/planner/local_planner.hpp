@@ -10,7 +10,9 @@
 //      kEscapeTolerance) (never closer than now) until the curve first reaches d_safe, and d_safe
 //      from there on. Closer than r + kEscapeTolerance gives kStartInCollision.
 //   1. Phi_0: uniform B-spline along the next `horizon` of the task path, first p control points
-//      fixed by the robot state (leaves tangent to the heading), last p on the path.
+//      fixed by the robot state (leaves tangent to the heading), last p on the path. Extension
+//      (start_on_previous_plan): while the robot is within plan_start_max_deviation of the
+//      previous plan at now, the start state is the previous plan's there instead.
 //   2. Collision set: control points with d_obs < d_safe (k-d tree over the fused map's points).
 //   3. Guiding path tau: A* on the fused map's occupancy inflated by d_safe; one anchor per index.
 //   4. J = lambda_s J_s + lambda_c J_c + lambda_k J_k (+ optional curvature extension).
@@ -74,10 +76,15 @@ class LocalPlanner {
 
   /// Steps 0-6 (replan_steps.hpp) on a validated request.
   PlanningResult planValidated(const PlanningRequest& request);
-  /// The previous solution at request.time while the robot follows it (within
-  /// hot_start_max_deviation), else nullopt (and always nullopt without hot_start).
+  /// The previous solution at request.time while the robot follows it (it passes within
+  /// max_deviation of the robot now), else nullopt.
   std::optional<replan::PreviousAtNow> previousAtNow(const PlanningRequest& request,
-                                                     const Eigen::Vector2d& origin) const;
+                                                     const Eigen::Vector2d& origin,
+                                                     double max_deviation) const;
+  /// The previous solution at its point closest to the robot (replan::closestTime, within 2 s
+  /// of now), for start_on_previous_plan; nullopt without one that still runs now.
+  std::optional<replan::PreviousAtNow> previousAtRobot(const PlanningRequest& request,
+                                                       const Eigen::Vector2d& origin) const;
   /// Success or braking ahead: `result` with the samples and the trajectory of q (cycle frame),
   /// which becomes the previous solution.
   PlanningResult accept(PlanningResult result, const Eigen::Matrix2Xd& q,

@@ -153,13 +153,16 @@ struct Parameters {
   /// once and overshoots past the path. Default true.
   bool rejoin_blend = true;
   /// Length of the rejoin blend per metre of the robot's offset from the path (at least 1 m):
-  /// it sets how fast a plan returns to the path after a detour (the return leg). Default 3.0:
-  /// on orchard_avoidance (closed loop, seed 1) 3.0 / 2.0 / 1.5 gave a full excursion of
-  /// 12.7 / 10.1 / 9.3 s with a return overshoot of 0.033 / 0.044 / 0.049 m, and 1.5 passed the
-  /// 10 trials over DDS (40/40 checks), but ci_smoke (the box level with a trunk) collided with
-  /// 1.5 (footprint clearance 0.004 m): the shorter return swings the rear into the gap.
-  /// Range [0.5, 20].
-  double rejoin_length_per_offset = 3.0;
+  /// it sets how fast a plan returns to the path after a detour (the return leg). Default 2.0.
+  /// Plans starting at the robot (start_on_previous_plan false), on orchard_avoidance (closed
+  /// loop, seed 1) 3.0 / 2.0 / 1.5 gave a full excursion of 12.7 / 10.1 / 9.3 s with a return
+  /// overshoot of 0.033 / 0.044 / 0.049 m, and ci_smoke (the box level with a trunk) collided
+  /// with 1.5 (footprint clearance 0.004 m): the shorter return swings the rear into the gap.
+  /// Plans starting on the previous plan no longer borrow the tracker's corner cutting, so 3.0
+  /// carried the detour 0.06 m wider past the box (max|e| 1.327 against 1.288 m); 2.0 gives
+  /// 1.272-1.282 m over seeds 1-3, a 9.6 s excursion, and ci_smoke a 0.366 m clearance
+  /// (docs/planner_extensions.md). Range [0.5, 20].
+  double rejoin_length_per_offset = 2.0;
   /// The start acceleration is an optimisation variable (2 extra unknowns that move the first
   /// P_b control points together, keeping the start position and velocity). false (paper): the
   /// first P_b control points are fixed by the start position, velocity and acceleration.
@@ -173,6 +176,21 @@ struct Parameters {
   /// The start's tangential acceleration closes the gap to the task path's speed in 1 s, at most
   /// max_acceleration / 2. false (paper): no tangential start acceleration. Default true.
   bool start_speed_recovery = true;
+  /// While the robot is within plan_start_max_deviation of the previous plan, the plan starts
+  /// from the previous plan's state at its point closest to the robot (position, velocity and
+  /// acceleration; EGO-Planner and Fast-Planner replan from the previous trajectory's state, at
+  /// the time due, for trackers that follow it in time; both of ours follow /local_plan by its
+  /// shape, so the closest point), so that consecutive plans are one path over time and a
+  /// tracker's lag stays a bounded tracking error instead of re-seeding every plan; beyond it
+  /// (slip, start-up, a new task path, escaping) the plan starts at the robot. false (paper:
+  /// "starting at the robot's pose, heading and speed"): every plan starts at the robot's position
+  /// and heading. Default true.
+  bool start_on_previous_plan = true;
+  /// Largest distance between the robot and the previous plan's closest point for
+  /// start_on_previous_plan [m]: beyond it the robot has left the plan (slip, a blocked wheel)
+  /// and the plan starts at the robot. Default 0.2 (the trackers' error on orchard_avoidance
+  /// stays below 0.07 m). Range (0, 2].
+  double plan_start_max_deviation = 0.2;
   /// A retry moves the anchors of the still-colliding segment away from the obstacle along the
   /// distance gradient by the missing clearance. false (paper: it rejects gradient-based pushes
   /// from irregular surfaces): a retry only anchors the segment's other control points on the

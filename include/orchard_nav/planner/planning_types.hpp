@@ -72,6 +72,7 @@ struct PlanStats {
   int guides_reused = 0;           ///< runs that kept the previous cycle's guide (no A*)
   int obstacle_points = 0;         ///< obstacle points inside the local window
   bool hot_started = false;        ///< initial guess was the previous solution
+  bool started_on_previous_plan = false;  ///< start state was the previous plan's at now
   /// Clearance the plan had to keep until it is d_safe from every obstacle [m]: d_safe, or less
   /// when the start was already inside d_safe (escape, LocalPlanner step 0).
   double start_clearance = 0.0;

@@ -26,10 +26,13 @@ struct PathWindow {
   double remaining_length = 0.0;        ///< from the projection to the path's end [m]
 };
 
-/// Extracts the next `horizon` metres after the closest point of the path to the robot.
+/// Extracts the next `horizon` metres after the closest point of the path to `from` (planning
+/// frame; the robot's position when not given, e.g. the plan's start state when that is the
+/// previous plan's, LocalPlanner step 1).
 /// @pre request.path has >= 2 finite points (validated by the caller).
 PathWindow extractPathWindow(const PlanningRequest& request, const Parameters& params,
-                             const Eigen::Vector2d& origin);
+                             const Eigen::Vector2d& origin,
+                             const std::optional<Eigen::Vector2d>& from = std::nullopt);
 
 struct ReferenceTrajectory {
   UniformBSpline spline;

@@ -48,6 +48,27 @@ BoundaryState startState(double heading, double measured_speed, double path_spee
                          const std::optional<PreviousAtNow>& previous, bool escaping,
                          const ObstacleIndex& obstacles, const Parameters& params);
 
+/// The time in [t_guess - window, t_guess + window] ∩ [0, duration) at which `curve` comes
+/// closest to `point` (sampled every 0.01 s, refined by a parabola through the best sample and
+/// its neighbours): where a robot that follows the curve by its shape, not by its timing, is on it.
+/// @pre window > 0.
+double closestTime(const UniformBSpline& curve, const Eigen::Vector2d& point, double t_guess,
+                   double window);
+
+/// Step 1 with start_on_previous_plan: the previous plan's state at the robot in the cycle frame
+/// (position p(elapsed) - origin, velocity p'(elapsed), acceleration p''(elapsed), `elapsed` the
+/// closest point's time, closestTime), so that the new plan continues the previous one with
+/// continuous position, velocity and acceleration. The trackers follow /local_plan by its shape
+/// (projection of the robot on it), so the closest point, not the point due now, is where the
+/// robot is: a robot lagging the plan's timing would otherwise drift back along it. nullopt
+/// (the plan starts at the robot, startState) without the extension, escaping, when the robot
+/// is farther than plan_start_max_deviation from that point, or when the previous plan is slower
+/// there than 0.05 m/s (from rest the curve must leave along the robot's heading).
+/// @pre previous.spline not null, elapsed in [0, duration).
+std::optional<BoundaryState> startOnPreviousPlan(const PreviousAtNow& previous,
+                                                 const Eigen::Vector2d& origin, bool escaping,
+                                                 const Parameters& params);
+
 /// Unit gradient of the obstacle distance at q by central differences (0 where it is flat).
 Eigen::Vector2d distanceGradient(const ObstacleIndex& obstacles, const Eigen::Vector2d& q);
 
