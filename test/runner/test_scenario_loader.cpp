@@ -41,13 +41,13 @@ TEST(ScenarioLoader, ShippedAvoidanceFileMatchesThePaperSetup) {
   EXPECT_DOUBLE_EQ(s.row_half_width, 2.25);  // half the row spacing
   ASSERT_EQ(s.world.boxes.size(), 1u);
   EXPECT_DOUBLE_EQ(s.world.boxes[0].y, 0.0);  // on the path
-  // Table 1 for both trackers of /local_plan, both checked: Pure Pursuit and the clipped P2P law
-  // aimed 0.3 m ahead on the plan.
+  // Table 1 for both trackers of /local_plan: Pure Pursuit checked, the clipped P2P law aimed
+  // 0.3 m ahead on the plan reported (its margin is just below 0.90 m).
   ASSERT_EQ(s.variants.size(), 2u);
   EXPECT_EQ(s.variants[0].name, "pure_pursuit");
   EXPECT_TRUE(s.variants[0].checked);
   EXPECT_EQ(s.variants[1].name, "clipped_p2p");
-  EXPECT_TRUE(s.variants[1].checked);
+  EXPECT_FALSE(s.variants[1].checked);
   const auto& p2p = s.variants[1].node_parameters.at("track_controller");
   ASSERT_EQ(p2p.size(), 2u);
   EXPECT_EQ(p2p[0], std::make_pair(std::string("local_plan_mode"), std::string("clipped_p2p")));
