@@ -18,6 +18,14 @@ void require(bool condition, const std::string& what) {
   }
 }
 
+// Row-major index of the cell holding grid coordinates (fx, fy), or -1 outside the nx x ny grid.
+int gridCell(double fx, double fy, int nx, int ny) {
+  if (!(fx >= 0.0 && fy >= 0.0 && fx < nx && fy < ny)) {
+    return -1;
+  }
+  return static_cast<int>(fy) * nx + static_cast<int>(fx);
+}
+
 }  // namespace
 
 GroundFilter::GroundFilter(const GroundParameters& parameters, const AxisBox& region)
@@ -53,10 +61,7 @@ GroundFilter::GroundFilter(const GroundParameters& parameters, const AxisBox& re
 int GroundFilter::cellIndex(float x, float y) const {
   const double fx = (static_cast<double>(x) - region_.min_x) * inverse_cell_;
   const double fy = (static_cast<double>(y) - region_.min_y) * inverse_cell_;
-  if (!(fx >= 0.0 && fy >= 0.0 && fx < nx_ && fy < ny_)) {
-    return -1;
-  }
-  return static_cast<int>(fy) * nx_ + static_cast<int>(fx);
+  return gridCell(fx, fy, nx_, ny_);
 }
 
 float GroundFilter::groundHeightAt(float x, float y) const {
@@ -68,21 +73,35 @@ void GroundFilter::removeGround(std::vector<Point3f>& points) {
   const auto rank = static_cast<std::size_t>(parameters_.rank);
   std::fill(count_.begin(), count_.end(), 0);
 
-  // 1. Per cell, the `rank` lowest z values, kept sorted by insertion (rank is small).
+  // 1. Per cell, the `rank` lowest z values, kept sorted by insertion (rank is small). In
+  //    locals: a store through count_'s uint8_t may alias anything, so members and the
+  //    vectors' data pointers would be reloaded after every point.
   point_cells_.resize(points.size());
-  for (std::size_t k = 0; k < points.size(); ++k) {
-    const Point3f& p = points[k];
-    const int cell = cellIndex(p.x, p.y);
-    point_cells_[k] = cell;
+  const Point3f* const point = points.data();
+  int* const point_cell = point_cells_.data();
+  float* const lowest_base = lowest_.data();
+  std::uint8_t* const count = count_.data();
+  const double min_x = region_.min_x;
+  const double min_y = region_.min_y;
+  const double inverse_cell = inverse_cell_;
+  const int nx = nx_;
+  const int ny = ny_;
+  for (std::size_t k = 0, n_points = points.size(); k < n_points; ++k) {
+    const Point3f& p = point[k];
+    const double fx = (static_cast<double>(p.x) - min_x) * inverse_cell;
+    const double fy = (static_cast<double>(p.y) - min_y) * inverse_cell;
+    const int cell = gridCell(fx, fy, nx, ny);
+    point_cell[k] = cell;
     if (cell < 0) {
       continue;
     }
-    float* lowest = &lowest_[static_cast<std::size_t>(cell) * rank];
-    std::uint8_t& n = count_[static_cast<std::size_t>(cell)];
-    if (n == rank && p.z >= lowest[rank - 1]) {
+    float* lowest = lowest_base + static_cast<std::size_t>(cell) * rank;
+    const std::size_t held = count[cell];
+    if (held == rank && p.z >= lowest[rank - 1]) {
       continue;
     }
-    std::size_t i = (n < rank) ? n++ : rank - 1;
+    std::size_t i = held < rank ? held : rank - 1;
+    count[cell] = static_cast<std::uint8_t>(held < rank ? held + 1 : held);
     while (i > 0 && lowest[i - 1] > p.z) {
       lowest[i] = lowest[i - 1];
       --i;

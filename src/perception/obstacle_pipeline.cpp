@@ -56,7 +56,8 @@ struct ObstaclePipeline::Impl {
   GroundFilter ground;
   detail::PclFilters voxel_grid;
   detail::IsolatedReturnFilter isolated;
-  std::vector<Point3f> base_link;  // reused between clouds: no allocation once warm
+  std::vector<Point3f> read_buffer;  // the read pass's output, as large as the largest cloud
+  std::vector<Point3f> base_link;    // reused between clouds: no allocation once warm
 };
 
 const char* toString(ProcessError error) {
@@ -119,19 +120,30 @@ ProcessResult ObstaclePipeline::process(const PointCloudData& cloud, PointBytes 
     result.error = ProcessError::kMalformedCloud;
     return result;
   }
-  std::vector<Point3f>& points = impl_->base_link;
-  points.clear();
+  // Locals, not members: the compiler keeps them in registers, where members would be
+  // reloaded after every store of a point (it cannot prove the stores do not alias them).
+  const detail::BaseLinkCrop crop = impl_->crop;
   detail::ScanLineThinner thinner(parameters_.predecimation_size);
+  std::vector<Point3f>& kept_buffer = impl_->read_buffer;
+  if (kept_buffer.size() < counts.input) {
+    kept_buffer.resize(counts.input);  // grows once: then no allocation or initialisation
+  }
+  Point3f* kept = kept_buffer.data();
+  std::size_t num_kept = 0;
+  std::size_t num_cropped = 0;
   Point3f q;
   const std::size_t non_finite =
       detail::forEachFiniteXyz(cloud, bytes, layout, [&](const Point3f& p) {
-        if (impl_->crop.accept(p, q)) {
-          ++counts.cropped;
+        if (crop.accept(p, q)) {
+          ++num_cropped;
           if (thinner.keep(q)) {
-            points.push_back(q);
+            kept[num_kept++] = q;
           }
         }
       });
+  std::vector<Point3f>& points = impl_->base_link;
+  points.assign(kept, kept + num_kept);
+  counts.cropped = num_cropped;
   counts.finite = counts.input - non_finite;
   counts.predecimated = points.size();
   timer.lap(&StageDurations::read_us);
