@@ -1,6 +1,8 @@
-// orchard_nav_container --nodes planner,track_controller [--ros-args ...]
+// orchard_nav_container --nodes planner,track_controller [--isolated] [--ros-args ...]
 // Runs several components in one process on one DomainParticipant. `--ros-args` apply to
 // every node; prefix a rule with a node name (`-r planner:/odom:=/state`) to aim it at one.
+// Every callback runs on one thread, as in rclcpp's component_container; with --isolated each
+// node has an executor and thread of its own, as in component_container_isolated.
 #include <iostream>
 #include <map>
 #include <sstream>
@@ -22,6 +24,7 @@ int main(int argc, char** argv) {
       {"track_controller", componentSpec<components::TrackControllerComponent>("track_controller")},
   };
   std::string names;
+  components::Threading threading = components::Threading::kSingleThread;
   ros::RosArgs args;
   try {
     args = ros::parseRosArgs(argc, argv);
@@ -31,6 +34,8 @@ int main(int argc, char** argv) {
   for (std::size_t i = 0; i < args.unparsed.size(); ++i) {
     if (args.unparsed[i] == "--nodes" && i + 1 < args.unparsed.size()) {
       names = args.unparsed[++i];
+    } else if (args.unparsed[i] == "--isolated") {
+      threading = components::Threading::kThreadPerNode;
     } else {
       return components::reportBadArguments("container",
                                             "unexpected argument '" + args.unparsed[i] + "'");
@@ -49,8 +54,9 @@ int main(int argc, char** argv) {
     specs.push_back(it->second);
   }
   if (specs.empty()) {
-    std::cerr << "usage: orchard_nav_container --nodes NAME[,NAME...] [--ros-args ...]\n";
+    std::cerr << "usage: orchard_nav_container --nodes NAME[,NAME...] [--isolated] [--ros-args "
+                 "...]\n";
     return components::kExitBadParameters;
   }
-  return components::runComponents("container", specs, args);
+  return components::runComponents("container", specs, args, threading);
 }

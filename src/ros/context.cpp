@@ -19,6 +19,29 @@
 
 namespace orchard_nav::ros {
 
+namespace {
+
+// The binding of ExecutorScope, per thread (a thread serves at most one executor at a time).
+thread_local const Context* t_scope_context = nullptr;
+thread_local Executor* t_scope_executor = nullptr;
+
+}  // namespace
+
+ExecutorScope::ExecutorScope(const Context& context, Executor& executor)
+    : previous_context_(t_scope_context), previous_executor_(t_scope_executor) {
+  t_scope_context = &context;
+  t_scope_executor = &executor;
+}
+
+ExecutorScope::~ExecutorScope() {
+  t_scope_context = previous_context_;
+  t_scope_executor = previous_executor_;
+}
+
+Executor& Context::executor() {
+  return t_scope_context == this && t_scope_executor != nullptr ? *t_scope_executor : executor_;
+}
+
 namespace dds = eprosima::fastdds::dds;
 
 namespace {

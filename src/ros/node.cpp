@@ -50,6 +50,7 @@ std::string fqName(const std::string& ns, const std::string& name) {
 
 Node::Node(Context& context, NodeOptions options)
     : context_(context),
+      executor_(context.executor()),
       options_(std::move(options)),
       name_(remappedNodeName(options_)),
       ns_(remappedNamespace(options_)),

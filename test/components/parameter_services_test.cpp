@@ -290,12 +290,19 @@ TEST_F(ParameterServicesTest, ADrivingControllerTakesALowerSpeedLimitOnTheNextCy
   EXPECT_EQ(node.stop(), 0);
 }
 
-TEST_F(ParameterServicesTest, EveryNodeOfTheContainerServesItsOwnParameters) {
+class ContainerParameterServicesTest : public ParameterServicesTest,
+                                       public ::testing::WithParamInterface<bool> {};
+
+// With one executor thread, and with --isolated (an executor thread per node).
+TEST_P(ContainerParameterServicesTest, EveryNodeOfTheContainerServesItsOwnParameters) {
   RawParticipant participant(lease_.id());
   Ros2ParamClient perception(participant, "/perception");
   Ros2ParamClient planner(participant, "/planner");
   Ros2ParamClient controller(participant, "/track_controller");
-  ChildProcess container({CONTAINER_PATH, "--nodes", "perception,planner,track_controller"}, {});
+  std::vector<std::string> argv = {CONTAINER_PATH, "--nodes",
+                                   "perception,planner,track_controller"};
+  if (GetParam()) argv.push_back("--isolated");
+  ChildProcess container(argv, {});
   ASSERT_TRUE(perception.waitForServices(seconds(30)));
   ASSERT_TRUE(planner.waitForServices(seconds(10)));
   ASSERT_TRUE(controller.waitForServices(seconds(10)));
@@ -335,6 +342,12 @@ TEST_F(ParameterServicesTest, EveryNodeOfTheContainerServesItsOwnParameters) {
   EXPECT_FALSE(read_only->successful());
   EXPECT_EQ(container.stop(), 0);
 }
+
+INSTANTIATE_TEST_SUITE_P(Threading, ContainerParameterServicesTest, ::testing::Bool(),
+                         [](const ::testing::TestParamInfo<bool>& info) {
+                           return info.param ? std::string("ThreadPerNode")
+                                             : std::string("OneThread");
+                         });
 
 void flattenKeys(const YAML::Node& map, const std::string& prefix, std::set<std::string>& out) {
   for (const auto& entry : map) {

@@ -46,11 +46,22 @@ ComponentSpec componentSpec(const std::string& default_name) {
           }};
 }
 
+/// How the components of one process share threads.
+enum class Threading {
+  /// Every callback of every node on the main thread, one at a time (rclcpp's
+  /// component_container with its SingleThreadedExecutor).
+  kSingleThread,
+  /// An executor and thread per node (rclcpp's component_container_isolated): the callbacks of
+  /// one node still run one at a time, as in a node's default mutually exclusive callback
+  /// group, but a scan that arrives while the planner plans no longer waits for it.
+  kThreadPerNode,
+};
+
 /// Constructs every component in one Context (in order), spins until SIGINT/SIGTERM, then calls
 /// each onShutdown() in reverse order. `args` are the process's --ros-args (a rule prefixed with
 /// a node name, `node:from:=to`, applies to that node only). Returns an exit code.
 int runComponents(const std::string& process_name, const std::vector<ComponentSpec>& specs,
-                  const ros::RosArgs& args);
+                  const ros::RosArgs& args, Threading threading = Threading::kSingleThread);
 
 /// Prints a command-line error and returns kExitBadParameters.
 int reportBadArguments(const std::string& process_name, const std::string& message);

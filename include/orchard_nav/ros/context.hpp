@@ -53,6 +53,25 @@ struct ContextOptions {
 /// @throws std::invalid_argument for a ROS_DOMAIN_ID that is not an integer in [0, 232].
 int resolveDomainId(int requested);
 
+class Context;
+
+/// While it lives, binds `executor` on the constructing thread as `context.executor()`: the
+/// entities a node creates under it are served by that executor, so a process can give each
+/// node an executor and thread of its own (orchard_nav_container --isolated, as rclcpp's
+/// component_container_isolated does). The thread that spins `executor` holds a scope too,
+/// so entities a callback creates later land on it as well. Scopes nest.
+class ExecutorScope {
+ public:
+  ExecutorScope(const Context& context, Executor& executor);
+  ~ExecutorScope();
+  ExecutorScope(const ExecutorScope&) = delete;
+  ExecutorScope& operator=(const ExecutorScope&) = delete;
+
+ private:
+  const Context* previous_context_;
+  Executor* previous_executor_;
+};
+
 class Context {
  public:
   explicit Context(ContextOptions options = {});
@@ -65,7 +84,10 @@ class Context {
   bool sharedMemory() const { return options_.shared_memory; }
   /// Whether the participant runs with DDS-Security (creates it if needed).
   bool secured();
-  Executor& executor() { return executor_; }
+  /// The executor that entities created now, on this thread, register with: the one an
+  /// ExecutorScope has bound on this thread for this context, else the context's own. Each
+  /// endpoint, timer and node keeps the executor it got at its creation.
+  Executor& executor();
 
   /// The participant, created on first use so that a node whose parameters are bad fails
   /// before anything reaches the wire; secured as SROS2 secures it when the environment asks.

@@ -64,7 +64,8 @@ class Node {
   Logger& logger() { return logger_; }
   const Clock& clock() const { return *clock_; }
   Context& context() { return context_; }
-  Executor& executor() { return context_.executor(); }
+  /// The executor serving this node: context.executor() when the node was constructed.
+  Executor& executor() { return executor_; }
   ParameterStore& parameters() { return parameters_; }
 
   /// Checks that every given parameter was declared, then announces the node, starts its
@@ -136,6 +137,7 @@ class Node {
   void requireFinished() const;
 
   Context& context_;
+  Executor& executor_;
   NodeOptions options_;
   std::string name_;
   std::string ns_;
