@@ -58,6 +58,7 @@ struct Options {
   std::uint32_t columns = 2048;
   std::string csv, events, log_dir = "/tmp/orchard_nav_soak";
   bool container = false;  // the three nodes in one orchard_nav_container (one participant)
+  bool isolated = false;   // with container: its --isolated (an executor thread per node)
 };
 
 const std::vector<std::string> kProcesses = {"perception", "planner", "track_controller", "soak"};
@@ -89,6 +90,9 @@ int main(int argc, char** argv) {
   app.add_flag("--container", o.container,
                "run the nodes in one orchard_nav_container process (one participant) instead "
                "of three processes; the RSS rows then all show that process");
+  app.add_flag("--isolated", o.isolated,
+               "with --container: run the container with --isolated (an executor and thread "
+               "per node, as component_container_isolated)");
   CLI11_PARSE(app, argc, argv);
   if (o.warmup >= o.duration) {
     std::fprintf(stderr, "--warmup must be shorter than --duration\n");
@@ -122,7 +126,9 @@ int main(int argc, char** argv) {
     std::vector<std::string> env{domain->env()};
     if (secured) env.push_back("ROS_SECURITY_ENCLAVE_OVERRIDE=/orchard_nav/container");
     std::vector<std::string> argv_container = {CONTAINER_PATH, "--nodes",
-                                               "perception,planner,track_controller", "--ros-args"};
+                                               "perception,planner,track_controller"};
+    if (o.isolated) argv_container.push_back("--isolated");
+    argv_container.push_back("--ros-args");
     for (const auto& [name, exe] : executables) {
       argv_container.push_back("--params-file");
       argv_container.push_back(params + "/" + name + ".yaml");
@@ -271,7 +277,9 @@ int main(int argc, char** argv) {
   };
   std::printf("soak: %.0f s (warm-up %.0f s), 64 x %u clouds at %.0f Hz, %s, DDS-Security %s\n",
               o.duration, o.warmup, o.columns, o.rate,
-              o.container ? "nodes in one orchard_nav_container" : "nodes as three processes",
+              !o.container ? "nodes as three processes"
+              : o.isolated ? "nodes in one orchard_nav_container --isolated (a thread per node)"
+                           : "nodes in one orchard_nav_container (one executor thread)",
               context.secured() ? "on (every node in its enclave)" : "off");
   sample();
   reliability::spinAndSample(context, start, end, o.sample_period, stop, sample);

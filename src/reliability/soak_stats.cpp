@@ -86,7 +86,8 @@ StageLatencies stageLatencies(const LatencyRecord& r, std::int64_t from_ns, std:
         r.plans.begin(), r.plans.end(), o.received_ns - kPlanStartTolerance_ns,
         [](const LatencyRecord::Plan& p, std::int64_t t) { return p.stamp_ns < t; });
     if (plan == r.plans.end()) continue;
-    const auto command = std::lower_bound(r.commands.begin(), r.commands.end(), plan->received_ns);
+    const auto command = std::lower_bound(r.commands.begin(), r.commands.end(),
+                                          plan->received_ns - kCommandTolerance_ns);
     if (command == r.commands.end()) continue;
     out.planner.push_back(ms(plan->received_ns - o.received_ns));
     out.controller.push_back(ms(*command - plan->received_ns));

@@ -12,8 +12,12 @@
 //      receive the same /obstacle_points sample up to ~2 ms apart (measured with --events: the
 //      cycles a cloud triggers start 0-2 ms before the soak node's reception), so a plan begun
 //      within 3 ms before O is taken as built from that cloud.
-//   3. controller: P -> reception C of the first /cmd_vel after P (uniform in [0, 100] ms by
-//      construction of a 10 Hz timer, plus the control step).
+//   3. controller: P -> reception C of the first /cmd_vel received at or after
+//      P - kCommandTolerance. With control_on_plan the controller publishes on each plan, and
+//      it can receive the plan before the soak node does (in a container intra-process, or
+//      when the soak node waits for a core): in a loaded run with --events, 66 % of the plans
+//      had a /cmd_vel 0.1 ms (p50) before their P, so "the first after P" measured the next
+//      10 Hz tick instead (stage 3 p50 75 ms). Stage 3 can thus be slightly negative.
 //   cloud to plan: P - S, the event-driven part (every node on it reacts to its input).
 //   end to end: C - S; stage 3 alone is up to one controller period by design.
 // Clouds that never came out of perception (dropped by perception or by DDS) have no chain and
@@ -30,6 +34,8 @@ namespace orchard_nav::reliability {
 
 /// See stage 2 above.
 inline constexpr std::int64_t kPlanStartTolerance_ns = 3'000'000;
+/// See stage 3 above.
+inline constexpr std::int64_t kCommandTolerance_ns = 3'000'000;
 
 /// VmRSS of a process [kB] from /proc/<pid>/status; -1 if it cannot be read.
 long residentKilobytes(pid_t pid);

@@ -31,7 +31,10 @@ TEST(SoakStats, ChainsEachCloudToTheFirstPlanStartedAfterItAndTheNextCommand) {
   // A plan that started before A arrived (1010, too early even with the 3 ms tolerance), one
   // that started 2 ms before the soak node saw A (1018: the planner got it first), one later.
   r.plans = {{1010 * kMs, 1015 * kMs}, {1018 * kMs, 1024 * kMs}, {1060 * kMs, 1065 * kMs}};
-  r.commands = {1000 * kMs, 1023 * kMs, 1070 * kMs};
+  // Commands: a tick long before, one 5 ms before the soak node saw the plan (too early even
+  // with the 3 ms tolerance: from the previous plan), one 1 ms before it (the controller got
+  // the plan first and acted on it), one later.
+  r.commands = {1000 * kMs, 1019 * kMs, 1023 * kMs, 1070 * kMs};
   const StageLatencies s = stageLatencies(r, 0, 2000 * kMs);
   EXPECT_EQ(s.published, 2u);
   EXPECT_EQ(s.dropped, 1u);
@@ -40,9 +43,9 @@ TEST(SoakStats, ChainsEachCloudToTheFirstPlanStartedAfterItAndTheNextCommand) {
   ASSERT_EQ(s.planner.size(), 1u);
   EXPECT_DOUBLE_EQ(s.planner[0], 4.0);  // plan 1018 received 1024, minus 1020
   ASSERT_EQ(s.controller.size(), 1u);
-  EXPECT_DOUBLE_EQ(s.controller[0], 46.0);  // first command at/after 1024 is 1070
+  EXPECT_DOUBLE_EQ(s.controller[0], -1.0);  // first command at/after 1024 - 3 is 1023
   EXPECT_DOUBLE_EQ(s.cloud_to_plan[0], 24.0);
-  EXPECT_DOUBLE_EQ(s.end_to_end[0], 70.0);
+  EXPECT_DOUBLE_EQ(s.end_to_end[0], 23.0);
 }
 
 TEST(SoakStats, CloudsOutsideTheWindowAndIncompleteChainsAreLeftOut) {
