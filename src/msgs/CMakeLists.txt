@@ -85,3 +85,8 @@ target_include_directories(orchard_nav_msgs PUBLIC ${gen_out})
 target_link_libraries(orchard_nav_msgs PUBLIC fastcdr fastrtps)
 # Generated code is not ours to fix; keep its warnings out of the build log.
 target_compile_options(orchard_nav_msgs PRIVATE -w)
+# Sanitizer builds (scripts/sanitizers.sh) compile the generated code without instrumentation,
+# like the Debian Fast DDS it calls (the script says why), e.g. "-fno-sanitize=all;-O1;-g0".
+set(ORCHARD_NAV_GENERATED_CODE_OPTIONS "" CACHE STRING
+    "Extra compile options of the generated message code (orchard_nav_msgs)")
+target_compile_options(orchard_nav_msgs PRIVATE ${ORCHARD_NAV_GENERATED_CODE_OPTIONS})
