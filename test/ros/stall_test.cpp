@@ -33,6 +33,15 @@ constexpr int kDepth = 5;
 constexpr int kStallAt = 10;      // the cloud whose callback stalls
 constexpr int kDuringStall = 15;  // clouds published while it stalls (1.5 s at 10 Hz)
 constexpr auto kStall = 2s;
+// Under TSan (shadow memory for every byte touched) or ASan (freed blocks kept in quarantine)
+// resident memory counts the sanitizer's bookkeeping as well as the clouds the reader holds
+// (TSan: 25 clouds' worth for 15 received), so the memory bound is checked in the ordinary
+// build only; what is processed after the stall is checked in every build.
+#if defined(__SANITIZE_THREAD__) || defined(__SANITIZE_ADDRESS__)
+constexpr bool kResidentMemoryCountsOnlyClouds = false;
+#else
+constexpr bool kResidentMemoryCountsOnlyClouds = true;
+#endif
 
 long residentBytes() {
   std::ifstream in("/proc/self/status");
@@ -186,8 +195,10 @@ TEST_P(StallTest, DepthBoundsMemoryAndTheNewestIsProcessedAfterTheStall) {
       "came during a %lld s stall, depth %d\n",
       growth / 1e6, static_cast<double>(growth) / kCloudBytes, kCloudBytes / 1e6, kDuringStall,
       static_cast<long long>(kStall.count()), kDepth);
-  EXPECT_LE(growth, (kDepth + 3) * kCloudBytes)
-      << "more than depth + 3 clouds held during the stall";
+  if (kResidentMemoryCountsOnlyClouds) {
+    EXPECT_LE(growth, (kDepth + 3) * kCloudBytes)
+        << "more than depth + 3 clouds held during the stall";
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Delivery, StallTest,
