@@ -18,7 +18,8 @@
 # each with its reason; a report in our code is fixed, never suppressed.
 # Usage: scripts/sanitizers.sh [tsan] [asan]   (default: both). .ci/run calls it after the tests.
 # Environment: JOBS; SANITIZER_PARTS overrides the parts (e.g. "geometry;controller" for a quick
-# check of the core alone); SANITIZER_TESTS, a CTest -R regular expression, narrows the tests.
+# check of the core alone); SANITIZER_TESTS and SANITIZER_EXCLUDE, CTest -R and -E regular
+# expressions, choose the tests.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=${JOBS:-$(nproc)}
@@ -26,7 +27,8 @@ jobs=${JOBS:-$(nproc)}
 # DDS multi-node reliability, bridge and interop suites are left to the ordinary build.
 parts=${SANITIZER_PARTS:-"geometry;parameters;controller;planner;perception;sim;evaluation;msgs;ros;components;apps"}
 test_filter=()
-if [[ -n ${SANITIZER_TESTS:-} ]]; then test_filter=(-R "$SANITIZER_TESTS"); fi
+if [[ -n ${SANITIZER_TESTS:-} ]]; then test_filter+=(-R "$SANITIZER_TESTS"); fi
+if [[ -n ${SANITIZER_EXCLUDE:-} ]]; then test_filter+=(-E "$SANITIZER_EXCLUDE"); fi
 launcher=()
 if command -v ccache >/dev/null; then
   launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
