@@ -55,7 +55,7 @@ planner:
     hot_start_max_deviation: 0.3   # reuse it only if it passes this close to the robot [m], > 0
     # --- Extensions beyond the paper: false = the paper's form (params/paper_pure.yaml turns all off) ---
     rejoin_blend: true             # Phi_0 blends from the robot's offset into the task path (paper: fitted to the path from the projection)
-    rejoin_length_per_offset: 2.0  # the blend runs over max(1 m, this x offset) of path: the return leg after a detour, [0.5, 20]
+    rejoin_length_per_offset: 2.5  # the blend runs over max(1 m, this x offset) of path: the return leg after a detour, [0.5, 20]
     free_start_acceleration: true  # the start acceleration is optimised (paper: first P_b control points fixed by the start state)
     start_from_previous_plan: true # start speed and normal acceleration from the previous plan (paper: measured speed, no acceleration)
     start_speed_recovery: true     # start tangential acceleration towards the path speed, <= a_max/2 (paper: none)

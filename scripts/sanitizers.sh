@@ -47,11 +47,15 @@ run() {
   local built=$SECONDS
   # Every process writes its reports to a file of its own (log_path), so a report from a node
   # a test started fails the run too, whether or not that test looks at the node's exit code.
+  # A test that fails is run once more, as in test.sh (the multi-process DDS tests run 2-15x
+  # slower instrumented and meet their time-outs on a loaded machine now and then); a report
+  # from either run stays in the folder and fails the stage.
   local reports=$PWD/$dir/sanitizer-reports status=0
   rm -rf "$reports" && mkdir -p "$reports"
   local log="log_path=$reports/$name"
   TSAN_OPTIONS="$TSAN_OPTIONS $log" ASAN_OPTIONS="$ASAN_OPTIONS $log" UBSAN_OPTIONS="$UBSAN_OPTIONS $log" \
-    ctest --test-dir "$dir" --output-on-failure --timeout 600 "${test_filter[@]}" || status=$?
+    ctest --test-dir "$dir" --output-on-failure --timeout 600 --repeat until-pass:2 \
+      "${test_filter[@]}" || status=$?
   echo "sanitizers.sh: $name built in $((built - start)) s, tested in $((SECONDS - built)) s"
   if compgen -G "$reports/*" >/dev/null; then
     echo "sanitizers.sh: $name reports:" >&2

@@ -162,7 +162,7 @@ struct Parameters {
   /// carried the detour 0.06 m wider past the box (max|e| 1.327 against 1.288 m); 2.0 gives
   /// 1.272-1.282 m over seeds 1-3, a 9.6 s excursion, and ci_smoke a 0.366 m clearance
   /// (docs/planner_extensions.md). Range [0.5, 20].
-  double rejoin_length_per_offset = 2.0;
+  double rejoin_length_per_offset = 2.5;
   /// The start acceleration is an optimisation variable (2 extra unknowns that move the first
   /// P_b control points together, keeping the start position and velocity). false (paper): the
   /// first P_b control points are fixed by the start position, velocity and acceleration.
