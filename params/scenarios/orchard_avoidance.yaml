@@ -58,7 +58,7 @@ variants:                      # Table 1 for both trackers of /local_plan (docs/
   - name: pure_pursuit         # the default local_plan_mode: Pure Pursuit, L = 0.8 m
     nodes: {}
   - name: clipped_p2p          # the controller paper's clipped P2P law, aimed 0.3 m ahead on the plan
-    checked: false             # outside the done criteria: its margin is 0.888 ± 0.014 m, 8 of 10
+    checked: false             # outside the done criteria: its margin is 0.873 ± 0.028 m, 9 of 10
     nodes:                     # trials below 0.90 (docs/planner_extensions.md)
       track_controller: {local_plan_mode: clipped_p2p, local_plan_aim_distance: 0.3}
 recording:
