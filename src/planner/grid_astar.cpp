@@ -22,19 +22,30 @@ struct OpenEntry {
   bool operator>(const OpenEntry& o) const { return f > o.f; }
 };
 
-}  // namespace
-
-bool GridAStar::lineFree(const InflatedOccupancy& grid, const Eigen::Vector2d& a,
-                         const Eigen::Vector2d& b, const Eigen::Vector2i& start_cell,
-                         const Eigen::Vector2i& goal_cell, double bound) {
+/// Calls visit(clearance of the cell) for the cells a to b passes, sampled at a quarter cell,
+/// skipping the start and goal cells (the robot and the goal may sit in the inflation), until
+/// visit returns false; returns whether it never did.
+template <class Visit>
+bool forEachCellOnLine(const InflatedOccupancy& grid, const Eigen::Vector2d& a,
+                       const Eigen::Vector2d& b, const Eigen::Vector2i& start_cell,
+                       const Eigen::Vector2i& goal_cell, Visit visit) {
   const double len = (b - a).norm();
   const int steps = std::max(1, static_cast<int>(std::ceil(len / (0.25 * grid.resolution()))));
   for (int k = 0; k <= steps; ++k) {
     const Eigen::Vector2i c = grid.cellOf(a + (b - a) * (static_cast<double>(k) / steps));
     if (c == start_cell || c == goal_cell) continue;
-    if (!(grid.clearance(c) >= bound)) return false;
+    if (!visit(grid.clearance(c))) return false;
   }
   return true;
+}
+
+}  // namespace
+
+bool GridAStar::lineFree(const InflatedOccupancy& grid, const Eigen::Vector2d& a,
+                         const Eigen::Vector2d& b, const Eigen::Vector2i& start_cell,
+                         const Eigen::Vector2i& goal_cell, double bound) {
+  return forEachCellOnLine(grid, a, b, start_cell, goal_cell,
+                           [bound](double clearance) { return clearance >= bound; });
 }
 
 std::optional<std::vector<Eigen::Vector2d>> GridAStar::search(const InflatedOccupancy& grid,
@@ -180,15 +191,10 @@ double GridAStar::polylineClearance(const InflatedOccupancy& grid,
   const Eigen::Vector2i s = grid.cellOf(path.front());
   const Eigen::Vector2i t = grid.cellOf(path.back());
   for (std::size_t i = 0; i + 1 < path.size(); ++i) {
-    const Eigen::Vector2d& a = path[i];
-    const Eigen::Vector2d& b = path[i + 1];
-    const int steps =
-        std::max(1, static_cast<int>(std::ceil((b - a).norm() / (0.25 * grid.resolution()))));
-    for (int k = 0; k <= steps; ++k) {
-      const Eigen::Vector2i c = grid.cellOf(a + (b - a) * (static_cast<double>(k) / steps));
-      if (c == s || c == t) continue;
-      least = std::min(least, grid.clearance(c));
-    }
+    forEachCellOnLine(grid, path[i], path[i + 1], s, t, [&least](double clearance) {
+      least = std::min(least, clearance);
+      return true;
+    });
   }
   return least;
 }
