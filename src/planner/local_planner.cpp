@@ -274,7 +274,10 @@ PlanningResult LocalPlanner::planValidated(const PlanningRequest& request) {
   // and the initial guess below, while the robot is on it).
   const std::optional<replan::PreviousAtNow> previous =
       P.hot_start ? previousAtNow(request, origin, P.hot_start_max_deviation) : std::nullopt;
-  const std::optional<replan::PreviousAtNow> followed = previousAtRobot(request, origin);
+  // The closest-point search (closestTime) only where its result can be used.
+  const std::optional<replan::PreviousAtNow> followed =
+      P.start_on_previous_plan && !start_check.escaping ? previousAtRobot(request, origin)
+                                                        : std::nullopt;
   const std::optional<BoundaryState> on_previous =
       followed ? replan::startOnPreviousPlan(*followed, origin, start_check.escaping, P)
                : std::nullopt;
